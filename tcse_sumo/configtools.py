@@ -1,0 +1,211 @@
+"""Strict construction of frozen dataclass configs from TOML tables.
+
+Every config in tcse_sumo is a frozen dataclass. :func:`from_mapping` builds one from a (parsed
+TOML) mapping: unknown keys are rejected, values are type-checked and coerced (``int`` to
+``float``, lists to tuples, nested tables to nested dataclasses) and every error names the
+offending field by its dotted path, e.g. ``scenario.toml: [noise].sigma_toa_m must be >= 0``.
+
+Validation of ranges lives in each dataclass' ``__post_init__`` using the ``check_*`` helpers,
+which raise :class:`~tcse_sumo.errors.ConfigError` naming the field.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+import types
+import typing
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any, Literal, TypeVar, Union, get_args, get_origin
+
+from .errors import ConfigError, InputFileError
+
+T = TypeVar("T")
+
+__all__ = [
+    "from_mapping",
+    "load_toml",
+    "to_mapping",
+    "check_positive",
+    "check_nonnegative",
+    "check_probability",
+    "check_choice",
+]
+
+
+def load_toml(path: str | Path) -> dict[str, Any]:
+    """Parse a TOML file, raising :class:`InputFileError` naming the file on any failure."""
+    path = Path(path)
+    try:
+        with path.open("rb") as fh:
+            return tomllib.load(fh)
+    except FileNotFoundError:
+        raise InputFileError(f"{path}: file not found") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise InputFileError(f"{path}: invalid TOML: {exc}") from None
+    except OSError as exc:
+        raise InputFileError(f"{path}: cannot read: {exc}") from None
+
+
+def _type_name(tp: Any) -> str:
+    return getattr(tp, "__name__", None) or str(tp).replace("typing.", "")
+
+
+def _coerce(tp: Any, value: Any, where: str) -> Any:
+    """Coerce ``value`` to annotation ``tp`` or raise ConfigError naming ``where``."""
+    origin = get_origin(tp)
+    if tp is Any:
+        return value
+    if origin in (Union, types.UnionType):
+        args = get_args(tp)
+        if value is None and type(None) in args:
+            return None
+        errors = []
+        for arg in args:
+            if arg is type(None):
+                continue
+            try:
+                return _coerce(arg, value, where)
+            except ConfigError as exc:
+                errors.append(str(exc))
+        raise ConfigError(errors[0] if len(errors) == 1 else f"{where}: invalid value {value!r}")
+    if origin is Literal:
+        choices = get_args(tp)
+        if value not in choices:
+            raise ConfigError(f"{where} must be one of {list(choices)}, got {value!r}")
+        return value
+    if origin is tuple:
+        args = get_args(tp)
+        if not isinstance(value, (list, tuple)):
+            raise ConfigError(f"{where} must be a list, got {value!r}")
+        if len(args) == 2 and args[1] is Ellipsis:
+            return tuple(_coerce(args[0], v, f"{where}[{i}]") for i, v in enumerate(value))
+        if len(value) != len(args):
+            raise ConfigError(f"{where} must have {len(args)} elements, got {len(value)}")
+        return tuple(_coerce(a, v, f"{where}[{i}]") for i, (a, v) in enumerate(zip(args, value)))
+    if origin in (dict, Mapping) or tp is dict:
+        if not isinstance(value, Mapping):
+            raise ConfigError(f"{where} must be a table, got {value!r}")
+        return dict(value)
+    if dataclasses.is_dataclass(tp):
+        if isinstance(value, tp):
+            return value
+        if not isinstance(value, Mapping):
+            raise ConfigError(f"{where} must be a table, got {value!r}")
+        return from_mapping(tp, value, where)
+    if tp is bool:
+        if not isinstance(value, bool):
+            raise ConfigError(f"{where} must be true or false, got {value!r}")
+        return value
+    if tp is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ConfigError(f"{where} must be an integer, got {value!r}")
+        return value
+    if tp is float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ConfigError(f"{where} must be a number, got {value!r}")
+        value = float(value)
+        if math.isnan(value):
+            raise ConfigError(f"{where} must not be NaN")
+        return value
+    if tp is str:
+        if not isinstance(value, str):
+            raise ConfigError(f"{where} must be a string, got {value!r}")
+        return value
+    if tp is Path:
+        if not isinstance(value, (str, Path)):
+            raise ConfigError(f"{where} must be a path string, got {value!r}")
+        return Path(value)
+    raise ConfigError(f"{where}: unsupported config type {_type_name(tp)}")  # pragma: no cover
+
+
+def from_mapping(cls: type[T], data: Mapping[str, Any], where: str = "config") -> T:
+    """Build frozen dataclass ``cls`` from ``data``; unknown keys and bad values are ConfigErrors.
+
+    Parameters
+    ----------
+    cls : dataclass type
+    data : mapping of field name to value (a parsed TOML table)
+    where : dotted location used in error messages (e.g. ``"scenario.toml [noise]"``)
+    """
+    if not isinstance(data, Mapping):
+        raise ConfigError(f"{where} must be a table, got {data!r}")
+    hints = typing.get_type_hints(cls)
+    fields = {f.name: f for f in dataclasses.fields(cls) if f.init}
+    unknown = sorted(set(data) - set(fields))
+    if unknown:
+        raise ConfigError(
+            f"{where}: unknown key(s) {', '.join(map(repr, unknown))}; "
+            f"allowed: {', '.join(sorted(fields))}"
+        )
+    kwargs = {}
+    for name, value in data.items():
+        kwargs[name] = _coerce(hints[name], value, f"{where}.{name}")
+    missing = [
+        n
+        for n, f in fields.items()
+        if n not in kwargs
+        and f.default is dataclasses.MISSING
+        and f.default_factory is dataclasses.MISSING
+    ]
+    if missing:
+        raise ConfigError(f"{where}: missing required key(s) {', '.join(map(repr, missing))}")
+    try:
+        return cls(**kwargs)
+    except ConfigError as exc:
+        raise ConfigError(f"{where}.{exc}") from None
+
+
+def to_mapping(obj: Any) -> Any:
+    """Inverse of :func:`from_mapping`: a TOML-serialisable dict (``None`` fields dropped)."""
+    if dataclasses.is_dataclass(obj):
+        out = {}
+        for f in dataclasses.fields(obj):
+            value = getattr(obj, f.name)
+            if value is None:
+                continue
+            out[f.name] = to_mapping(value)
+        return out
+    if isinstance(obj, (list, tuple)):
+        return [to_mapping(v) for v in obj]
+    if isinstance(obj, Path):
+        return str(obj)
+    if isinstance(obj, Mapping):
+        return {k: to_mapping(v) for k, v in obj.items()}
+    return obj
+
+
+# -- validation helpers used in __post_init__: they raise "field must ..." messages ----------
+
+
+def check_positive(obj: Any, *names: str) -> None:
+    """Every named float field of ``obj`` is finite and > 0."""
+    for name in names:
+        value = getattr(obj, name)
+        if not (value > 0 and math.isfinite(value)):
+            raise ConfigError(f"{name} must be a finite number > 0, got {value!r}")
+
+
+def check_nonnegative(obj: Any, *names: str) -> None:
+    """Every named float field of ``obj`` is finite and >= 0."""
+    for name in names:
+        value = getattr(obj, name)
+        if not (value >= 0 and math.isfinite(value)):
+            raise ConfigError(f"{name} must be a finite number >= 0, got {value!r}")
+
+
+def check_probability(obj: Any, *names: str) -> None:
+    """Every named field of ``obj`` lies in [0, 1]."""
+    for name in names:
+        value = getattr(obj, name)
+        if not 0.0 <= value <= 1.0:
+            raise ConfigError(f"{name} must lie in [0, 1], got {value!r}")
+
+
+def check_choice(obj: Any, name: str, choices: tuple[str, ...]) -> None:
+    """Field ``name`` of ``obj`` is one of ``choices``."""
+    value = getattr(obj, name)
+    if value not in choices:
+        raise ConfigError(f"{name} must be one of {list(choices)}, got {value!r}")
