@@ -1,0 +1,13 @@
+"""Image-source ray tracing: every receiver position becomes its multipath geometry."""
+
+from .image_source import ImageSourceTracer, RadioConfig, free_space_gain_db
+from .paths import KIND_CODES, KIND_NAMES, PathTable
+
+__all__ = [
+    "ImageSourceTracer",
+    "RadioConfig",
+    "free_space_gain_db",
+    "PathTable",
+    "KIND_NAMES",
+    "KIND_CODES",
+]

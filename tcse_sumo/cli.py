@@ -1,0 +1,190 @@
+"""``tcse-sumo``: a thin command line over :mod:`tcse_sumo.pipeline` and the stage libraries."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+from pathlib import Path
+
+from . import __version__
+from .errors import ConfigError, TcseError
+
+__all__ = ["main", "build_parser"]
+
+
+def _point(text: str) -> tuple[float, float, float]:
+    try:
+        values = tuple(float(v) for v in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected X,Y,Z (metres), got {text!r}") from None
+    if len(values) != 3:
+        raise argparse.ArgumentTypeError(f"expected 3 comma-separated numbers, got {text!r}")
+    return values  # type: ignore[return-value]
+
+
+def _methods() -> list[str]:
+    from .estimation import ESTIMATORS
+
+    return sorted(ESTIMATORS)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="tcse-sumo",
+        description="Team Channel-SLAM Evolution as a SUMO co-simulation.",
+    )
+    p.add_argument("--version", action="version", version=f"tcse-sumo {__version__}")
+    p.add_argument("-v", "--verbose", action="count", default=0, help="more logging (-vv: debug)")
+    sub = p.add_subparsers(dest="command", required=True)
+
+    sub.add_parser("scenarios", help="list the shipped scenarios")
+
+    def add_sim_args(sp: argparse.ArgumentParser) -> None:
+        sp.add_argument("scenario", help="scenario name (see `tcse-sumo scenarios`) or TOML file")
+        sp.add_argument("--seconds", type=float, default=None, help="simulated duration [s]")
+        sp.add_argument("--out", type=Path, required=True, help="run directory to write")
+        sp.add_argument("--seed", type=int, default=None, help="master seed (SUMO, noise, estimator)")
+        sp.add_argument("--format", choices=("parquet", "csv"), default=None, help="table format")
+        sp.add_argument("--gui", action="store_true", help="watch in sumo-gui (TraCI)")
+        sp.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+    sp = sub.add_parser("simulate", help="co-simulate a scenario and write a run directory")
+    add_sim_args(sp)
+
+    sp = sub.add_parser("run", help="simulate, estimate in lockstep and evaluate")
+    add_sim_args(sp)
+    sp.add_argument("--method", default="dead-reckoning", help="estimator: " + ", ".join(_methods()))
+    sp.add_argument("--skip-vehicles", type=int, default=0,
+                    help="exclude the first N vehicles from the metrics (convergence)")
+
+    sp = sub.add_parser("estimate", help="run an estimator offline over a run directory")
+    sp.add_argument("run_dir", type=Path)
+    sp.add_argument("--out", type=Path, required=True, help="estimator output directory")
+    sp.add_argument("--method", default="dead-reckoning", help="estimator: " + ", ".join(_methods()))
+    sp.add_argument("--seed", type=int, default=1, help="estimator seed (same as `run --seed`)")
+    sp.add_argument("--format", choices=("parquet", "csv"), default="parquet")
+    sp.add_argument("--no-progress", action="store_true")
+
+    sp = sub.add_parser("evaluate", help="compare estimates with the run's ground truth")
+    sp.add_argument("run_dir", type=Path)
+    sp.add_argument("est_dir", type=Path)
+    sp.add_argument("--skip-vehicles", type=int, default=0)
+
+    sp = sub.add_parser("paths", help="trace the paths between two points (geometry check)")
+    sp.add_argument("--buildings", type=Path, action="append", default=[],
+                    help="building file (mesh, .poly.xml, .geojson); repeatable")
+    sp.add_argument("--tx", type=_point, required=True, help="transmitter X,Y,Z [m]")
+    sp.add_argument("--rx", type=_point, required=True, help="receiver X,Y,Z [m]")
+    sp.add_argument("--max-order", type=int, default=1)
+    sp.add_argument("--ground", action="store_true", help="include the ground reflection")
+    sp.add_argument("--no-pruning", action="store_true", help="exhaustive image search")
+    sp.add_argument("--json", action="store_true", help="print JSON")
+    return p
+
+
+def _print_metrics(metrics) -> None:
+    pe, be = metrics.position_error_m, metrics.clock_bias_error_m
+    print(f"{'metric':<26}{'median':>10}{'mean':>10}{'p90':>10}{'rmse':>10}{'count':>10}")
+    for label, s in (("2-D position error [m]", pe), ("clock-bias error [m]", be)):
+        print(f"{label:<26}{s.median:>10.3f}{s.mean:>10.3f}{s.p90:>10.3f}{s.rmse:>10.3f}{s.count:>10d}")
+    for src, s in metrics.position_error_by_source_m.items():
+        print(f"{'  position, ' + src:<26}{s.median:>10.3f}{s.mean:>10.3f}{s.p90:>10.3f}"
+              f"{s.rmse:>10.3f}{s.count:>10d}")
+    print(f"coverage {metrics.coverage:.3f} of vehicle-steps, {metrics.vehicles} vehicles"
+          + (f" (first {metrics.skip_vehicles} skipped)" if metrics.skip_vehicles else ""))
+
+
+def _print_simulation(sim) -> None:
+    d = sim.to_dict()
+    print(f"simulated {d['simulated_s']:.1f} s in {d['wall_s']:.2f} s "
+          f"({d['real_time_factor']:.0f}x real time): {d['vehicles']} vehicles, "
+          f"{d['vehicle_steps']} vehicle-steps -> {sim.run_dir}")
+    print("ms per step: " + ", ".join(f"{k} {v:.3f}" for k, v in d["ms_per_step"].items()))
+    total = max(sum(sim.paths_per_position.values()), 1)
+    dist = ", ".join(f"{k}: {100 * v / total:.1f}%" for k, v in sorted(sim.paths_per_position.items()))
+    print(f"paths per position: {dist}")
+
+
+def _cmd(args: argparse.Namespace) -> int:
+    from . import pipeline
+    from .scenario import list_scenarios, load_scenario
+
+    if args.command == "scenarios":
+        for name, path, desc in list_scenarios():
+            print(f"{name:<16} {desc}  [{path}]")
+        return 0
+    if args.command in ("simulate", "run"):
+        config = load_scenario(args.scenario)
+        progress = not args.no_progress and sys.stderr.isatty()
+        if args.command == "simulate":
+            sim, _ = pipeline.simulate(
+                config, args.out, seconds=args.seconds, seed=args.seed, fmt=args.format,
+                gui=args.gui, progress=progress,
+            )
+            _print_simulation(sim)
+            return 0
+        result = pipeline.run_scenario(
+            config, args.out, method=args.method, seconds=args.seconds, seed=args.seed,
+            fmt=args.format, gui=args.gui, skip_vehicles=args.skip_vehicles, progress=progress,
+        )
+        _print_simulation(result.simulation)
+        print(f"estimator {args.method}: {result.estimate.out_dir}")
+        _print_metrics(result.metrics)
+        return 0
+    if args.command == "estimate":
+        res = pipeline.estimate(
+            args.run_dir, args.out, method=args.method, seed=args.seed, fmt=args.format,
+            progress=not args.no_progress and sys.stderr.isatty(),
+        )
+        print(f"{res.method}: {res.steps} steps in {res.wall_s:.2f} s -> {res.out_dir}")
+        return 0
+    if args.command == "evaluate":
+        metrics = pipeline.evaluate(args.run_dir, args.est_dir, skip_vehicles=args.skip_vehicles)
+        _print_metrics(metrics)
+        return 0
+    if args.command == "paths":
+        return _cmd_paths(args)
+    raise ConfigError(f"unknown command {args.command!r}")  # pragma: no cover
+
+
+def _cmd_paths(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from .raytrace import ImageSourceTracer, RadioConfig
+    from .scene import BuildingsConfig, Scene, load_scene
+
+    scene = load_scene(BuildingsConfig(sources=tuple(args.buildings))) if args.buildings else Scene([])
+    radio = RadioConfig(max_order=args.max_order, ground=args.ground,
+                        visibility_pruning=not args.no_pruning)
+    tracer = ImageSourceTracer(scene, np.asarray(args.tx), radio)
+    paths = tracer.trace(np.asarray([args.rx]))
+    records = paths.to_records()
+    if args.json:
+        print(json.dumps({"paths": records}, indent=2))
+    else:
+        for r in records:
+            print(f"{r['kind']:<12} {'+'.join(r['surfaces']) or '-':<24} toa {r['toa_m']:9.3f} m  "
+                  f"az {r['azimuth_rad']:+.4f}  polar {r['polar_rad']:.4f}  gain {r['gain_db']:7.2f} dB")
+        if not records:
+            print("no path")
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    level = [logging.WARNING, logging.INFO, logging.DEBUG][min(args.verbose, 2)]
+    logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s")
+    try:
+        return _cmd(args)
+    except TcseError as exc:
+        print(f"tcse-sumo: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("tcse-sumo: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

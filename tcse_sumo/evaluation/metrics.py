@@ -1,0 +1,167 @@
+"""Accuracy of estimates against the simulator's ground truth (``truth/vehicles``)."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import RunFormatError
+
+__all__ = ["ErrorStats", "Metrics", "match_estimates", "compute_metrics", "write_metrics"]
+
+
+@dataclass(frozen=True)
+class ErrorStats:
+    """Summary of a set of non-negative errors [m]."""
+
+    count: int
+    median: float
+    mean: float
+    p90: float
+    rmse: float
+    max: float
+
+    @classmethod
+    def of(cls, errors: np.ndarray) -> "ErrorStats":
+        errors = np.asarray(errors, dtype=float)
+        errors = errors[np.isfinite(errors)]
+        if errors.size == 0:
+            nan = float("nan")
+            return cls(0, nan, nan, nan, nan, nan)
+        return cls(
+            count=int(errors.size),
+            median=float(np.median(errors)),
+            mean=float(np.mean(errors)),
+            p90=float(np.percentile(errors, 90)),
+            rmse=float(np.sqrt(np.mean(errors**2))),
+            max=float(np.max(errors)),
+        )
+
+
+@dataclass(frozen=True)
+class Metrics:
+    """What ``tcse-sumo evaluate`` writes to ``metrics.json``.
+
+    Attributes
+    ----------
+    position_error_m : 2-D position error over every estimated (non-unknown) row
+    clock_bias_error_m : |estimated - true| clock bias over the same rows
+    coverage : fraction of truth rows (vehicle-steps) that have a position estimate
+    rows_by_source : number of estimate rows per source
+    position_error_by_source_m : position error per source
+    skip_vehicles : vehicles entering first that were excluded (the paper's convergence point)
+    vehicles : vehicles evaluated
+    """
+
+    position_error_m: ErrorStats
+    clock_bias_error_m: ErrorStats
+    coverage: float
+    rows_by_source: dict[str, int]
+    position_error_by_source_m: dict[str, ErrorStats]
+    skip_vehicles: int = 0
+    vehicles: int = 0
+    extra: dict = field(default_factory=dict)
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+def match_estimates(truth: dict, est: dict) -> dict[str, np.ndarray]:
+    """Join estimates to truth rows on (step, vehicle).
+
+    Parameters
+    ----------
+    truth : columns of ``truth/vehicles`` (step, vehicle, x, y, clock_bias_m, ...)
+    est : columns of ``estimates`` (step, vehicle, x, y, clock_bias_m, source)
+
+    Returns
+    -------
+    dict with, per truth row (R,): ``step``, ``vehicle``, ``vehicle_index`` (order of entry),
+    ``error_m`` (2-D, NaN if not estimated), ``bias_error_m``, ``source`` ("" if no row)
+    """
+    t_step = np.asarray(truth["step"], dtype=np.int64)
+    t_vehicle = np.asarray(truth["vehicle"]).astype(str)
+    e_vehicle = np.asarray(est["vehicle"]).astype(str)
+    names, codes = np.unique(np.concatenate([t_vehicle, e_vehicle]), return_inverse=True)
+    t_code, e_code = codes[: t_vehicle.size], codes[t_vehicle.size:]
+    n_names = max(names.size, 1)
+    t_key = t_step * n_names + t_code
+    e_key = np.asarray(est["step"], dtype=np.int64) * n_names + e_code
+    order = np.argsort(e_key, kind="stable")
+    e_sorted = e_key[order]
+    dup = np.flatnonzero(e_sorted[1:] == e_sorted[:-1])
+    if dup.size:
+        row = order[dup[0]]
+        raise RunFormatError(
+            f"estimates: duplicate (step, vehicle) = ({est['step'][row]}, {e_vehicle[row]!r})"
+        )
+    # one padding row (NaN estimate) stands for "no estimate"
+    e_x = np.append(np.asarray(est["x"], dtype=float)[order], np.nan)
+    e_y = np.append(np.asarray(est["y"], dtype=float)[order], np.nan)
+    e_b = np.append(np.asarray(est["clock_bias_m"], dtype=float)[order], np.nan)
+    e_src = np.append(np.asarray(est["source"]).astype(str)[order], "")
+    pos = np.searchsorted(e_sorted, t_key)
+    found = pos < e_sorted.size
+    found[found] = e_sorted[pos[found]] == t_key[found]
+    pos = np.where(found, pos, e_sorted.size)
+    error = np.hypot(e_x[pos] - np.asarray(truth["x"], float), e_y[pos] - np.asarray(truth["y"], float))
+    bias_error = np.abs(e_b[pos] - np.asarray(truth["clock_bias_m"], dtype=float))
+    source = e_src[pos]
+    # vehicle index f_V: the order in which vehicles first appear in truth (ties by id)
+    by_step = np.lexsort((t_code, t_step))
+    codes_in_order, first = np.unique(t_code[by_step], return_index=True)
+    entry_rank = np.empty(n_names, dtype=np.int64)
+    entry_rank[codes_in_order[np.lexsort((codes_in_order, first))]] = np.arange(codes_in_order.size)
+    vehicle_index = entry_rank[t_code]
+    return {
+        "step": np.asarray(truth["step"], dtype=np.int64),
+        "vehicle": t_vehicle,
+        "vehicle_index": vehicle_index,
+        "error_m": error,
+        "bias_error_m": bias_error,
+        "source": source,
+    }
+
+
+def compute_metrics(truth: dict, est: dict, skip_vehicles: int = 0) -> Metrics:
+    """Position and clock-bias error statistics of ``est`` against ``truth``.
+
+    Parameters
+    ----------
+    truth, est : column dicts (see :func:`match_estimates`)
+    skip_vehicles : exclude the first vehicles to enter (e.g. 300, the paper's convergence point)
+    """
+    m = match_estimates(truth, est)
+    keep = m["vehicle_index"] >= skip_vehicles
+    err = m["error_m"][keep]
+    bias = m["bias_error_m"][keep]
+    source = m["source"][keep]
+    estimated = np.isfinite(err)
+    sources, counts = np.unique(source[source != ""], return_counts=True)
+    return Metrics(
+        position_error_m=ErrorStats.of(err),
+        clock_bias_error_m=ErrorStats.of(bias),
+        coverage=float(estimated.mean()) if err.size else float("nan"),
+        rows_by_source={str(s): int(c) for s, c in zip(sources, counts)},
+        position_error_by_source_m={
+            str(s): ErrorStats.of(err[source == s]) for s in sources if s != "unknown"
+        },
+        skip_vehicles=int(skip_vehicles),
+        vehicles=int(np.unique(m["vehicle"][keep]).size),
+    )
+
+
+def write_metrics(path: Path, metrics: Metrics) -> None:
+    """Write ``metrics.json`` (NaN written as null)."""
+
+    def clean(obj):
+        if isinstance(obj, dict):
+            return {k: clean(v) for k, v in obj.items()}
+        if isinstance(obj, float) and not np.isfinite(obj):
+            return None
+        return obj
+
+    Path(path).write_text(json.dumps(clean(metrics.to_dict()), indent=2) + "\n")

@@ -1,0 +1,357 @@
+"""Wiring of the stages: traffic -> scene -> ray tracing -> measurements -> estimator -> evaluation.
+
+This is the only module (with ``cli`` and, later, ``batch``) that imports several stages. Its
+functions are the library API behind the command line:
+
+- :func:`simulate` writes a run directory (``run-format.md``), optionally running an estimator
+  in lockstep on the very measurements it generates;
+- :func:`estimate` runs an estimator offline over a run directory;
+- :func:`evaluate` compares estimates with ``truth/``;
+- :func:`run_scenario` does all three in one process.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import time
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .errors import ConfigError
+from .estimation import Estimator, make_estimator
+from .evaluation import Metrics, compute_metrics, write_metrics
+from .measurements import MeasurementModel
+from .raytrace import KIND_NAMES, ImageSourceTracer
+from .rundir import (
+    EstimatesWriter,
+    RunTablesWriter,
+    load_run,
+    read_estimates,
+    read_truth,
+    write_map_json,
+    write_scenario_toml,
+    write_surfaces_json,
+)
+from .scenario import ScenarioConfig
+from .scene import Scene, load_scene
+from .traffic import TrafficSimulation
+
+__all__ = [
+    "StageTimer",
+    "SimulationResult",
+    "EstimateResult",
+    "RunResult",
+    "seed_generators",
+    "build_scene",
+    "simulate",
+    "estimate",
+    "evaluate",
+    "run_scenario",
+]
+
+log = logging.getLogger(__name__)
+
+STAGES = ("sumo", "raytrace", "measurements", "estimator", "io")
+
+
+def seed_generators(seed: int) -> tuple[np.random.Generator, np.random.Generator]:
+    """The (measurement, estimator) generators of a run, both derived from its master seed.
+
+    ``tcse-sumo estimate --seed S`` uses the same estimator generator as ``tcse-sumo run --seed
+    S``, so offline and lockstep estimation of the same run agree bit for bit.
+    """
+    meas, est = np.random.SeedSequence(seed).spawn(2)
+    return np.random.default_rng(meas), np.random.default_rng(est)
+
+
+@dataclass
+class StageTimer:
+    """Wall-clock seconds spent per pipeline stage."""
+
+    seconds: dict[str, float] = field(default_factory=lambda: dict.fromkeys(STAGES, 0.0))
+
+    def add(self, stage: str, since: float) -> float:
+        now = time.perf_counter()
+        self.seconds[stage] += now - since
+        return now
+
+
+@dataclass(frozen=True)
+class SimulationResult:
+    """What :func:`simulate` did.
+
+    Attributes
+    ----------
+    run_dir : the run directory written
+    steps : number of steps simulated
+    simulated_s : simulated time [s]
+    wall_s : wall-clock time [s]
+    vehicles : distinct vehicles seen
+    vehicle_steps : vehicle-step rows
+    paths_per_position : {number of traced (detectable) paths: vehicle-steps with that many}
+    paths_by_kind : {kind: traced paths}
+    stage_s : seconds per stage (sumo, raytrace, measurements, estimator, io)
+    """
+
+    run_dir: Path
+    steps: int
+    simulated_s: float
+    wall_s: float
+    vehicles: int
+    vehicle_steps: int
+    paths_per_position: dict[int, int]
+    paths_by_kind: dict[str, int]
+    stage_s: dict[str, float]
+
+    @property
+    def real_time_factor(self) -> float:
+        return self.simulated_s / self.wall_s if self.wall_s > 0 else float("inf")
+
+    def to_dict(self) -> dict:
+        return {
+            "run_dir": str(self.run_dir),
+            "steps": self.steps,
+            "simulated_s": self.simulated_s,
+            "wall_s": self.wall_s,
+            "real_time_factor": self.real_time_factor,
+            "vehicles": self.vehicles,
+            "vehicle_steps": self.vehicle_steps,
+            "paths_per_position": {str(k): v for k, v in sorted(self.paths_per_position.items())},
+            "paths_by_kind": self.paths_by_kind,
+            "stage_s": self.stage_s,
+            "ms_per_step": {k: 1e3 * v / max(self.steps, 1) for k, v in self.stage_s.items()},
+        }
+
+
+@dataclass(frozen=True)
+class EstimateResult:
+    """What :func:`estimate` (or the lockstep estimator of :func:`simulate`) produced."""
+
+    out_dir: Path
+    method: str
+    steps: int
+    wall_s: float
+
+
+@dataclass(frozen=True)
+class RunResult:
+    """Simulation, lockstep estimation and evaluation of one scenario run."""
+
+    simulation: SimulationResult
+    estimate: EstimateResult
+    metrics: Metrics
+
+
+def build_scene(config: ScenarioConfig) -> Scene:
+    """Load the scenario's buildings (an empty scene when it names none)."""
+    if not config.buildings.sources:
+        return Scene([])
+    return load_scene(config.buildings)
+
+
+class _EstimatorSink:
+    """Runs an estimator step by step and writes its estimates."""
+
+    def __init__(self, estimator: Estimator, out_dir: Path, fmt: str, flush_rows: int) -> None:
+        self.estimator = estimator
+        self.out_dir = Path(out_dir)
+        self.out_dir.mkdir(parents=True, exist_ok=True)
+        self.writer = EstimatesWriter(self.out_dir, fmt, flush_rows=flush_rows)
+        self.steps = 0
+
+    def __call__(self, inp) -> None:
+        self.writer.append(self.estimator.step(inp).columns())
+        self.steps += 1
+
+    def close(self) -> None:
+        self.writer.close()
+        result = self.estimator.finish()
+        write_map_json(self.out_dir / "map.json", result.cvts, result.surfaces)
+
+
+def simulate(
+    config: ScenarioConfig,
+    out_dir: str | Path,
+    seconds: float | None = None,
+    seed: int | None = None,
+    fmt: str | None = None,
+    gui: bool = False,
+    method: str | None = None,
+    estimate_dir: str | Path | None = None,
+    progress: bool = False,
+) -> tuple[SimulationResult, EstimateResult | None]:
+    """Co-simulate a scenario and write its run directory.
+
+    Parameters
+    ----------
+    config : ScenarioConfig
+    out_dir : run directory to write (created; existing tables are overwritten)
+    seconds : simulated duration [s]; default ``config.scenario.duration_s``
+    seed : master seed (SUMO ``--seed``, measurement noise, estimator); default the scenario's
+    fmt : "parquet" or "csv"; default ``config.output.format``
+    gui : run sumo-gui over TraCI instead of libsumo
+    method : if given, run this estimator in lockstep and write its output to ``estimate_dir``
+    progress : show a progress bar over steps
+
+    Returns
+    -------
+    (SimulationResult, EstimateResult or None)
+    """
+    seconds = config.scenario.duration_s if seconds is None else float(seconds)
+    if not seconds > 0:
+        raise ConfigError(f"seconds must be > 0, got {seconds}")
+    seed = config.scenario.seed if seed is None else int(seed)
+    fmt = fmt or config.output.format
+    if fmt not in ("parquet", "csv"):
+        raise ConfigError(f"format must be 'parquet' or 'csv', got {fmt!r}")
+    out_dir = Path(out_dir)
+    (out_dir / "truth").mkdir(parents=True, exist_ok=True)
+    n_steps = int(round(seconds / config.time.slot_s))
+    meas_rng, est_rng = seed_generators(seed)
+    wall0 = time.perf_counter()
+
+    scene = build_scene(config)
+    tracer = ImageSourceTracer(scene, np.asarray(config.base_station.position), config.radio)
+    model = MeasurementModel(config.noise, config.clutter, config.gnss, config.time.slot_s, meas_rng)
+    info = config.run_info()
+    extra = config.to_dict()
+    for key in ("base_station", "time", "vehicles", "noise", "clutter"):
+        extra.pop(key, None)
+    extra["scenario"]["seed"] = seed
+    extra["scenario"]["duration_s"] = seconds
+    write_scenario_toml(out_dir, info, extra)
+    write_surfaces_json(out_dir, scene.surfaces.to_json())
+
+    rows = config.output.flush_rows
+    tables = RunTablesWriter(out_dir, fmt, flush_rows=rows)
+    sink = None
+    if method is not None:
+        estimator = make_estimator(method, info, est_rng)
+        sink = _EstimatorSink(estimator, Path(estimate_dir or out_dir / "estimate"), fmt, rows)
+
+    timer = StageTimer()
+    per_position: Counter[int] = Counter()
+    by_kind: Counter[str] = Counter()
+    vehicles: set[str] = set()
+    vehicle_steps = steps_done = 0
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=n_steps, unit="step", desc=config.name, leave=False)
+    try:
+        with TrafficSimulation(
+            config.sumo, config.time.slot_s, config.vehicles.antenna_height_m, seed, gui=gui,
+            end_s=seconds,
+        ) as traffic:
+            for _ in range(n_steps):
+                t = time.perf_counter()
+                states = traffic.step()
+                t = timer.add("sumo", t)
+                paths = tracer.trace(states.positions)
+                t = timer.add("raytrace", t)
+                records = model.step(states, paths)
+                t = timer.add("measurements", t)
+                if sink is not None:
+                    sink(records.estimator_input)
+                    t = timer.add("estimator", t)
+                tables.append(records)
+                timer.add("io", t)
+                steps_done += 1
+                vehicles.update(states.ids)
+                vehicle_steps += len(states)
+                counts = np.bincount(paths.rx_index, minlength=len(states))
+                per_position.update(counts.tolist())
+                by_kind.update(KIND_NAMES[k] for k in paths.kind.tolist())
+                if bar is not None:
+                    bar.update()
+                if traffic.is_finished():
+                    log.info("no vehicle left or pending after %d steps: stopping", steps_done)
+                    break
+    finally:
+        if bar is not None:
+            bar.close()
+        t = time.perf_counter()
+        tables.close()
+        timer.add("io", t)
+        if sink is not None:
+            t = time.perf_counter()
+            sink.close()
+            timer.add("estimator", t)
+    wall = time.perf_counter() - wall0
+    result = SimulationResult(
+        run_dir=out_dir,
+        steps=steps_done,
+        simulated_s=steps_done * config.time.slot_s,
+        wall_s=wall,
+        vehicles=len(vehicles),
+        vehicle_steps=vehicle_steps,
+        paths_per_position=dict(per_position),
+        paths_by_kind=dict(by_kind),
+        stage_s=dict(timer.seconds),
+    )
+    (out_dir / "simulation.json").write_text(json.dumps(result.to_dict(), indent=2) + "\n")
+    est_result = None
+    if sink is not None:
+        est_result = EstimateResult(sink.out_dir, method, sink.steps, timer.seconds["estimator"])
+    return result, est_result
+
+
+def estimate(
+    run_dir: str | Path, out_dir: str | Path, method: str = "dead-reckoning", seed: int = 1,
+    progress: bool = False, fmt: str = "parquet",
+) -> EstimateResult:
+    """Run an estimator offline over a run directory (reads only what the contract allows)."""
+    wall0 = time.perf_counter()
+    run = load_run(run_dir)
+    _, est_rng = seed_generators(seed)
+    sink = _EstimatorSink(make_estimator(method, run.info, est_rng), Path(out_dir), fmt, 200_000)
+    steps = run.iter_steps()
+    if progress:
+        from tqdm import tqdm
+
+        steps = tqdm(steps, total=run.n_steps, unit="step", desc=method, leave=False)
+    try:
+        for inp in steps:
+            sink(inp)
+    finally:
+        sink.close()
+    return EstimateResult(Path(out_dir), method, sink.steps, time.perf_counter() - wall0)
+
+
+def evaluate(run_dir: str | Path, est_dir: str | Path, skip_vehicles: int = 0) -> Metrics:
+    """Compare ``est_dir/estimates.*`` with ``run_dir/truth/`` and write ``est_dir/metrics.json``."""
+    truth_vehicles, _ = read_truth(run_dir)
+    est = read_estimates(est_dir)
+    metrics = compute_metrics(truth_vehicles, est, skip_vehicles=skip_vehicles)
+    write_metrics(Path(est_dir) / "metrics.json", metrics)
+    return metrics
+
+
+def run_scenario(
+    config: ScenarioConfig,
+    out_dir: str | Path,
+    method: str = "dead-reckoning",
+    seconds: float | None = None,
+    seed: int | None = None,
+    fmt: str | None = None,
+    gui: bool = False,
+    skip_vehicles: int = 0,
+    progress: bool = False,
+) -> RunResult:
+    """Simulate, estimate in lockstep (no files in between) and evaluate one scenario run.
+
+    Writes the run directory to ``out_dir`` and the estimator output (estimates, map.json,
+    metrics.json) to ``out_dir/estimate``.
+    """
+    out_dir = Path(out_dir)
+    sim, est = simulate(
+        config, out_dir, seconds=seconds, seed=seed, fmt=fmt, gui=gui, method=method,
+        estimate_dir=out_dir / "estimate", progress=progress,
+    )
+    metrics = evaluate(out_dir, out_dir / "estimate", skip_vehicles=skip_vehicles)
+    return RunResult(sim, est, metrics)

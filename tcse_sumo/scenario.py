@@ -1,0 +1,240 @@
+"""Scenario files: one TOML naming the SUMO files, the buildings, the base station, radio and noise.
+
+A scenario TOML has these tables (every key optional unless stated; unknown keys are errors)::
+
+    [scenario]      name, description, seed (int), duration_s (default run length)
+    [sumo]          config (a .sumocfg) or net + routes (+ additional, extra_args)   [required]
+    [buildings]     sources = [files]: meshes, .poly.xml, .geojson (+ height defaults)
+    [base_station]  position = [x, y, z]                                            [required]
+    [time]          slot_s
+    [vehicles]      antenna_height_m
+    [radio]         ray tracer: max_order, ground, carrier_hz, losses, ...
+    [noise]         measurement noise (run-format.md)
+    [clutter]       false alarms and detection probability (run-format.md)
+    [gnss]          mode ("entry", "every_step", "none"), until_s
+    [output]        format ("parquet" or "csv"), flush_rows
+
+Relative paths are relative to the TOML file. Shipped scenarios live in ``scenarios/`` of the
+repository and are found by name (``tcse-sumo scenarios`` lists them).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal
+
+from .configtools import check_positive, from_mapping, load_toml, to_mapping
+from .errors import ConfigError, InputFileError
+from .measurements import GnssConfig
+from .raytrace import RadioConfig
+from .rundir import ClutterConfig, NoiseConfig, RunInfo
+from .scene import BuildingsConfig
+from .traffic import SumoConfig
+
+__all__ = [
+    "ScenarioMeta",
+    "BaseStationConfig",
+    "TimeConfig",
+    "VehiclesConfig",
+    "OutputConfig",
+    "ScenarioConfig",
+    "load_scenario",
+    "list_scenarios",
+    "scenario_dirs",
+    "with_overrides",
+]
+
+#: the repository's shipped scenarios (present in a source checkout / editable install)
+SHIPPED_DIR = Path(__file__).resolve().parent.parent / "scenarios"
+
+
+@dataclass(frozen=True)
+class ScenarioMeta:
+    """``[scenario]``: name, description, master seed and default duration."""
+
+    name: str = "scenario"
+    description: str = ""
+    seed: int = 1
+    duration_s: float = 60.0
+
+    def __post_init__(self) -> None:
+        check_positive(self, "duration_s")
+        if self.seed < 0:
+            raise ConfigError(f"seed must be >= 0, got {self.seed}")
+
+
+@dataclass(frozen=True)
+class BaseStationConfig:
+    """``[base_station]``: the transmitter position [m], world frame."""
+
+    position: tuple[float, float, float]
+
+    def __post_init__(self) -> None:
+        if not all(math.isfinite(v) for v in self.position):
+            raise ConfigError(f"position must be finite, got {list(self.position)}")
+
+
+@dataclass(frozen=True)
+class TimeConfig:
+    """``[time]``: the slot (SUMO step length) [s]."""
+
+    slot_s: float = 0.1
+
+    def __post_init__(self) -> None:
+        check_positive(self, "slot_s")
+
+
+@dataclass(frozen=True)
+class VehiclesConfig:
+    """``[vehicles]``: the antenna height above ground [m], known to the estimator."""
+
+    antenna_height_m: float = 1.5
+
+    def __post_init__(self) -> None:
+        check_positive(self, "antenna_height_m")
+
+
+@dataclass(frozen=True)
+class OutputConfig:
+    """``[output]``: table format of the run directory and rows buffered per write."""
+
+    format: Literal["parquet", "csv"] = "parquet"
+    flush_rows: int = 200_000
+
+    def __post_init__(self) -> None:
+        if self.flush_rows < 1:
+            raise ConfigError(f"flush_rows must be >= 1, got {self.flush_rows}")
+
+
+@dataclass(frozen=True)
+class ScenarioConfig:
+    """A whole scenario. Build with :func:`load_scenario` or :meth:`from_dict`."""
+
+    sumo: SumoConfig
+    base_station: BaseStationConfig
+    scenario: ScenarioMeta = field(default_factory=ScenarioMeta)
+    buildings: BuildingsConfig = field(default_factory=BuildingsConfig)
+    time: TimeConfig = field(default_factory=TimeConfig)
+    vehicles: VehiclesConfig = field(default_factory=VehiclesConfig)
+    radio: RadioConfig = field(default_factory=RadioConfig)
+    noise: NoiseConfig = field(default_factory=NoiseConfig)
+    clutter: ClutterConfig = field(default_factory=ClutterConfig)
+    gnss: GnssConfig = field(default_factory=GnssConfig)
+    output: OutputConfig = field(default_factory=OutputConfig)
+    path: Path | None = None
+
+    @property
+    def name(self) -> str:
+        return self.scenario.name
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any], base_dir: Path, where: str = "scenario") -> "ScenarioConfig":
+        """Build from a parsed TOML mapping; relative paths are resolved against ``base_dir``."""
+        data = dict(data)
+        if "path" in data:
+            raise ConfigError(f"{where}: unknown key 'path'")
+        config = from_mapping(cls, data, where)
+        return dataclasses.replace(
+            config,
+            sumo=_resolve_sumo(config.sumo, base_dir),
+            buildings=dataclasses.replace(
+                config.buildings,
+                sources=tuple(_resolve(p, base_dir) for p in config.buildings.sources),
+            ),
+        )
+
+    def run_info(self) -> RunInfo:
+        """The contract part seen by estimators."""
+        return RunInfo(
+            base_station=tuple(self.base_station.position),
+            slot_s=self.time.slot_s,
+            antenna_height_m=self.vehicles.antenna_height_m,
+            noise=self.noise,
+            clutter=self.clutter,
+        )
+
+    def to_dict(self) -> dict[str, Any]:
+        """TOML-ready mapping with absolute paths (the resolved config of a run)."""
+        out = to_mapping(self)
+        out.pop("path", None)
+        return out
+
+
+def _resolve(path: Path, base_dir: Path) -> Path:
+    path = Path(path).expanduser()
+    return path if path.is_absolute() else (base_dir / path).resolve()
+
+
+def _resolve_sumo(sumo: SumoConfig, base_dir: Path) -> SumoConfig:
+    return dataclasses.replace(
+        sumo,
+        config=_resolve(sumo.config, base_dir) if sumo.config else None,
+        net=_resolve(sumo.net, base_dir) if sumo.net else None,
+        routes=tuple(_resolve(p, base_dir) for p in sumo.routes),
+        additional=tuple(_resolve(p, base_dir) for p in sumo.additional),
+    )
+
+
+def scenario_dirs() -> list[Path]:
+    """Folders searched for scenarios by name: ``$TCSE_SUMO_SCENARIOS`` (os.pathsep list), shipped."""
+    import os
+
+    dirs = [Path(p) for p in os.environ.get("TCSE_SUMO_SCENARIOS", "").split(os.pathsep) if p]
+    return dirs + [SHIPPED_DIR]
+
+
+def list_scenarios() -> list[tuple[str, Path, str]]:
+    """(name, path, description) of every scenario found in :func:`scenario_dirs`."""
+    found: dict[str, tuple[str, Path, str]] = {}
+    for folder in scenario_dirs():
+        for path in sorted(folder.glob("*.toml")):
+            if path.stem in found:
+                continue
+            try:
+                meta = load_toml(path).get("scenario", {})
+            except InputFileError:
+                continue
+            found[path.stem] = (path.stem, path, str(meta.get("description", "")))
+    return list(found.values())
+
+
+def load_scenario(name_or_path: str | Path) -> ScenarioConfig:
+    """Load a scenario by file path or by the name of a shipped scenario (e.g. ``paper_road``)."""
+    path = Path(name_or_path)
+    if not path.is_file():
+        candidates = [d / f"{name_or_path}.toml" for d in scenario_dirs()]
+        match = next((c for c in candidates if c.is_file()), None)
+        if match is None:
+            names = ", ".join(n for n, _, _ in list_scenarios()) or "none"
+            raise InputFileError(
+                f"{name_or_path}: no such scenario file, and no shipped scenario of that name "
+                f"(available: {names})"
+            )
+        path = match
+    data = load_toml(path)
+    config = ScenarioConfig.from_dict(data, path.parent.resolve(), where=str(path))
+    meta = config.scenario
+    if "name" not in data.get("scenario", {}):
+        meta = dataclasses.replace(meta, name=path.stem)
+    return dataclasses.replace(config, scenario=meta, path=path.resolve())
+
+
+def with_overrides(config: ScenarioConfig, overrides: dict[str, Any]) -> ScenarioConfig:
+    """A copy with dotted keys replaced, e.g. ``{"clutter.false_alarm_mean": 1.0}``.
+
+    Values are validated exactly like the TOML file's (unknown keys are errors).
+    """
+    data = config.to_dict()
+    for key, value in overrides.items():
+        section, _, name = key.partition(".")
+        if not name or section not in data and section not in {
+            f.name for f in dataclasses.fields(ScenarioConfig)
+        }:
+            raise ConfigError(f"override {key!r}: expected 'section.key'")
+        data.setdefault(section, {})[name] = value
+    base = config.path.parent if config.path else Path.cwd()
+    new = ScenarioConfig.from_dict(data, base, where=f"{config.name} (overrides)")
+    return dataclasses.replace(new, path=config.path)
