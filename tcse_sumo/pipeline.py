@@ -243,35 +243,46 @@ def simulate(
         from tqdm import tqdm
 
         bar = tqdm(total=n_steps, unit="step", desc=config.name, leave=False)
+    chunk_steps = config.cosim.chunk_steps
     try:
         with TrafficSimulation(
             config.sumo, config.time.slot_s, config.vehicles.antenna_height_m, seed, gui=gui,
             end_s=seconds,
         ) as traffic:
-            for _ in range(n_steps):
+            finished = False
+            while steps_done < n_steps and not finished:
+                # SUMO steps one at a time; tracing and measurement work on the whole chunk
                 t = time.perf_counter()
-                states = traffic.step()
+                chunk = []
+                for _ in range(min(chunk_steps, n_steps - steps_done)):
+                    chunk.append(traffic.step())
+                    if traffic.is_finished():
+                        log.info("no vehicle left or pending after %d steps: stopping",
+                                 steps_done + len(chunk))
+                        finished = True
+                        break
                 t = timer.add("sumo", t)
-                paths = tracer.trace(states.positions)
+                positions = np.concatenate([st.positions for st in chunk]).reshape(-1, 3)
+                paths = tracer.trace(positions)
                 t = timer.add("raytrace", t)
-                records = model.step(states, paths)
+                records = model.measure(chunk, paths)
                 t = timer.add("measurements", t)
                 if sink is not None:
-                    sink(records.estimator_input)
+                    for inp in records.step_inputs():  # the estimator sees one step at a time
+                        sink(inp)
                     t = timer.add("estimator", t)
                 tables.append(records)
                 timer.add("io", t)
-                steps_done += 1
-                vehicles.update(states.ids)
-                vehicle_steps += len(states)
-                counts = np.bincount(paths.rx_index, minlength=len(states))
-                per_position.update(counts.tolist())
-                by_kind.update(KIND_NAMES[k] for k in paths.kind.tolist())
+                steps_done += len(chunk)
+                for st in chunk:
+                    vehicles.update(st.ids)
+                vehicle_steps += len(positions)
+                hist = np.bincount(np.bincount(paths.rx_index, minlength=len(positions)))
+                per_position.update({i: int(c) for i, c in enumerate(hist) if c})
+                kinds, counts = np.unique(paths.kind, return_counts=True)
+                by_kind.update({KIND_NAMES[k]: int(c) for k, c in zip(kinds, counts)})
                 if bar is not None:
-                    bar.update()
-                if traffic.is_finished():
-                    log.info("no vehicle left or pending after %d steps: stopping", steps_done)
-                    break
+                    bar.update(len(chunk))
     finally:
         if bar is not None:
             bar.close()

@@ -12,6 +12,7 @@ A scenario TOML has these tables (every key optional unless stated; unknown keys
     [noise]         measurement noise (run-format.md)
     [clutter]       false alarms and detection probability (run-format.md)
     [gnss]          mode ("entry", "every_step", "none"), until_s
+    [cosim]         chunk_steps: SUMO steps ray-traced and measured in one vectorised batch
     [output]        format ("parquet" or "csv"), flush_rows
 
 Relative paths are relative to the TOML file. Shipped scenarios live in ``scenarios/`` of the
@@ -39,6 +40,7 @@ __all__ = [
     "BaseStationConfig",
     "TimeConfig",
     "VehiclesConfig",
+    "CosimConfig",
     "OutputConfig",
     "ScenarioConfig",
     "load_scenario",
@@ -98,6 +100,18 @@ class VehiclesConfig:
 
 
 @dataclass(frozen=True)
+class CosimConfig:
+    """``[cosim]``: SUMO steps traced and measured together (the estimator still sees one step
+    at a time, and SUMO runs at most ``chunk_steps - 1`` steps ahead of it)."""
+
+    chunk_steps: int = 50
+
+    def __post_init__(self) -> None:
+        if self.chunk_steps < 1:
+            raise ConfigError(f"chunk_steps must be >= 1, got {self.chunk_steps}")
+
+
+@dataclass(frozen=True)
 class OutputConfig:
     """``[output]``: table format of the run directory and rows buffered per write."""
 
@@ -123,6 +137,7 @@ class ScenarioConfig:
     noise: NoiseConfig = field(default_factory=NoiseConfig)
     clutter: ClutterConfig = field(default_factory=ClutterConfig)
     gnss: GnssConfig = field(default_factory=GnssConfig)
+    cosim: CosimConfig = field(default_factory=CosimConfig)
     output: OutputConfig = field(default_factory=OutputConfig)
     path: Path | None = None
 

@@ -1,5 +1,5 @@
 """Measurement model: traced paths and vehicle states -> noisy ToA/AoA, odometry, GNSS, truth."""
 
-from .model import GnssConfig, MeasurementInputError, MeasurementModel, StepRecords
+from .model import ChunkRecords, GnssConfig, MeasurementInputError, MeasurementModel, StepRecords
 
-__all__ = ["GnssConfig", "MeasurementInputError", "MeasurementModel", "StepRecords"]
+__all__ = ["ChunkRecords", "GnssConfig", "MeasurementInputError", "MeasurementModel", "StepRecords"]

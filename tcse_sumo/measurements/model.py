@@ -13,22 +13,26 @@ plus ``Poisson(false_alarm_mean)`` false alarms per vehicle with ``toa ~ U[0, to
 Odometry: ``speed + N(0, sigma_speed_mps)``, ``wrap(heading + N(0, sigma_heading))`` and a GNSS
 fix ``x, y + N(0, sigma_gnss_m)`` per axis as selected by :class:`GnssConfig`.
 
-Random numbers are drawn in this fixed order per step, always for every vehicle/path (also
-when a value ends up unused, e.g. the noise of an undetected path or a GNSS fix that is not
-reported), so that a run is bit-for-bit reproducible from the Generator's seed and switching
-e.g. the GNSS mode does not change the other noise:
+The model works on *chunks* of consecutive steps (:meth:`MeasurementModel.measure`), so that
+its cost is a few vectorised operations per chunk rather than per step; :meth:`step` is the
+chunk of one step. Random numbers are drawn in this fixed order per chunk, always for every
+vehicle row / path (also when a value ends up unused, e.g. the noise of an undetected path or
+a GNSS fix that is not reported), so that a run is bit-for-bit reproducible from the
+Generator's seed and the chunk length, and switching e.g. the GNSS mode does not change the
+other noise (R vehicle rows, P paths, F false alarms in the chunk):
 
-1. clock biases of newly seen vehicles, (n_new,), in ``states.ids`` order
-2. speed noise (N,), heading noise (N,), GNSS noise (N, 2)
+1. clock biases of newly seen vehicles, in row order
+2. speed noise (R,), heading noise (R,), GNSS noise (R, 2)
 3. detection uniforms (P,), ToA noise (P,), azimuth noise (P,), polar noise (P,)
-4. false-alarm counts (N,), then their ToA (F,), azimuth (F,), polar (F,)
-5. the permutation of the step's measurement rows
+4. false-alarm counts (R,), then their ToA (F,), azimuth (F,), polar (F,)
+5. sort keys (M,) that shuffle the measurement rows within each step
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from collections.abc import Iterator, Sequence
 from typing import Literal
 
 import numpy as np
@@ -47,7 +51,9 @@ from ..rundir import (
 )
 from ..traffic.states import VehicleStates
 
-__all__ = ["GnssConfig", "MeasurementInputError", "MeasurementModel", "StepRecords"]
+__all__ = [
+    "GnssConfig", "MeasurementInputError", "MeasurementModel", "StepRecords", "ChunkRecords",
+]
 
 GNSS_MODES: tuple[str, ...] = ("entry", "every_step", "none")
 _KIND_NAMES = np.array(KIND_NAMES, dtype=object)
@@ -151,48 +157,51 @@ class MeasurementModel:
         return dict(self._bias_m)
 
     # -- validation --------------------------------------------------------------------------
-    def _validate(self, states: VehicleStates, paths: PathTable) -> tuple[np.ndarray, ...]:
-        k = states.step
-        n = len(states.ids)
-        pos = np.asarray(states.positions, dtype=np.float64).reshape(-1, 3) if n else np.zeros((0, 3))
-        speed = np.asarray(states.speed_mps, dtype=np.float64).reshape(-1)
-        heading = np.asarray(states.heading_rad, dtype=np.float64).reshape(-1)
-        if not (len(pos) == len(speed) == len(heading) == n):
-            raise MeasurementInputError(
-                f"step {k}: VehicleStates arrays have {len(pos)}/{len(speed)}/{len(heading)} "
-                f"rows for {n} ids")
+    def _validate_step(self, states: VehicleStates, last_step: int | None) -> None:
+        """Per-step bookkeeping checks (array contents are checked for the whole chunk)."""
+        k, n = states.step, len(states.ids)
+        for name in ("positions", "speed_mps", "heading_rad"):
+            if len(getattr(states, name)) != n:
+                raise MeasurementInputError(
+                    f"step {k}: VehicleStates.{name} has {len(getattr(states, name))} rows "
+                    f"for {n} ids")
         if len(set(states.ids)) != n:
             seen: set[str] = set()
             dup = next(v for v in states.ids if v in seen or seen.add(v))
             raise MeasurementInputError(f"step {k}: vehicle {dup!r} appears twice in states.ids")
+        expected = k * self.slot_s
+        if abs(states.time_s - expected) > 1e-6 * max(abs(expected), self.slot_s):
+            raise MeasurementInputError(
+                f"step {k}: time_s {states.time_s!r} != step * slot_s = {expected!r}")
+        if last_step is not None and k <= last_step:
+            raise MeasurementInputError(
+                f"step {k}: steps must increase (previous step {last_step})")
+
+    @staticmethod
+    def _validate_rows(row_step, ids, pos, speed, heading, paths: PathTable) -> np.ndarray:
+        """Finite states and sane paths over the whole chunk; returns rx_index as int64."""
+        n = len(ids)
         for name, arr in (("position", pos), ("speed_mps", speed), ("heading_rad", heading)):
             bad = ~np.isfinite(arr.reshape(n, -1)).all(axis=1) if n else np.zeros(0, bool)
             if bad.any():
                 i = int(np.flatnonzero(bad)[0])
                 raise MeasurementInputError(
-                    f"step {k}: vehicle {states.ids[i]!r} has non-finite {name} {arr[i]!r}")
-        expected = k * self.slot_s
-        if abs(states.time_s - expected) > 1e-6 * max(abs(expected), self.slot_s):
-            raise MeasurementInputError(
-                f"step {k}: time_s {states.time_s!r} != step * slot_s = {expected!r}")
-        if self._last_step is not None and k <= self._last_step:
-            raise MeasurementInputError(
-                f"step {k}: steps must increase (previous step {self._last_step})")
-
-        p = len(paths)
+                    f"step {row_step[i]}: vehicle {ids[i]!r} has non-finite {name} {arr[i]!r}")
         rx = np.asarray(paths.rx_index)
         if rx.dtype.kind not in "iu":
-            raise MeasurementInputError(f"step {k}: paths.rx_index must be integers")
+            raise MeasurementInputError("paths.rx_index must be integers")
         rx = rx.astype(np.int64)
+        p = len(rx)
         if p and (rx.min() < 0 or rx.max() >= n):
             i = int(np.flatnonzero((rx < 0) | (rx >= n))[0])
             raise MeasurementInputError(
-                f"step {k}: path {i} has rx_index {int(rx[i])} outside the {n} vehicles")
+                f"path {i} has rx_index {int(rx[i])} outside the {n} vehicle rows")
         kind = np.asarray(paths.kind)
         if p and (kind.min() < 0 or kind.max() >= len(KIND_NAMES)):
             i = int(np.flatnonzero((kind < 0) | (kind >= len(KIND_NAMES)))[0])
             raise MeasurementInputError(
-                f"step {k}: path {i} of vehicle {states.ids[rx[i]]!r} has unknown kind {kind[i]}")
+                f"step {row_step[rx[i]]}: path {i} of vehicle {ids[rx[i]]!r} has unknown kind "
+                f"{kind[i]}")
         for name in ("length_m", "arrival_azimuth_rad", "arrival_polar_rad"):
             arr = np.asarray(getattr(paths, name), dtype=np.float64)
             bad = ~np.isfinite(arr)
@@ -201,22 +210,53 @@ class MeasurementModel:
             if bad.any():
                 i = int(np.flatnonzero(bad)[0])
                 raise MeasurementInputError(
-                    f"step {k}: path {i} of vehicle {states.ids[rx[i]]!r} has invalid "
+                    f"step {row_step[rx[i]]}: path {i} of vehicle {ids[rx[i]]!r} has invalid "
                     f"{name} {arr[i]!r}")
-        return pos, speed, heading, rx
+        return rx
 
-    # -- the step ----------------------------------------------------------------------------
-    def step(self, states: VehicleStates, paths: PathTable) -> StepRecords:
-        """Measure one step.
+    def _clock_biases(self, chunk: Sequence[VehicleStates]) -> tuple[np.ndarray, np.ndarray]:
+        """(R,) clock bias and (R,) is-new flag of every vehicle row of the chunk (draw 1.)."""
+        known: dict[str, float | None] = dict(self._bias_m)  # None: drawn below, new in chunk
+        new_slot: dict[str, int] = {}
+        row_new_slot, row_old_bias, is_new = [], [], []
+        n_new = 0
+        for states in chunk:
+            present = set(states.ids)
+            for vid in [v for v in known if v not in present]:
+                del known[vid]
+                new_slot.pop(vid, None)
+            for vid in states.ids:
+                if vid not in known:
+                    known[vid] = None
+                    new_slot[vid] = n_new
+                    n_new += 1
+                    is_new.append(True)
+                else:
+                    is_new.append(False)
+                slot = new_slot.get(vid, -1)
+                row_new_slot.append(slot)
+                row_old_bias.append(known[vid] if slot < 0 else 0.0)
+        new_bias = self.rng.standard_normal(n_new) * self.noise.sigma_clock_m
+        slots = np.asarray(row_new_slot, dtype=np.int64)
+        bias = np.where(slots >= 0, new_bias[np.maximum(slots, 0)] if n_new else 0.0,
+                        np.asarray(row_old_bias, dtype=np.float64))
+        self._bias_m = {v: (b if b is not None else float(new_bias[new_slot[v]]))
+                        for v, b in known.items()}
+        return bias.astype(np.float64).reshape(-1), np.asarray(is_new, dtype=bool)
+
+    # -- the chunk ---------------------------------------------------------------------------
+    def measure(self, chunk: Sequence[VehicleStates], paths: PathTable) -> "ChunkRecords":
+        """Measure several consecutive steps at once (vectorised over all their rows).
 
         Parameters
         ----------
-        states : VehicleStates, the N vehicles present
-        paths : PathTable, the P traced paths; ``paths.rx_index`` indexes ``states.ids``
+        chunk : sequence of S VehicleStates, increasing steps
+        paths : PathTable of the whole chunk; ``paths.rx_index`` indexes the concatenation of
+            the chunk's vehicle rows (step-major: ``chunk[0].ids``, then ``chunk[1].ids``, ...)
 
         Returns
         -------
-        StepRecords
+        ChunkRecords, every table step-major; one :class:`StepInput` per step
 
         Raises
         ------
@@ -224,22 +264,29 @@ class MeasurementModel:
             non-finite positions/speeds/headings or path lengths/angles (naming the vehicle),
             rx_index out of range, duplicate ids, time_s != step * slot_s, non-increasing step
         """
-        pos, speed, heading, rx = self._validate(states, paths)
+        last = self._last_step
+        for states in chunk:
+            self._validate_step(states, last)
+            last = states.step
         rng, noise, clutter = self.rng, self.noise, self.clutter
-        k = int(states.step)
-        time_s = k * self.slot_s
-        n, p = len(states.ids), len(paths)
+        counts = np.array([len(st.ids) for st in chunk], dtype=np.int64)
+        steps = np.array([st.step for st in chunk], dtype=np.int64)
+        row_offsets = np.concatenate([[0], np.cumsum(counts)])
+        n = int(row_offsets[-1])
+        row_step = np.repeat(steps, counts)
+        row_time = row_step * self.slot_s
         ids = np.empty(n, dtype=object)
-        ids[:] = list(states.ids)
+        ids[:] = [v for st in chunk for v in st.ids]
+        if n:
+            pos = np.concatenate([np.asarray(st.positions, np.float64).reshape(-1, 3) for st in chunk])
+            speed = np.concatenate([np.asarray(st.speed_mps, np.float64).reshape(-1) for st in chunk])
+            heading = np.concatenate([np.asarray(st.heading_rad, np.float64).reshape(-1) for st in chunk])
+        else:
+            pos, speed, heading = np.zeros((0, 3)), np.zeros(0), np.zeros(0)
+        rx = self._validate_rows(row_step, ids, pos, speed, heading, paths)
+        p = len(rx)
 
-        # clock biases: forget vehicles that left, draw for newly seen ones (1.)
-        present = set(states.ids)
-        for vid in [v for v in self._bias_m if v not in present]:
-            del self._bias_m[vid]
-        is_new = np.array([v not in self._bias_m for v in states.ids], dtype=bool)
-        new_bias = rng.standard_normal(int(is_new.sum())) * noise.sigma_clock_m
-        self._bias_m.update(zip(ids[is_new].tolist(), new_bias.tolist()))
-        bias = np.array([self._bias_m[v] for v in states.ids], dtype=np.float64)
+        bias, is_new = self._clock_biases(chunk)  # 1.
 
         # odometry (2.)
         speed_noise = rng.standard_normal(n) * noise.sigma_speed_mps
@@ -251,8 +298,8 @@ class MeasurementModel:
             has_fix = np.ones(n, dtype=bool)
         else:
             has_fix = np.zeros(n, dtype=bool)
-        if self.gnss.until_s is not None and time_s > self.gnss.until_s + 1e-9:
-            has_fix = np.zeros(n, dtype=bool)
+        if self.gnss.until_s is not None:
+            has_fix = has_fix & (row_time <= self.gnss.until_s + 1e-9)
         gnss_xy = np.where(has_fix[:, None], pos[:, :2] + gnss_noise, np.nan)
         odo_speed = speed + speed_noise
         odo_heading = wrap_angle(heading + heading_noise)
@@ -267,8 +314,8 @@ class MeasurementModel:
         length = np.asarray(paths.length_m, dtype=np.float64)
         az_global = np.asarray(paths.arrival_azimuth_rad, dtype=np.float64)
         polar = np.asarray(paths.arrival_polar_rad, dtype=np.float64)
-        true_toa = length + bias[rx]
-        true_az = wrap_angle(az_global - heading[rx])
+        true_toa = length + bias[rx]  # ToA x c = unfolded length + clock bias
+        true_az = wrap_angle(az_global - heading[rx])  # body frame
         meas_toa = true_toa + toa_noise
         meas_az = wrap_angle(az_global - heading[rx] + az_noise)
         meas_pol = _reflect_polar(polar + pol_noise)
@@ -281,33 +328,39 @@ class MeasurementModel:
         fa_az = rng.uniform(-np.pi, np.pi, f)
         fa_pol = rng.uniform(0.0, np.pi, f)
 
+        # truth rows: each vehicle row's paths, then its false alarms, step-major
+        t_rx = np.concatenate([rx, fa_rx]).astype(np.int64)
+        t_order = np.argsort(t_rx, kind="stable")
+        t_rx = t_rx[t_order]
         path_id = self._next_path_id + np.arange(p + f, dtype=np.int64)
         self._next_path_id += p + f
+        pid_of = np.empty(p + f, dtype=np.int64)
+        pid_of[t_order] = path_id  # path id of the unsorted (paths, then false alarms) row
 
-        # measurement rows: detected paths, then false alarms, permuted (5.)
+        # measurement rows: detected paths and false alarms, shuffled within each step (5.)
         det_idx = np.flatnonzero(detected)
         m_rx = np.concatenate([rx[det_idx], fa_rx]).astype(np.int64)
         m_toa = np.concatenate([meas_toa[det_idx], fa_toa])
         m_az = np.concatenate([meas_az[det_idx], fa_az])
         m_pol = np.concatenate([meas_pol[det_idx], fa_pol])
-        m_pid = np.concatenate([path_id[det_idx], path_id[p:]])
-        perm = rng.permutation(len(m_rx))
+        m_pid = np.concatenate([pid_of[det_idx], pid_of[p:]])
+        keys = rng.random(len(m_rx))
+        perm = np.lexsort((keys, row_step[m_rx]))
         m_rx, m_toa, m_az, m_pol, m_pid = (a[perm] for a in (m_rx, m_toa, m_az, m_pol, m_pid))
-        m = len(m_rx)
-        m_veh = ids[m_rx]
+        m_step = row_step[m_rx]
 
         measurements = {
-            "step": np.full(m, k, dtype=np.int64),
-            "time_s": np.full(m, time_s),
-            "vehicle": m_veh,
+            "step": m_step,
+            "time_s": m_step * self.slot_s,
+            "vehicle": ids[m_rx],
             "toa_m": m_toa,
             "azimuth_rad": m_az,
             "polar_rad": m_pol,
             "path_id": m_pid,
         }
         odometry = {
-            "step": np.full(n, k, dtype=np.int64),
-            "time_s": np.full(n, time_s),
+            "step": row_step,
+            "time_s": row_time,
             "vehicle": ids,
             "speed_mps": odo_speed,
             "heading_rad": odo_heading,
@@ -315,8 +368,8 @@ class MeasurementModel:
             "gnss_y": gnss_xy[:, 1].copy(),
         }
         truth_vehicles = {
-            "step": np.full(n, k, dtype=np.int64),
-            "time_s": np.full(n, time_s),
+            "step": row_step,
+            "time_s": row_time,
             "vehicle": ids,
             "x": pos[:, 0].copy(),
             "y": pos[:, 1].copy(),
@@ -325,36 +378,115 @@ class MeasurementModel:
             "heading_rad": heading.copy(),
             "clock_bias_m": bias,
         }
-        vt = np.asarray(paths.vt, dtype=np.float64).reshape(-1, 3) if p else np.zeros((0, 3))
+        vt = np.asarray(paths.vt, dtype=np.float64).reshape(-1, 3)
+        nan_f = np.full(f, np.nan)
         surfaces = np.empty(p + f, dtype=object)
         surfaces[:p] = np.asarray(paths.surfaces, dtype=object).reshape(-1)
         surfaces[p:] = ""
         kinds = np.empty(p + f, dtype=object)
         kinds[:p] = _KIND_NAMES[np.asarray(paths.kind, dtype=np.int64)]
         kinds[p:] = "clutter"
-        nan_f = np.full(f, np.nan)
         truth_paths = {
-            "step": np.full(p + f, k, dtype=np.int64),
-            "vehicle": ids[np.concatenate([rx, fa_rx]).astype(np.int64)],
-            "toa_m": np.concatenate([true_toa, fa_toa]),
-            "azimuth_rad": np.concatenate([true_az, fa_az]),
-            "polar_rad": np.concatenate([polar, fa_pol]),
-            "kind": kinds,
-            "surface": surfaces,
-            "vt_x": np.concatenate([vt[:, 0], nan_f]),
-            "vt_y": np.concatenate([vt[:, 1], nan_f]),
-            "vt_z": np.concatenate([vt[:, 2], nan_f]),
-            "detected": np.concatenate([detected.astype(np.int64), np.ones(f, dtype=np.int64)]),
+            "step": row_step[t_rx],
+            "vehicle": ids[t_rx],
+            "toa_m": np.concatenate([true_toa, fa_toa])[t_order],
+            "azimuth_rad": np.concatenate([true_az, fa_az])[t_order],
+            "polar_rad": np.concatenate([polar, fa_pol])[t_order],
+            "kind": kinds[t_order],
+            "surface": surfaces[t_order],
+            "vt_x": np.concatenate([vt[:, 0], nan_f])[t_order],
+            "vt_y": np.concatenate([vt[:, 1], nan_f])[t_order],
+            "vt_z": np.concatenate([vt[:, 2], nan_f])[t_order],
+            "detected": np.concatenate([detected.astype(np.int64),
+                                        np.ones(f, dtype=np.int64)])[t_order],
             "path_id": path_id,
         }
-        estimator_input = StepInput(
-            step=k,
-            time_s=float(time_s),
-            odometry=OdometryStep(ids, odo_speed, odo_heading, gnss_xy),
-            measurements=MeasurementStep(m_veh, m_toa, m_az, m_pol),
+        if len(chunk):
+            self._last_step = int(steps[-1])
+        return ChunkRecords(
+            steps=steps,
+            slot_s=self.slot_s,
+            measurements=measurements,
+            odometry=odometry,
+            truth_vehicles=truth_vehicles,
+            truth_paths=truth_paths,
+            row_offsets=row_offsets,
+            measurement_offsets=np.searchsorted(m_step, steps, side="left").tolist() + [len(m_step)],
+            truth_path_offsets=np.searchsorted(row_step[t_rx], steps, side="left").tolist()
+            + [p + f],
         )
-        self._last_step = k
-        return StepRecords(estimator_input, measurements, odometry, truth_vehicles, truth_paths)
+
+    def step(self, states: VehicleStates, paths: PathTable) -> StepRecords:
+        """Measure one step (see :meth:`measure`; ``paths.rx_index`` indexes ``states.ids``)."""
+        return self.measure([states], paths).step_records(0)
+
+
+@dataclass(frozen=True, eq=False)
+class ChunkRecords:
+    """Everything the measurement model produces for S consecutive steps (tables step-major).
+
+    Attributes
+    ----------
+    steps : (S,) int
+    slot_s : float [s]
+    measurements, odometry, truth_vehicles, truth_paths : column dicts as in
+        :class:`StepRecords`, over the whole chunk, rows of step ``steps[s]`` contiguous
+    row_offsets : (S + 1,) int, rows of step s in odometry / truth_vehicles
+    measurement_offsets, truth_path_offsets : (S + 1,) int, rows of step s in those tables
+    """
+
+    steps: np.ndarray
+    slot_s: float
+    measurements: dict[str, np.ndarray]
+    odometry: dict[str, np.ndarray]
+    truth_vehicles: dict[str, np.ndarray]
+    truth_paths: dict[str, np.ndarray]
+    row_offsets: np.ndarray
+    measurement_offsets: list[int]
+    truth_path_offsets: list[int]
+
+    def __len__(self) -> int:
+        return len(self.steps)
+
+    def step_input(self, s: int) -> StepInput:
+        """The estimator input of the chunk's step number ``s`` (0-based within the chunk)."""
+        a, b = int(self.row_offsets[s]), int(self.row_offsets[s + 1])
+        c, d = self.measurement_offsets[s], self.measurement_offsets[s + 1]
+        odo, meas = self.odometry, self.measurements
+        return StepInput(
+            step=int(self.steps[s]),
+            time_s=float(self.steps[s] * self.slot_s),
+            odometry=OdometryStep(
+                odo["vehicle"][a:b], odo["speed_mps"][a:b], odo["heading_rad"][a:b],
+                np.stack([odo["gnss_x"][a:b], odo["gnss_y"][a:b]], axis=1),
+            ),
+            measurements=MeasurementStep(
+                meas["vehicle"][c:d], meas["toa_m"][c:d], meas["azimuth_rad"][c:d],
+                meas["polar_rad"][c:d],
+            ),
+        )
+
+    def step_inputs(self) -> Iterator[StepInput]:
+        """One :class:`StepInput` per step, in order."""
+        for s in range(len(self.steps)):
+            yield self.step_input(s)
+
+    def step_records(self, s: int) -> StepRecords:
+        """The records of the chunk's step number ``s`` alone."""
+        a, b = int(self.row_offsets[s]), int(self.row_offsets[s + 1])
+        c, d = self.measurement_offsets[s], self.measurement_offsets[s + 1]
+        e, g = self.truth_path_offsets[s], self.truth_path_offsets[s + 1]
+
+        def cut(cols: dict, lo: int, hi: int) -> dict:
+            return {k: v[lo:hi] for k, v in cols.items()}
+
+        return StepRecords(
+            estimator_input=self.step_input(s),
+            measurements=cut(self.measurements, c, d),
+            odometry=cut(self.odometry, a, b),
+            truth_vehicles=cut(self.truth_vehicles, a, b),
+            truth_paths=cut(self.truth_paths, e, g),
+        )
 
 
 def _reflect_polar(polar_rad: np.ndarray) -> np.ndarray:
