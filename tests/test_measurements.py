@@ -388,3 +388,46 @@ def test_written_run_reproduces_lockstep_input(tmp_path, fmt):
     assert np.isin(meas["path_id"], paths["path_id"][paths["detected"] == 1]).all()
     assert set(paths["kind"]) <= {"los", "ground", "reflection", "reflection2", "clutter"}
     assert len(veh["step"]) == sum(len(i.odometry) for i in inputs)
+
+
+# -- chunks of steps ------------------------------------------------------------------------------
+
+
+def test_chunk_matches_step_semantics():
+    """A chunk of steps: tables step-major, per-step shuffling, entry/leave/re-entry handled."""
+    m = model(ZERO_NOISE, ClutterConfig(false_alarm_mean=0.5), GnssConfig("entry"), seed=5)
+    ids_per_step = [["a", "b"], ["a", "b", "c"], ["b", "c"], ["a", "b", "c"]]  # 'a' leaves, returns
+    chunk = [make_states(k, ids) for k, ids in enumerate(ids_per_step)]
+    per_vehicle = 3
+    rows = sum(len(ids) for ids in ids_per_step)
+    paths = make_paths(rows, per_vehicle, seed=9)
+    rec = m.measure(chunk, paths)
+    assert rec.odometry["step"].tolist() == [k for k, ids in enumerate(ids_per_step) for _ in ids]
+    assert np.all(np.diff(rec.measurements["step"]) >= 0)
+    assert np.all(np.diff(rec.truth_paths["step"]) >= 0)
+    # GNSS fixes exactly at entries: a@0, b@0, c@1, a@3 (re-entry is a new vehicle)
+    fix = ~np.isnan(rec.odometry["gnss_x"])
+    got = {(int(s), v) for s, v, f in zip(rec.odometry["step"], rec.odometry["vehicle"], fix) if f}
+    assert got == {(0, "a"), (0, "b"), (1, "c"), (3, "a")}
+    bias = {}
+    for s, v, b in zip(rec.truth_vehicles["step"], rec.truth_vehicles["vehicle"],
+                       rec.truth_vehicles["clock_bias_m"]):
+        bias.setdefault((v, s >= 3 and v == "a"), set()).add(float(b))
+    assert all(len(b) == 1 for b in bias.values())  # constant per vehicle life
+    assert bias[("a", False)] != bias[("a", True)]  # re-entered 'a' has a new bias
+    # the estimator inputs cut the tables per step, measurements linked to truth by path_id
+    inputs = list(rec.step_inputs())
+    assert [i.step for i in inputs] == [0, 1, 2, 3]
+    for s, inp in enumerate(inputs):
+        assert list(inp.odometry.vehicles) == ids_per_step[s]
+        one = rec.step_records(s)
+        np.testing.assert_array_equal(inp.measurements.toa_m, one.measurements["toa_m"])
+        assert set(one.measurements["vehicle"]) <= set(ids_per_step[s])
+    tp = {int(p): i for i, p in enumerate(rec.truth_paths["path_id"])}
+    for pid, toa, step in zip(rec.measurements["path_id"], rec.measurements["toa_m"],
+                              rec.measurements["step"]):
+        i = tp[int(pid)]
+        assert rec.truth_paths["step"][i] == step
+        if rec.truth_paths["kind"][i] != "clutter":
+            assert toa == rec.truth_paths["toa_m"][i]  # zero ToA noise
+    assert m.clock_bias_m.keys() == {"a", "b", "c"}
