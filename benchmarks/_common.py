@@ -74,13 +74,23 @@ def _cpu_model() -> str:
     return platform.processor() or platform.machine()
 
 
-def _blas_info() -> list[dict]:
+def _blas_info() -> dict:
+    """numpy's BLAS build (and its live thread pools when threadpoolctl is installed)."""
+    info: dict = {}
+    try:
+        blas = np.__config__.CONFIG["Build Dependencies"]["blas"]
+        info["numpy_blas"] = f"{blas.get('name')} {blas.get('version')}"
+    except Exception:  # noqa: BLE001 - numpy < 2 has no CONFIG
+        pass
     try:
         from threadpoolctl import threadpool_info
     except ImportError:
-        return []
-    return [{k: d.get(k) for k in ("user_api", "internal_api", "num_threads", "version")}
-            for d in threadpool_info()]
+        return info
+    info["threadpools"] = [
+        {k: d.get(k) for k in ("user_api", "internal_api", "num_threads", "version")}
+        for d in threadpool_info()
+    ]
+    return info
 
 
 def machine_info(pinned_cpu: int | None = None) -> dict:
@@ -94,6 +104,7 @@ def machine_info(pinned_cpu: int | None = None) -> dict:
         "pinned_cpu": pinned_cpu,
         "platform": platform.platform(),
         "python": platform.python_version(),
+        "load_average_1_5_15min": list(os.getloadavg()) if hasattr(os, "getloadavg") else None,
         "thread_env": THREAD_ENV,
         "blas": _blas_info(),
         "versions": {

@@ -7,12 +7,15 @@ import numpy as np
 from ..errors import ConfigError
 from ..rundir import RunInfo
 from .base import SOURCES, Estimator, MapEstimate, StepEstimate
+from .coop_slam import ChannelSlam, CoopSlam, CoopSlamConfig
 from .dead_reckoning import DeadReckoning
 
-__all__ = ["ESTIMATORS", "make_estimator", "Estimator", "StepEstimate", "MapEstimate", "SOURCES"]
+__all__ = ["CoopSlam", "ChannelSlam", "CoopSlamConfig", "ESTIMATORS", "make_estimator", "Estimator", "StepEstimate", "MapEstimate", "SOURCES"]
 
 #: method name -> estimator class
-ESTIMATORS: dict[str, type[Estimator]] = {DeadReckoning.name: DeadReckoning}
+ESTIMATORS: dict[str, type[Estimator]] = {
+    cls.name: cls for cls in (DeadReckoning, CoopSlam, ChannelSlam)
+}
 
 
 def make_estimator(method: str, info: RunInfo, rng: np.random.Generator) -> Estimator:

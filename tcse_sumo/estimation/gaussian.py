@@ -1,0 +1,152 @@
+"""Linearised measurement model: predicted (ToA, azimuth, polar), Jacobians, Gaussian updates.
+
+Used for the predictive densities of the association (the integrals of eqs. (6), (11) under
+Gaussian marginals of vehicle and CVT) and for the proposal distributions of the particle
+filter (an extended-Kalman proposal, in the spirit of the paper's ref. [52]).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..geometry import wrap_angle
+
+__all__ = ["predict_measurement", "vehicle_jacobian", "log_gaussian", "wrap_residual", "inv3", "chol3",
+           "information_update", "sample_gaussian"]
+
+_LOG_2PI = np.log(2.0 * np.pi)
+
+
+def predict_measurement(d: np.ndarray, jacobian: bool = True) -> tuple[np.ndarray, np.ndarray | None]:
+    """Range, azimuth and polar angle of offsets d = VT - antenna, and their Jacobian wrt d.
+
+    Parameters
+    ----------
+    d : (..., 3) float [m]
+
+    Returns
+    -------
+    h : (..., 3) float, [range_m, azimuth_rad, polar_rad]
+    jac : (..., 3, 3) float, dh/dd (None when ``jacobian`` is False)
+    """
+    dx, dy, dz = d[..., 0], d[..., 1], d[..., 2]
+    rho_h2 = np.maximum(dx * dx + dy * dy, 1e-12)
+    rho_h = np.sqrt(rho_h2)
+    rho2 = rho_h2 + dz * dz
+    rho = np.sqrt(rho2)
+    h = np.stack([rho, np.arctan2(dy, dx), np.arctan2(rho_h, dz)], axis=-1)
+    if not jacobian:
+        return h, None
+    jac = np.empty(d.shape[:-1] + (3, 3))
+    jac[..., 0, 0], jac[..., 0, 1], jac[..., 0, 2] = dx / rho, dy / rho, dz / rho
+    jac[..., 1, 0], jac[..., 1, 1], jac[..., 1, 2] = -dy / rho_h2, dx / rho_h2, 0.0
+    jac[..., 2, 0] = dz * dx / (rho_h * rho2)
+    jac[..., 2, 1] = dz * dy / (rho_h * rho2)
+    jac[..., 2, 2] = -rho_h / rho2
+    return h, jac
+
+
+def vehicle_jacobian(jac_d: np.ndarray) -> np.ndarray:
+    """Jacobian of (ToA, azimuth, polar) wrt the vehicle state (x, y, b) from dh/dd.
+
+    The antenna moves with (x, y) (d = VT - antenna, so dd/dx = -e_x) and the clock bias adds
+    to the ToA only.
+    """
+    hv = np.zeros(jac_d.shape)
+    hv[..., :, 0] = -jac_d[..., :, 0]
+    hv[..., :, 1] = -jac_d[..., :, 1]
+    hv[..., 0, 2] = 1.0
+    return hv
+
+
+def wrap_residual(r: np.ndarray) -> np.ndarray:
+    """Residual (..., 3) with the azimuth component wrapped to [-pi, pi)."""
+    out = r.copy()
+    out[..., 1] = wrap_angle(out[..., 1])
+    return out
+
+
+def inv3(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Inverse and determinant of stacked 3x3 matrices (..., 3, 3) in closed form (adjugate).
+
+    numpy's batched LAPACK calls cost microseconds per tiny matrix; this is elementwise.
+    """
+    a00, a01, a02 = a[..., 0, 0], a[..., 0, 1], a[..., 0, 2]
+    a10, a11, a12 = a[..., 1, 0], a[..., 1, 1], a[..., 1, 2]
+    a20, a21, a22 = a[..., 2, 0], a[..., 2, 1], a[..., 2, 2]
+    c00 = a11 * a22 - a12 * a21
+    c01 = a12 * a20 - a10 * a22
+    c02 = a10 * a21 - a11 * a20
+    det = a00 * c00 + a01 * c01 + a02 * c02
+    adj = np.empty(a.shape)
+    adj[..., 0, 0], adj[..., 1, 0], adj[..., 2, 0] = c00, c01, c02
+    adj[..., 0, 1] = a02 * a21 - a01 * a22
+    adj[..., 0, 2] = a01 * a12 - a02 * a11
+    adj[..., 1, 1] = a00 * a22 - a02 * a20
+    adj[..., 1, 2] = a02 * a10 - a00 * a12
+    adj[..., 2, 1] = a01 * a20 - a00 * a21
+    adj[..., 2, 2] = a00 * a11 - a01 * a10
+    return adj / det[..., None, None], det
+
+
+def chol3(a: np.ndarray) -> np.ndarray:
+    """Lower Cholesky factor of stacked symmetric positive-definite 3x3 matrices."""
+    l = np.zeros(a.shape)
+    l00 = np.sqrt(np.maximum(a[..., 0, 0], 1e-300))
+    l10 = a[..., 1, 0] / l00
+    l20 = a[..., 2, 0] / l00
+    l11 = np.sqrt(np.maximum(a[..., 1, 1] - l10**2, 1e-300))
+    l21 = (a[..., 2, 1] - l20 * l10) / l11
+    l22 = np.sqrt(np.maximum(a[..., 2, 2] - l20**2 - l21**2, 1e-300))
+    l[..., 0, 0], l[..., 1, 0], l[..., 2, 0] = l00, l10, l20
+    l[..., 1, 1], l[..., 2, 1], l[..., 2, 2] = l11, l21, l22
+    return l
+
+
+def log_gaussian(r: np.ndarray, cov: np.ndarray) -> np.ndarray:
+    """log N(r; 0, cov) for residuals (..., 3) and covariances (..., 3, 3) (broadcast)."""
+    inv, det = inv3(cov)
+    quad = np.einsum("...i,...ij,...j->...", r, inv, r)
+    return -0.5 * (quad + np.log(det) + 3 * _LOG_2PI)
+
+
+def information_update(
+    mean: np.ndarray, cov: np.ndarray, h_rows: np.ndarray, s_cov: np.ndarray, resid: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """One Gauss-Newton (extended Kalman) step for K measurements of one state.
+
+    Parameters
+    ----------
+    mean : (D,) prior mean; cov : (D, D) prior covariance
+    h_rows : (K, 3, D) Jacobians of each measurement wrt the state
+    s_cov : (K, 3, 3) measurement covariance of each (noise plus the other party's spread)
+    resid : (K, 3) z - h(linearisation point) + H (linearisation point - mean), wrapped
+
+    Returns
+    -------
+    post_mean : (D,), post_cov : (D, D)
+    """
+    d = mean.shape[0]
+    s_inv = np.linalg.inv(s_cov)
+    info = np.linalg.inv(cov + 1e-12 * np.eye(d)) + np.einsum("kai,kab,kbj->ij", h_rows, s_inv, h_rows)
+    post_cov = np.linalg.inv(info)
+    post_cov = 0.5 * (post_cov + post_cov.T)
+    post_mean = mean + post_cov @ np.einsum("kai,kab,kb->i", h_rows, s_inv, resid)
+    return post_mean, post_cov
+
+
+def sample_gaussian(mean: np.ndarray, cov: np.ndarray, n: int, rng: np.random.Generator
+                    ) -> tuple[np.ndarray, np.ndarray]:
+    """n samples of N(mean, cov) and their log-densities.
+
+    Returns
+    -------
+    x : (n, D), logq : (n,)
+    """
+    d = mean.shape[0]
+    chol = np.linalg.cholesky(cov + 1e-12 * np.eye(d))
+    eps = rng.standard_normal((n, d))
+    x = mean + eps @ chol.T
+    logdet = 2.0 * np.sum(np.log(np.diag(chol)))
+    logq = -0.5 * (np.sum(eps * eps, axis=1) + logdet + d * _LOG_2PI)
+    return x, logq
