@@ -102,7 +102,10 @@ def make_runs(args) -> list[dict]:
     for variant, (extra, how) in variants.items():
         for order in args.orders:
             cfg = with_overrides(urban, {"radio.max_order": order, **extra})
-            for seconds, part in ((args.urban_seconds, "full"), (args.window_start, "head")):
+            parts = [(args.urban_seconds, "full")]
+            if variant == "urban_grid_100":  # the steady-state window of the target
+                parts.append((args.window_start, "head"))
+            for seconds, part in parts:
                 runs.append({"label": f"{variant}/order{order}/{part}", "group": variant,
                              "how": how, "order": order, "chunk_steps": cfg.cosim.chunk_steps,
                              "config": cfg, "seconds": seconds, "part": part})
@@ -110,10 +113,14 @@ def make_runs(args) -> list[dict]:
 
 
 def run_once(run: dict, seed) -> dict:
+    """One simulate() into a temp dir; adds the CPU seconds of the call (``cpu_s``)."""
     with tempfile.TemporaryDirectory(prefix="tcse-bench-") as tmp:
+        cpu0 = time.process_time()
         result, _ = simulate(run["config"], Path(tmp) / "run", seconds=run["seconds"], seed=seed)
+        cpu = time.process_time() - cpu0
     d = result.to_dict()
     d.pop("run_dir")
+    d["cpu_s"] = cpu
     return d
 
 
@@ -135,8 +142,10 @@ def summarise(run: dict, results: list[dict]) -> dict:
         "simulated_s": first["simulated_s"],
         "steps": steps,
         "real_time_factor": summary([r["real_time_factor"] for r in results]),
+        "cpu_real_time_factor": median([r["simulated_s"] / r["cpu_s"] for r in results]),
         "loop_real_time_factor": median([first["simulated_s"] / t for t in stage_sum]),
         "wall_s": summary([r["wall_s"] for r in results]),
+        "cpu_over_wall": median([r["cpu_s"] / r["wall_s"] for r in results]),
         "ms_per_step": ms,
         "vehicles": first["vehicles"],
         "vehicle_steps": first["vehicle_steps"],
@@ -169,6 +178,8 @@ def window(full: list[dict], head: list[dict], t0: float, t1: float) -> dict:
         "steps": steps,
         "mean_vehicles_per_step": vs / max(steps, 1),
         "real_time_factor": summary([sim_s / w for w in walls]),
+        "cpu_real_time_factor": median([sim_s / (f["cpu_s"] - h["cpu_s"])
+                                        for f, h in zip(full, head)]),
         "ms_per_step": ms,
         "us_per_vehicle_step": 1e3 * ms["total"] / max(vs / max(steps, 1), 1e-9),
         "mean_paths_per_vehicle_step": paths / max(vs, 1),
@@ -218,9 +229,10 @@ def main(argv=None) -> int:
             continue
         key = label[:-len("/full")] if label.endswith("/full") else label
         entry = summarise(run, results[label])
+        head_label = key + "/head"
         if run.get("part") == "full":
-            head_label = key + "/head"
             entry["how"] = run["how"]
+        if head_label in results:
             entry["steady_state_window"] = window(results[label], results[head_label],
                                                   args.window_start, args.urban_seconds)
         doc["runs"][key] = entry
@@ -248,6 +260,7 @@ def main(argv=None) -> int:
             "what": f"paper_road max_order 1, chunk 50, {args.paper_seconds:.0f} s, "
                     "simulate() wall incl. setup, one pinned CPU, single-threaded BLAS",
             "value": v, "target": TARGET_PAPER_RTF, "pass": v >= TARGET_PAPER_RTF,
+            "cpu_time_value": pr["cpu_real_time_factor"],
             "loop_only_value": pr["loop_real_time_factor"],
         }
     ug = doc["runs"].get("urban_grid_100/order1")
@@ -258,6 +271,7 @@ def main(argv=None) -> int:
             "what": f"urban_grid_100 max_order 1, window {w['window_s']} s "
                     f"({w['mean_vehicles_per_step']:.1f} vehicles/step)",
             "value": v, "target": TARGET_URBAN100_RTF, "pass": v >= TARGET_URBAN100_RTF,
+            "cpu_time_value": w["cpu_real_time_factor"],
             "whole_run_incl_warmup_value": ug["real_time_factor"]["median"],
         }
     doc["targets"] = targets

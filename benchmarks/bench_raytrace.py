@@ -172,29 +172,33 @@ def bench_tracer(scene, config, order: int, states, args) -> dict:
     kind_all = np.concatenate([p.kind for p in chunk_paths]) if chunk_paths else np.zeros(0, int)
     stats = path_stats(rx_all, kind_all, n_pos, n_steps)
 
-    lock_s, chunk_s = [], []
+    lock_s, chunk_s, lock_cpu, chunk_cpu = [], [], [], []
     for _ in range(args.repeat):  # side by side, alternating
-        t = time.perf_counter()
-        for p in per_step:
-            tracer.trace(p)
-        lock_s.append(time.perf_counter() - t)
-        t = time.perf_counter()
-        for c in chunks:
-            tracer.trace(c)
-        chunk_s.append(time.perf_counter() - t)
+        with Stopwatch() as sw:
+            for p in per_step:
+                tracer.trace(p)
+        lock_s.append(sw.wall)
+        lock_cpu.append(sw.cpu)
+        with Stopwatch() as sw:
+            for c in chunks:
+                tracer.trace(c)
+        chunk_s.append(sw.wall)
+        chunk_cpu.append(sw.cpu)
 
-    def rates(times) -> dict:
+    def rates(times, cpu) -> dict:
         w = median(times)
         return {
             "wall_s": summary(times),
+            "cpu_s_median": median(cpu),
             "ms_per_step": 1e3 * w / n_steps,
             "us_per_vehicle_step": 1e6 * w / max(n_pos, 1),
             "vehicle_steps_per_s": n_pos / w,
             "paths_per_s": n_paths_chunked / w,
+            "paths_per_cpu_s": n_paths_chunked / median(cpu),
             "steps_per_s": n_steps / w,
         }
 
-    lock, chunk = rates(lock_s), rates(chunk_s)
+    lock, chunk = rates(lock_s, lock_cpu), rates(chunk_s, chunk_cpu)
     return {
         "order": order,
         "ground": True,
@@ -342,7 +346,7 @@ def bench_fixed_load(scene, config, states, order: int, args) -> dict:
     groups = {"lockstep": [[s] for s in states],
               f"chunked_{cs}": [states[i:i + cs] for i in range(0, len(states), cs)]}
     times: dict[str, dict[str, list[float]]] = {
-        g: {"raytrace": [], "measurements": []} for g in groups}
+        g: {"raytrace": [], "measurements": [], "cpu": []} for g in groups}
     n_paths = 0
     for _ in range(args.repeat):
         for g, chunks in groups.items():  # side by side
@@ -350,6 +354,7 @@ def bench_fixed_load(scene, config, states, order: int, args) -> dict:
                                      config.time.slot_s, np.random.default_rng(SEED))
             rt = ms = 0.0
             n_paths = 0
+            cpu0 = time.process_time()
             for chunk in chunks:
                 t0 = time.perf_counter()
                 pos = np.concatenate([st.positions for st in chunk]).reshape(-1, 3)
@@ -360,6 +365,7 @@ def bench_fixed_load(scene, config, states, order: int, args) -> dict:
                 rt += t1 - t0
                 ms += t2 - t1
                 n_paths += len(paths)
+            times[g]["cpu"].append(time.process_time() - cpu0)
             times[g]["raytrace"].append(rt)
             times[g]["measurements"].append(ms)
     n_steps = len(states)
@@ -372,6 +378,8 @@ def bench_fixed_load(scene, config, states, order: int, args) -> dict:
             "ms_per_step": {"raytrace": 1e3 * rt / n_steps, "measurements": 1e3 * ms / n_steps,
                             "total": 1e3 * tot / n_steps},
             "real_time_factor_excl_sumo_and_io": n_steps * config.time.slot_s / tot,
+            "cpu_real_time_factor_excl_sumo_and_io":
+                n_steps * config.time.slot_s / median(times[g]["cpu"]),
         }
     return out
 

@@ -31,7 +31,7 @@ from .rundir import (
     RunTablesWriter,
     load_run,
     read_estimates,
-    read_truth,
+    read_truth_vehicles,
     write_map_json,
     write_scenario_toml,
     write_surfaces_json,
@@ -64,7 +64,9 @@ def seed_generators(seed: int) -> tuple[np.random.Generator, np.random.Generator
     ``tcse-sumo estimate --seed S`` uses the same estimator generator as ``tcse-sumo run --seed
     S``, so offline and lockstep estimation of the same run agree bit for bit.
     """
-    meas, est = np.random.SeedSequence(seed).spawn(2)
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ConfigError(f"seed must be an integer >= 0, got {seed!r}")
+    meas, est = np.random.SeedSequence(int(seed)).spawn(2)
     return np.random.default_rng(meas), np.random.default_rng(est)
 
 
@@ -209,10 +211,15 @@ def simulate(
     if fmt not in ("parquet", "csv"):
         raise ConfigError(f"format must be 'parquet' or 'csv', got {fmt!r}")
     out_dir = Path(out_dir)
-    (out_dir / "truth").mkdir(parents=True, exist_ok=True)
     n_steps = int(round(seconds / config.time.slot_s))
+    if n_steps < 1:
+        raise ConfigError(
+            f"seconds = {seconds} is shorter than one slot ({config.time.slot_s} s): nothing to run")
     meas_rng, est_rng = seed_generators(seed)
+    if method is not None:
+        make_estimator(method, config.run_info(), np.random.default_rng(0))  # fail early
     wall0 = time.perf_counter()
+    (out_dir / "truth").mkdir(parents=True, exist_ok=True)
 
     scene = build_scene(config)
     tracer = ImageSourceTracer(scene, np.asarray(config.base_station.position), config.radio)
@@ -318,8 +325,8 @@ def estimate(
 ) -> EstimateResult:
     """Run an estimator offline over a run directory (reads only what the contract allows)."""
     wall0 = time.perf_counter()
-    run = load_run(run_dir)
     _, est_rng = seed_generators(seed)
+    run = load_run(run_dir)
     sink = _EstimatorSink(make_estimator(method, run.info, est_rng), Path(out_dir), fmt, 200_000)
     steps = run.iter_steps()
     if progress:
@@ -336,7 +343,9 @@ def estimate(
 
 def evaluate(run_dir: str | Path, est_dir: str | Path, skip_vehicles: int = 0) -> Metrics:
     """Compare ``est_dir/estimates.*`` with ``run_dir/truth/`` and write ``est_dir/metrics.json``."""
-    truth_vehicles, _ = read_truth(run_dir)
+    if skip_vehicles < 0:
+        raise ConfigError(f"skip_vehicles must be >= 0, got {skip_vehicles}")
+    truth_vehicles = read_truth_vehicles(run_dir)
     est = read_estimates(est_dir)
     metrics = compute_metrics(truth_vehicles, est, skip_vehicles=skip_vehicles)
     write_metrics(Path(est_dir) / "metrics.json", metrics)

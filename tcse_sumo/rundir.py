@@ -88,6 +88,7 @@ __all__ = [
     # truth / evaluation
     "TruthTables",
     "read_truth",
+    "read_truth_vehicles",
     "write_surfaces_json",
     "read_surfaces_json",
     # estimator output
@@ -1143,13 +1144,18 @@ class TruthTables(NamedTuple):
     paths: dict[str, np.ndarray]
 
 
+def read_truth_vehicles(run_dir: str | Path) -> dict[str, np.ndarray]:
+    """Read ``truth/vehicles.*`` alone (all that position metrics need)."""
+    return read_table(Path(run_dir) / TRUTH_VEHICLES_STEM, TRUTH_VEHICLES)
+
+
 def read_truth(run_dir: str | Path) -> TruthTables:
     """Read ``truth/vehicles.*`` and ``truth/paths.*`` (for evaluation only).
 
     Validates the schemas, ``kind`` in :data:`PATH_KINDS` and ``detected`` in {0, 1}.
     """
     run_dir = Path(run_dir)
-    veh = read_table(run_dir / TRUTH_VEHICLES_STEM, TRUTH_VEHICLES)
+    veh = read_truth_vehicles(run_dir)
     paths_stem = run_dir / TRUTH_PATHS_STEM
     extra = ("path_id",) if "path_id" in table_columns(paths_stem) else ()
     paths = read_table(paths_stem, TRUTH_PATHS, extra)

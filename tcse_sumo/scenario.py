@@ -149,8 +149,11 @@ class ScenarioConfig:
     def from_dict(cls, data: dict[str, Any], base_dir: Path, where: str = "scenario") -> "ScenarioConfig":
         """Build from a parsed TOML mapping; relative paths are resolved against ``base_dir``."""
         data = dict(data)
-        if "path" in data:
-            raise ConfigError(f"{where}: unknown key 'path'")
+        allowed = sorted(f.name for f in dataclasses.fields(cls) if f.name != "path")
+        unknown = sorted(set(data) - set(allowed))
+        if unknown:
+            raise ConfigError(f"{where}: unknown table(s) {', '.join(map(repr, unknown))}; "
+                              f"allowed: {', '.join(allowed)}")
         config = from_mapping(cls, data, where)
         return dataclasses.replace(
             config,
@@ -212,6 +215,8 @@ def list_scenarios() -> list[tuple[str, Path, str]]:
                 meta = load_toml(path).get("scenario", {})
             except InputFileError:
                 continue
+            if not isinstance(meta, dict):
+                continue  # not a scenario file
             found[path.stem] = (path.stem, path, str(meta.get("description", "")))
     return list(found.values())
 

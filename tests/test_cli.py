@@ -259,8 +259,6 @@ def test_bad_point_is_an_argparse_error(capsys, tx):
     assert "--tx" in err and tx in err
 
 
-@pytest.mark.xfail(strict=True, raises=ValueError,
-                   reason="--seed -1 ends in a ValueError traceback instead of exit code 2")
 @pytest.mark.parametrize("command", ["simulate", "estimate"])
 def test_negative_seed(cli_run, tmp_path, capsys, command):
     argv = (["simulate", "paper_road", "--seconds", "1"] if command == "simulate"

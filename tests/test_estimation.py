@@ -256,7 +256,6 @@ def _expected_hand_estimates():
 
 @pytest.mark.parametrize("fmt", ["parquet", "csv"])
 def test_hand_written_run_estimate_and_evaluate(hand_run, tmp_path, helpers, fmt):
-    # truth/paths is not needed by the metrics, but read_truth insists on it (see the xfail below)
     (hand_run / "truth" / "paths.csv").write_text(helpers.TRUTH_PATHS_HEADER)
     out = tmp_path / "est"
     res = estimate(hand_run, out, method="dead-reckoning", fmt=fmt)
@@ -283,8 +282,6 @@ def test_hand_written_run_estimate_and_evaluate(hand_run, tmp_path, helpers, fmt
     assert doc["position_error_m"]["rmse"] == pytest.approx(math.sqrt(0.5 / 5))
 
 
-@pytest.mark.xfail(strict=True, reason="pipeline.evaluate reads truth/paths via read_truth although "
-                   "the metrics only use truth/vehicles")
 def test_evaluate_needs_only_truth_vehicles(hand_run, tmp_path):
     out = tmp_path / "est"
     estimate(hand_run, out)

@@ -122,8 +122,6 @@ def test_simulate_rejects_bad_arguments(tmp_path, paper_config):
         simulate(paper_config, tmp_path / "b", seconds=1, fmt="xlsx")
 
 
-@pytest.mark.xfail(strict=True, raises=ValueError,
-                   reason="seed < 0 reaches np.random.SeedSequence unchecked (plain ValueError)")
 def test_negative_seed_is_a_config_error(tmp_path, paper_config):
     with pytest.raises(ConfigError, match="seed"):
         simulate(paper_config, tmp_path / "a", seconds=1, seed=-1)

@@ -264,8 +264,6 @@ def test_list_scenarios_honours_environment(tmp_path, monkeypatch):
     assert load_scenario("paper_road").base_station.position == (50.0, 0.0, 8.0)
 
 
-@pytest.mark.xfail(strict=True, raises=AttributeError,
-                   reason="list_scenarios calls .get on a non-table 'scenario' value")
 def test_list_scenarios_skips_a_toml_with_a_non_table_scenario(tmp_path, monkeypatch):
     (tmp_path / "weird.toml").write_text('scenario = "not a table"\n')
     monkeypatch.setenv("TCSE_SUMO_SCENARIOS", str(tmp_path))
