@@ -14,14 +14,16 @@ of one repeat are made round-robin, so every ratio compares runs measured side b
   ``chunk_steps`` 50 (shipped) and 1 (true per-step lockstep);
 * ``urban_grid`` as shipped (~83 vehicles in steady state) and ``urban_grid_100``: the same with
   SUMO ``--scale 1.2`` (``sumo.extra_args``; ~100 vehicles in steady state), ``--urban-seconds``
-  (300; quick 30) simulated s from t = 0 (warm-up included), max_order 1 and 2. Each is also run
-  for only the first ``--window-start`` s (120; quick 15): the same seed gives the same traffic,
-  so the difference of the two runs is the cost of the steady-state window
+  (300; quick 30) simulated s from t = 0 (warm-up included), max_order 1 and 2. urban_grid_100
+  is also run for only the first ``--window-start`` s (120; quick 15): the same seed gives the
+  same traffic, so the difference of the two runs is the cost of the steady-state window
   [window-start, urban-seconds] alone (stage by stage), free of the warm-up ramp and of setup.
 
 Reported per run (medians over ``--repeat``): real-time factor (simulated s / wall s, wall
 including scene loading, tracer construction and SUMO start, as ``simulate`` reports it), the
-loop-only factor (simulated s / sum of stage times), ms per step split into sumo, raytrace,
+same on the process CPU time (robust against other processes on the machine; SUMO runs in
+process through libsumo, so it is included), the loop-only factor (simulated s / sum of stage
+times), ms per step split into sumo, raytrace,
 measurements, io and other (wall minus stages: setup and per-chunk bookkeeping), vehicles,
 vehicle-steps, mean vehicles per step and the share of positions with 0..5+ paths.
 
@@ -275,6 +277,30 @@ def main(argv=None) -> int:
             "whole_run_incl_warmup_value": ug["real_time_factor"]["median"],
         }
     doc["targets"] = targets
+    doc["summary"] = {
+        key: {
+            "rtf": e["real_time_factor"]["median"],
+            "rtf_cpu": e["cpu_real_time_factor"],
+            "ms_per_step": {k: v for k, v in e["ms_per_step"].items()},
+            "vehicles": e["vehicles"],
+            "vehicle_steps": e["vehicle_steps"],
+            "veh_per_step": e["mean_vehicles_per_step"],
+            "paths_per_vehicle_step": e["mean_paths_per_vehicle_step"],
+            "paths_per_position_share": e["paths_per_position_share"],
+            **({"window": {
+                "s": e["steady_state_window"]["window_s"],
+                "veh_per_step": e["steady_state_window"]["mean_vehicles_per_step"],
+                "rtf": e["steady_state_window"]["real_time_factor"]["median"],
+                "rtf_cpu": e["steady_state_window"]["cpu_real_time_factor"],
+                "ms_per_step": e["steady_state_window"]["ms_per_step"],
+                "paths_per_position_share": e["steady_state_window"]["paths_per_position_share"],
+            }} if "steady_state_window" in e else {}),
+        }
+        for key, e in doc["runs"].items()
+    }
+    doc["summary"]["targets"] = {k: {"value": t["value"], "cpu_time_value": t["cpu_time_value"],
+                                     "target": t["target"], "pass": t["pass"]}
+                                 for k, t in targets.items()}
     if args.quick:
         doc["targets_note"] = "quick mode: short runs, targets are indicative only"
     doc["total_wall_s"] = time.perf_counter() - wall0

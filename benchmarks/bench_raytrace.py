@@ -384,6 +384,46 @@ def bench_fixed_load(scene, config, states, order: int, args) -> dict:
     return out
 
 
+def make_summary(doc: dict, args) -> dict:
+    """The key figures (what benchmarks/README.md quotes)."""
+    out: dict = {}
+    ck = f"chunked_{args.chunk_steps}"
+    for name, e in doc["scenarios"].items():
+        sc: dict = {"veh_per_step": e["traffic"]["vehicles_per_step"]["mean"],
+                    "sumo_ms_per_step": e["traffic"]["sumo_ms_per_step"]}
+        for order, o in e["orders"].items():
+            sc[f"order{order}"] = {
+                "construction_s": o["construction_s"]["median"],
+                "paths_per_vehicle_step": o["mean_paths_per_vehicle_step"],
+                "paths_per_position_share": o["paths_per_position_share"],
+                "lockstep": {k: o["lockstep"][k] for k in
+                             ("ms_per_step", "paths_per_s", "vehicle_steps_per_s")},
+                ck: {k: o[ck][k] for k in ("ms_per_step", "paths_per_s", "vehicle_steps_per_s")},
+                "chunked_speedup": o["chunked_speedup"],
+                "us_per_position_by_batch": o["batch_size_sweep"]["us_per_position"],
+            }
+        q = e["segment_queries"]
+        sc["segments"] = {
+            "embree_per_s": q["embree"]["segments_per_s"],
+            "trimesh_intersects_any_per_s": q["trimesh_ray_triangle"]["intersects_any"]["rays_per_s"],
+            "ratio": q["speed_ratio_embree_vs_intersects_any"],
+            "ratio_same_batch": q["speed_ratio_same_batch_vs_intersects_any"],
+            "agreement": q["trimesh_ray_triangle"]["segment_first_hit"]["agreement_with_embree"],
+        }
+        fixed = e.get(f"fixed_{args.vehicles}_vehicles")
+        if fixed:
+            sc[f"fixed_{args.vehicles}_vehicles"] = {
+                f"order{order}": {g: {"ms_per_step": f[g]["ms_per_step"],
+                                      "rtf_excl_sumo_io": f[g]["real_time_factor_excl_sumo_and_io"],
+                                      "rtf_cpu_excl_sumo_io":
+                                          f[g]["cpu_real_time_factor_excl_sumo_and_io"]}
+                                  for g in ("lockstep", ck)}
+                for order, f in fixed["orders"].items()
+            }
+        out[name] = sc
+    return out
+
+
 def main(argv=None) -> int:
     args = parse_args(argv)
     _common.setup_logging(args.verbose)
@@ -435,6 +475,7 @@ def main(argv=None) -> int:
                 entry[f"fixed_{args.vehicles}_vehicles"]["orders"][str(order)] = \
                     bench_fixed_load(scene, config, fixed, order, args)
         doc["scenarios"][name] = entry
+    doc["summary"] = make_summary(doc, args)
     doc["total_wall_s"] = time.perf_counter() - wall0
     emit(doc)
     return 0

@@ -64,6 +64,8 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--out", type=Path, required=True, help="estimator output directory")
     sp.add_argument("--method", default="dead-reckoning", help="estimator: " + ", ".join(_methods()))
     sp.add_argument("--seed", type=int, default=1, help="estimator seed (same as `run --seed`)")
+    sp.add_argument("--config", type=Path, default=None,
+                    help="TOML with the method's options ([estimator.<method>] or top level)")
     sp.add_argument("--format", choices=("parquet", "csv"), default="parquet")
     sp.add_argument("--no-progress", action="store_true")
 
@@ -134,9 +136,15 @@ def _cmd(args: argparse.Namespace) -> int:
         _print_metrics(result.metrics)
         return 0
     if args.command == "estimate":
+        options = None
+        if args.config is not None:
+            from .configtools import load_toml
+
+            doc = load_toml(args.config)
+            options = doc.get("estimator", {}).get(args.method, {}) if "estimator" in doc else doc
         res = pipeline.estimate(
             args.run_dir, args.out, method=args.method, seed=args.seed, fmt=args.format,
-            progress=not args.no_progress and sys.stderr.isatty(),
+            progress=not args.no_progress and sys.stderr.isatty(), options=options,
         )
         print(f"{res.method}: {res.steps} steps in {res.wall_s:.2f} s -> {res.out_dir}")
         return 0

@@ -216,8 +216,9 @@ def simulate(
         raise ConfigError(
             f"seconds = {seconds} is shorter than one slot ({config.time.slot_s} s): nothing to run")
     meas_rng, est_rng = seed_generators(seed)
-    if method is not None:
-        make_estimator(method, config.run_info(), np.random.default_rng(0))  # fail early
+    if method is not None:  # fail early on a bad method or option, before writing anything
+        make_estimator(method, config.run_info(), np.random.default_rng(0),
+                       config.estimator_options(method))
     wall0 = time.perf_counter()
     (out_dir / "truth").mkdir(parents=True, exist_ok=True)
 
@@ -237,7 +238,7 @@ def simulate(
     tables = RunTablesWriter(out_dir, fmt, flush_rows=rows)
     sink = None
     if method is not None:
-        estimator = make_estimator(method, info, est_rng)
+        estimator = make_estimator(method, info, est_rng, config.estimator_options(method))
         sink = _EstimatorSink(estimator, Path(estimate_dir or out_dir / "estimate"), fmt, rows)
 
     timer = StageTimer()
@@ -321,13 +322,17 @@ def simulate(
 
 def estimate(
     run_dir: str | Path, out_dir: str | Path, method: str = "dead-reckoning", seed: int = 1,
-    progress: bool = False, fmt: str = "parquet",
+    progress: bool = False, fmt: str = "parquet", options: dict | None = None,
 ) -> EstimateResult:
-    """Run an estimator offline over a run directory (reads only what the contract allows)."""
+    """Run an estimator offline over a run directory (reads only what the contract allows).
+
+    ``options`` are the method's settings (as ``[estimator.<method>]`` of a scenario).
+    """
     wall0 = time.perf_counter()
     _, est_rng = seed_generators(seed)
     run = load_run(run_dir)
-    sink = _EstimatorSink(make_estimator(method, run.info, est_rng), Path(out_dir), fmt, 200_000)
+    sink = _EstimatorSink(make_estimator(method, run.info, est_rng, options), Path(out_dir), fmt,
+                          200_000)
     steps = run.iter_steps()
     if progress:
         from tqdm import tqdm

@@ -14,6 +14,7 @@ A scenario TOML has these tables (every key optional unless stated; unknown keys
     [gnss]          mode ("entry", "every_step", "none"), until_s
     [cosim]         chunk_steps: SUMO steps ray-traced and measured in one vectorised batch
     [output]        format ("parquet" or "csv"), flush_rows
+    [estimator.M]   options of estimation method M (e.g. [estimator.coop-slam] n_cvt_particles)
 
 Relative paths are relative to the TOML file. Shipped scenarios live in ``scenarios/`` of the
 repository and are found by name (``tcse-sumo scenarios`` lists them).
@@ -139,6 +140,7 @@ class ScenarioConfig:
     gnss: GnssConfig = field(default_factory=GnssConfig)
     cosim: CosimConfig = field(default_factory=CosimConfig)
     output: OutputConfig = field(default_factory=OutputConfig)
+    estimator: dict[str, Any] = field(default_factory=dict)
     path: Path | None = None
 
     @property
@@ -163,6 +165,13 @@ class ScenarioConfig:
                 sources=tuple(_resolve(p, base_dir) for p in config.buildings.sources),
             ),
         )
+
+    def estimator_options(self, method: str) -> dict[str, Any]:
+        """The ``[estimator.<method>]`` table (empty when absent)."""
+        options = self.estimator.get(method, {})
+        if not isinstance(options, dict):
+            raise ConfigError(f"[estimator.{method}] must be a table, got {options!r}")
+        return options
 
     def run_info(self) -> RunInfo:
         """The contract part seen by estimators."""

@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from typing import Any
+
 import numpy as np
 
+from ..configtools import from_mapping
 from ..errors import ConfigError
 from ..rundir import RunInfo
 from .base import SOURCES, Estimator, MapEstimate, StepEstimate
@@ -18,12 +22,28 @@ ESTIMATORS: dict[str, type[Estimator]] = {
 }
 
 
-def make_estimator(method: str, info: RunInfo, rng: np.random.Generator) -> Estimator:
-    """Instantiate the estimator registered as ``method``."""
+def make_estimator(method: str, info: RunInfo, rng: np.random.Generator,
+                   options: Mapping[str, Any] | None = None) -> Estimator:
+    """Instantiate the estimator registered as ``method``.
+
+    Parameters
+    ----------
+    method : a key of :data:`ESTIMATORS`
+    info : the run's contract settings
+    rng : the estimator's only source of randomness
+    options : the method's settings (``[estimator.<method>]``), validated against its config
+        dataclass (unknown keys are errors)
+    """
     try:
         cls = ESTIMATORS[method]
     except KeyError:
         raise ConfigError(
             f"unknown estimation method {method!r}; available: {', '.join(sorted(ESTIMATORS))}"
         ) from None
-    return cls(info, rng)
+    options = dict(options or {})
+    if cls.config_class is None:
+        if options:
+            raise ConfigError(f"[estimator.{method}]: method {method!r} takes no options, "
+                              f"got {', '.join(sorted(options))}")
+        return cls(info, rng)
+    return cls(info, rng, from_mapping(cls.config_class, options, f"[estimator.{method}]"))

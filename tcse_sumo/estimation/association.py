@@ -31,43 +31,45 @@ __all__ = ["bp_association", "brute_force_association", "most_probable_associati
 def bp_association(
     beta: np.ndarray, beta0: np.ndarray, max_iter: int = 200, tol: float = 1e-9
 ) -> tuple[np.ndarray, int]:
-    """Measurement-side association probabilities by loopy BP.
+    """Measurement-side association probabilities by loopy BP (batched over leading axes).
 
     Parameters
     ----------
-    beta : (N, P) float >= 0, likelihood ratios of CVT n generating measurement p
-    beta0 : (N,) float > 0, weight of CVT n generating no measurement (missed detection)
+    beta : (..., N, P) float >= 0, likelihood ratios of CVT n generating measurement p
+        (0 for padding rows / columns)
+    beta0 : (..., N) float > 0, weight of CVT n generating no measurement (missed detection)
     max_iter : int, iteration cap
     tol : float, convergence tolerance on the messages
 
     Returns
     -------
-    prob : (P, N + 1) float, row p: [p(o_p = 0), p(o_p = 1), ..., p(o_p = N)]
+    prob : (..., P, N + 1) float, row p: [p(o_p = 0), p(o_p = 1), ..., p(o_p = N)]
     iterations : int
     """
-    n, p = beta.shape
+    n, p = beta.shape[-2:]
+    lead = beta.shape[:-2]
     if p == 0:
-        return np.zeros((0, n + 1)), 0
+        return np.zeros(lead + (0, n + 1)), 0
     if n == 0:
-        return np.ones((p, 1)), 0
-    nu = np.ones((n, p))  # nu[n, p]: message p -> n
-    phi = np.zeros((n, p))
+        return np.ones(lead + (p, 1)), 0
+    nu = np.ones(beta.shape)  # nu[..., n, p]: message p -> n
+    phi = np.zeros(beta.shape)
     it = 0
     for it in range(1, max_iter + 1):
         bn = beta * nu
         # CVT -> measurement (pi^epsilon of Sec. III-A2)
-        phi_new = beta / (beta0[:, None] + bn.sum(axis=1, keepdims=True) - bn)
+        phi_new = beta / (beta0[..., :, None] + bn.sum(axis=-1, keepdims=True) - bn)
         # measurement -> CVT
-        s = phi_new.sum(axis=0, keepdims=True)
+        s = phi_new.sum(axis=-2, keepdims=True)
         nu_new = 1.0 / (1.0 + s - phi_new)
         delta = np.max(np.abs(nu_new - nu))
         nu, phi = nu_new, phi_new
         if delta < tol:
             break
-    denom = 1.0 + phi.sum(axis=0)
-    prob = np.empty((p, n + 1))
-    prob[:, 0] = 1.0 / denom  # eq. (14), o_p = 0
-    prob[:, 1:] = (phi / denom[None, :]).T
+    denom = 1.0 + phi.sum(axis=-2)  # (..., P)
+    prob = np.empty(lead + (p, n + 1))
+    prob[..., 0] = 1.0 / denom  # eq. (14), o_p = 0
+    prob[..., 1:] = np.swapaxes(phi, -1, -2) / denom[..., None]
     return prob, it
 
 
@@ -97,32 +99,43 @@ def brute_force_association(beta: np.ndarray, beta0: np.ndarray) -> np.ndarray:
 
 
 def most_probable_association(prob: np.ndarray) -> np.ndarray:
-    """Eq. (15) with the consistency of eq. (5) enforced: each CVT takes at most one measurement.
+    """Eq. (15) with the consistency of eq. (5): each CVT takes at most one measurement.
+
+    The most probable target of every measurement is taken; where several measurements of one
+    vehicle pick the same CVT, the most probable of them keeps it and the others fall back to
+    their best other choice (greedy by confidence).
 
     Parameters
     ----------
-    prob : (P, N + 1) float, output of :func:`bp_association`
+    prob : (..., P, N + 1) float, output of :func:`bp_association`
 
     Returns
     -------
-    (P,) int, 0 for "no legacy CVT", else the CVT index + 1
+    (..., P) int, 0 for "no legacy CVT", else the CVT index + 1
     """
-    p, n1 = prob.shape
-    out = np.zeros(p, dtype=np.int64)
-    if p == 0 or n1 == 1:
-        return out
-    best = np.argmax(prob, axis=1)
-    # greedy by confidence: a CVT already taken by a more probable measurement is skipped
-    order = np.argsort(-prob[np.arange(p), best], kind="stable")
-    taken: set[int] = set()
-    for i in order:
-        row = prob[i].copy()
-        while True:
-            j = int(np.argmax(row))
-            if j == 0 or j not in taken:
-                break
-            row[j] = -1.0
-        if j:
-            taken.add(j)
-        out[i] = j
-    return out
+    prob = np.array(prob, dtype=float)
+    p = prob.shape[-2]
+    lead = prob.shape[:-2]
+    flat = prob.reshape((-1,) + prob.shape[-2:])
+    out = np.zeros(flat.shape[:2], dtype=np.int64)
+    if p == 0 or prob.shape[-1] == 1:
+        return out.reshape(lead + (p,))
+    rows = np.arange(flat.shape[0])[:, None]
+    for _ in range(prob.shape[-1]):
+        best = np.argmax(flat, axis=-1)  # (B, P)
+        conf = np.take_along_axis(flat, best[..., None], axis=-1)[..., 0]
+        # for every (batch, CVT), the measurement that wants it most
+        claim = np.where(best > 0, best, -1)
+        winner = np.full(flat.shape[:1] + flat.shape[-1:], -1, dtype=np.int64)
+        order = np.argsort(conf, axis=-1, kind="stable")  # ascending: the last write wins
+        b_idx = np.broadcast_to(rows, order.shape)
+        c_sorted = np.take_along_axis(claim, order, axis=-1)
+        ok = c_sorted >= 0
+        winner[b_idx[ok], c_sorted[ok]] = order[ok]
+        lost = (claim >= 0) & (winner[rows, np.maximum(claim, 0)] != np.arange(p)[None, :])
+        if not lost.any():
+            break
+        # losers give up that CVT and try their next choice
+        flat[np.nonzero(lost)[0], np.nonzero(lost)[1], best[lost]] = -1.0
+    out = np.argmax(flat, axis=-1)
+    return out.reshape(lead + (p,))

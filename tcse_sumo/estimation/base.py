@@ -82,8 +82,10 @@ class Estimator(ABC):
 
     #: name used on the command line (``--method``)
     name: str = ""
+    #: frozen dataclass of the method's options (``[estimator.<name>]``), None if it has none
+    config_class: type | None = None
 
-    def __init__(self, info: RunInfo, rng: np.random.Generator) -> None:
+    def __init__(self, info: RunInfo, rng: np.random.Generator, config=None) -> None:
         self.info = info
         self.rng = rng
 

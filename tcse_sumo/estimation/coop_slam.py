@@ -89,6 +89,7 @@ class CoopSlamConfig:
     proposal_inflation : std inflation of the extended-Kalman proposal over the linearised
         posterior
     gauss_newton_iterations : iterations of the linearised (iterated EKF) proposal
+    cvt_process_std_m : random-walk std of a CVT per step [m] (forgetting of old evidence)
     cvt_evidence_weight : exponent on each measurement's likelihood in the CVT update: a
         vehicle's position error persists over many steps, so its consecutive measurements of
         a CVT are far from independent; counting each fully makes CVTs overconfident
@@ -97,6 +98,10 @@ class CoopSlamConfig:
     min_cluster_size, min_cluster_vehicles : a VT cluster becomes a CVT when it is this large
     buffer_s : tentative VTs older than this are dropped
     merge_distance_m : CVTs whose means are closer are merged
+    reassociate_std_m : vehicles less certain than this (2-D position std) associate twice,
+        the second time conditioned on their LoS
+    anchor_exclusion_m : no CVT is established this close to the base station (such VTs are
+        LoS measurements of vehicles with a wrong state)
     lost_after_steps, recover_std_m : a vehicle whose LoS has not been associated with the base
         station for this many steps is re-spread around its estimate with this std (position
         and clock bias) — recovery from a wrong lock
@@ -117,7 +122,8 @@ class CoopSlamConfig:
     vehicle_jitter_m: float = 0.01
     cvt_jitter_m: float = 0.005
     proposal_inflation: float = 1.3
-    cvt_evidence_weight: float = 0.1
+    cvt_evidence_weight: float = 0.3
+    cvt_process_std_m: float = 0.005
     gauss_newton_iterations: int = 2
     cluster_every_steps: int = 10
     ap_preference_m: float = 3.0
@@ -125,7 +131,9 @@ class CoopSlamConfig:
     min_cluster_vehicles: int = 2
     buffer_s: float = 3.0
     merge_distance_m: float = 2.0
+    reassociate_std_m: float = 0.5
     lost_after_steps: int = 5
+    anchor_exclusion_m: float = 5.0
     recover_std_m: float = 3.0
     persistence: Literal["timeout", "paper"] = "timeout"
     cvt_timeout_s: float = 300.0
@@ -200,6 +208,7 @@ class CoopSlam(Estimator):
     """Cooperative SLAM with CVTs shared between vehicles (``--method coop-slam``)."""
 
     name = "coop-slam"
+    config_class = CoopSlamConfig
     share = True  # CVTs are common to all vehicles
 
     def __init__(self, info: RunInfo, rng: np.random.Generator,
@@ -291,16 +300,16 @@ class CoopSlam(Estimator):
 
     # -- association -----------------------------------------------------------------------
 
-    def _candidates(self, vehicle: str) -> np.ndarray:
-        """Indices of the CVTs vehicle may observe (all shared ones, or its own)."""
-        if len(self.cvts) == 0:
-            return np.zeros(0, dtype=np.int64)
-        if self.share:
-            return np.arange(len(self.cvts))
-        return np.flatnonzero(self.cvts.owner == vehicle)
+    def _candidate_mask(self, rows: np.ndarray) -> np.ndarray:
+        """(V, 1 + C) bool: which targets (base station, then CVTs) each vehicle may observe."""
+        mask = np.ones((len(rows), 1 + len(self.cvts)), dtype=bool)
+        if not self.share and len(self.cvts):
+            owners = np.array([self.vid[r] for r in rows], dtype=object)
+            mask[:, 1:] = self.cvts.owner[None, :] == owners[:, None]
+        return mask
 
-    def _associate(self, row: int, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """BP association of one vehicle's measurements.
+    def _associate(self, meas_row: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """BP association of every vehicle's measurements at once (batched over vehicles).
 
         The likelihoods of eqs. (7) and (12) are integrated over the vehicle's and the CVT's
         uncertainty (eqs. (6), (11)) with Gaussian marginals and a linearised measurement
@@ -308,7 +317,7 @@ class CoopSlam(Estimator):
 
         Parameters
         ----------
-        row : vehicle row
+        meas_row : (P,) int, vehicle row of each measurement
         z : (P, 3) float, [toa_m, azimuth_world_rad, polar_rad]
 
         Returns
@@ -318,83 +327,106 @@ class CoopSlam(Estimator):
             (its range d - b not shorter than the LoS range)
         """
         cfg = self.config
-        cand = self._candidates(self.vid[row])
-        mu, cov = self.vmean[row], self.vcov[row]
-        targets = np.concatenate([self.bs[None], self.cvts.mean[cand]])  # (N, 3), BS first
-        tcov = np.concatenate([np.zeros((1, 3, 3)), self.cvts.cov[cand]])
-        ant = np.array([mu[0], mu[1], self.h])
-        hz, jac = predict_measurement(targets - ant)
-        hz[:, 0] += mu[2]
+        rows, (zp,), mmask, inverse, slot = self._pad(meas_row, [z])  # (V, K, 3)
+        mu, cov = self.vmean[rows], self.vcov[rows]
+        targets = np.concatenate([self.bs[None], self.cvts.mean])  # (N, 3), BS first
+        tcov = np.concatenate([np.zeros((1, 3, 3)), self.cvts.cov])
+        ant = np.concatenate([mu[:, :2], np.full((len(rows), 1), self.h)], axis=1)
+        hz, jac = predict_measurement(targets[None] - ant[:, None])  # (V, N, 3), (V, N, 3, 3)
+        hz[..., 0] += mu[:, None, 2]
         hv = vehicle_jacobian(jac)
-        s_cov = (self.R + hv @ cov @ np.swapaxes(hv, -1, -2)
-                 + jac @ tcov @ np.swapaxes(jac, -1, -2))  # (N, 3, 3)
-        resid = wrap_residual(z[None, :, :] - hz[:, None, :])  # (N, P, 3)
-        log_f = log_gaussian(resid, s_cov[:, None])  # (N, P)
-        seen = self.vseen[row]
-        p_vis = np.full(len(targets), cfg.p_visible_unseen)
-        p_vis[0] = cfg.p_visible_seen  # the base station: LoS expected
-        if cand.size:
-            p_vis[1:][np.isin(self.cvts.ids[cand], list(seen))] = cfg.p_visible_seen
-        p_obs = self.p_d * p_vis
-        log_beta = np.log(np.maximum(p_obs, 1e-300))[:, None] + log_f - self.log_lambda
+        s_cov = (self.R + hv @ cov[:, None] @ np.swapaxes(hv, -1, -2)
+                 + jac @ tcov[None] @ np.swapaxes(jac, -1, -2))  # (V, N, 3, 3)
+        resid = wrap_residual(zp[:, None, :, :] - hz[:, :, None, :])  # (V, N, K, 3)
+        log_f = log_gaussian(resid, s_cov[:, :, None])  # (V, N, K)
+        p_vis = np.full(targets.shape[0], cfg.p_visible_unseen)[None].repeat(len(rows), 0)
+        p_vis[:, 0] = cfg.p_visible_seen  # the base station: LoS expected
+        if len(self.cvts):
+            for i, r in enumerate(rows):
+                if self.vseen[r]:
+                    p_vis[i, 1:][np.isin(self.cvts.ids, list(self.vseen[r]))] = cfg.p_visible_seen
+        cand = self._candidate_mask(rows)
+        p_obs = np.where(cand, self.p_d * p_vis, 0.0)
+        log_beta = np.log(np.maximum(p_obs, 1e-300))[..., None] + log_f - self.log_lambda
         beta = np.exp(np.minimum(log_beta, 700.0))  # eq. (12)
+        beta = beta * (cand[..., None] & mmask[:, None, :])
         beta0 = np.maximum(1.0 - p_obs, 1e-6)  # eq. (10)
-        prob, _ = bp_association(beta, beta0)  # eq. (14)
-        best = most_probable_association(prob)  # eq. (15)
-        target = np.full(z.shape[0], -1, dtype=np.int64)
+        prob, _ = bp_association(beta, beta0)  # eq. (14), (V, K, N + 1)
+        best = most_probable_association(prob)[inverse, slot]  # eq. (15)
+        target = np.full(len(meas_row), -1, dtype=np.int64)
         target[best == 1] = -2
         has_cvt = best >= 2
-        target[has_cvt] = cand[best[has_cvt] - 2]
+        target[has_cvt] = best[has_cvt] - 2
         # any path is at least as long as the LoS: P(toa - b - |bs - r| > -3 sigma_d)
-        margin = resid[0, :, 0] + 3.0 * self.noise.sigma_toa_m
-        possible = ndtr(margin / np.sqrt(s_cov[0, 0, 0]))
+        margin = resid[:, 0, :, 0] + 3.0 * self.noise.sigma_toa_m
+        possible = ndtr(margin / np.sqrt(s_cov[:, 0, 0, 0])[:, None])[inverse, slot]
         return target, possible
 
     # -- joint update ------------------------------------------------------------------------
 
-    def _proposal_update(self, mean, cov, z, mask, lin, n_particles, evidence_weight=1.0):
-        """Particle update with an extended-Kalman proposal, for B states at once.
-
-        The prior is the Gaussian of the (predicted) particles, the proposal q the iterated
-        linearised posterior (inflated by ``proposal_inflation``); new particles are drawn
-        from q and weighted by prior x likelihood / q (importance sampling), so the
-        non-Gaussian likelihood of eqs. (27)-(28) is kept in the weights.
+    def _gauss_newton(self, mean, cov, z, mask, lin, evidence_weight=1.0):
+        """Iterated extended-Kalman update of B Gaussian states with padded measurements.
 
         Parameters
         ----------
         mean : (B, 3), cov : (B, 3, 3), prior moments
         z : (B, K, 3) measurements, mask : (B, K) bool (padding False)
         lin : callable x (B, L, 3) -> (h (B, L, K, 3), H (B, L, K, 3, 3), S (B, L, K, 3, 3))
-        n_particles : N
         evidence_weight : exponent on the likelihood (tempering; 1 = plain Bayes)
+
+        Returns
+        -------
+        post_mean : (B, 3), post_cov : (B, 3, 3), s_inv : (B, K, 3, 3) the (weighted)
+        inverse innovation covariances at the last linearisation point, prior_inv : (B, 3, 3)
+        """
+        m = mask[:, :, None].astype(float)  # (B, K, 1)
+        eye = np.eye(3)
+        x_lin = mean[:, None, :]
+        post_mean, post_cov = mean, cov
+        prior_inv, _ = inv3(cov + 1e-9 * eye)
+        s_inv = np.broadcast_to(eye, z.shape[:2] + (3, 3))
+        for _ in range(self.config.gauss_newton_iterations):
+            h, H, S = lin(x_lin)  # (B, 1, K, ...)
+            h, H, S = h[:, 0], H[:, 0], S[:, 0]
+            dx = x_lin[:, 0] - mean
+            resid = wrap_residual(z - h) + (H @ dx[:, None, :, None])[..., 0]
+            H = H * m[..., None]
+            S = np.where(mask[:, :, None, None], S, eye)
+            s_inv, _ = inv3(S)
+            s_inv = evidence_weight * s_inv
+            hts = np.swapaxes(H, -1, -2) @ s_inv  # (B, K, 3, 3): H^T S^-1
+            info = prior_inv + (hts @ H).sum(axis=1)
+            post_cov, _ = inv3(info)
+            post_cov = 0.5 * (post_cov + np.swapaxes(post_cov, -1, -2))
+            grad = (hts @ (resid * m)[..., None])[..., 0].sum(axis=1)  # (B, 3)
+            post_mean = mean + (post_cov @ grad[..., None])[..., 0]
+            x_lin = post_mean[:, None, :]
+        return post_mean, post_cov, s_inv, prior_inv
+
+    def _proposal_update(self, mean, cov, z, mask, lin, n_particles, evidence_weight=1.0):
+        """Particle update with an extended-Kalman proposal, for B states at once.
+
+        The prior is the Gaussian of the (predicted) particles, the proposal q the iterated
+        linearised posterior (:meth:`_gauss_newton`, inflated by ``proposal_inflation``); new
+        particles are drawn from q and weighted by prior x likelihood / q (importance
+        sampling), so the non-Gaussian likelihood of eqs. (27)-(28) is kept in the weights.
+
+        Parameters
+        ----------
+        as :meth:`_gauss_newton`, and n_particles : N
 
         Returns
         -------
         x : (B, N, 3), logw : (B, N)
         """
         cfg = self.config
-        m = mask[:, :, None].astype(float)  # (B, K, 1)
         eye = np.eye(3)
-        x_lin = mean[:, None, :]
-        post_mean, post_cov = mean, cov
-        prior_inv, _ = inv3(cov + 1e-9 * eye)
-        for _ in range(cfg.gauss_newton_iterations):
-            h, H, S = lin(x_lin)  # (B, 1, K, ...)
-            h, H, S = h[:, 0], H[:, 0], S[:, 0]
-            resid = wrap_residual(z - h) + np.einsum("bkij,bj->bki", H, x_lin[:, 0] - mean)
-            H = H * m[..., None]
-            S = np.where(mask[:, :, None, None], S, eye)
-            s_inv, _ = inv3(S)
-            s_inv = evidence_weight * s_inv
-            info = prior_inv + np.einsum("bkai,bkac,bkcj->bij", H, s_inv, H)
-            post_cov, _ = inv3(info)
-            post_cov = 0.5 * (post_cov + np.swapaxes(post_cov, -1, -2))
-            post_mean = mean + np.einsum("bij,bkaj,bkac,bkc->bi", post_cov, H, s_inv, resid * m)
-            x_lin = post_mean[:, None, :]
+        post_mean, post_cov, s_inv, prior_inv = self._gauss_newton(mean, cov, z, mask, lin,
+                                                                   evidence_weight)
         b = mean.shape[0]
         chol = chol3(cfg.proposal_inflation**2 * post_cov + 1e-10 * eye)
         eps = self.rng.standard_normal((b, n_particles, 3))
-        x = post_mean[:, None, :] + np.einsum("bij,bnj->bni", chol, eps)
+        x = post_mean[:, None, :] + eps @ np.swapaxes(chol, -1, -2)
         logq = -0.5 * np.sum(eps * eps, axis=-1) - np.sum(
             np.log(np.diagonal(chol, axis1=-2, axis2=-1)), axis=-1)[:, None]
         dev = x - mean[:, None, :]
@@ -438,8 +470,9 @@ class CoopSlam(Estimator):
         return lin
 
     @staticmethod
-    def _pad(groups: np.ndarray, values: list[np.ndarray]) -> tuple[np.ndarray, list, np.ndarray]:
-        """Group rows by key: unique keys (B,), padded arrays (B, K, ...) and mask (B, K)."""
+    def _pad(groups: np.ndarray, values: list[np.ndarray]):
+        """Group rows by key: unique keys (B,), padded arrays (B, K, ...), mask (B, K), and
+        the (inverse, slot) position of every input row in the padded arrays."""
         keys, inverse, counts = np.unique(groups, return_inverse=True, return_counts=True)
         k = int(counts.max())
         slot = np.zeros(len(groups), dtype=np.int64)
@@ -455,7 +488,7 @@ class CoopSlam(Estimator):
                 pad[...] = np.eye(v.shape[-1]) * 1.0  # harmless covariance padding
             pad[inverse, slot] = v
             out.append(pad)
-        return keys, out, mask
+        return keys, out, mask, inverse, slot
 
     def _joint_update(self, assoc_row, assoc_z, assoc_target) -> None:
         """Joint update of vehicles (eq. 28) and CVTs (eq. 27) from this step's associations.
@@ -474,16 +507,22 @@ class CoopSlam(Estimator):
         v_mean = self.vmean[assoc_row].copy()
         v_cov = self.vcov[assoc_row].copy()
         # eq. (28): vehicles
-        rows, (z, tm, tc), mask = self._pad(assoc_row, [assoc_z, t_mean, t_cov])
+        rows, (z, tm, tc), mask, _, _ = self._pad(assoc_row, [assoc_z, t_mean, t_cov])
         x, lw = self._proposal_update(self.vmean[rows], self.vcov[rows], z, mask,
                                       self._vehicle_lin(tm, tc), cfg.n_vehicle_particles)
         self.vx[rows], self.vlogw[rows] = x, lw
         # eq. (27): CVTs
-        cv = assoc_target >= 0
+        # CVTs learn only from vehicles anchored by their LoS at this step
+        cv = (assoc_target >= 0) & np.isin(assoc_row, assoc_row[is_bs])
         if cv.any():
-            keys, (z, vm, vc), mask = self._pad(assoc_target[cv], [assoc_z[cv], v_mean[cv],
-                                                                   v_cov[cv]])
-            x, lw = self._proposal_update(self.cvts.mean[keys], self.cvts.cov[keys], z, mask,
+            keys, (z, vm, vc), mask, _, _ = self._pad(assoc_target[cv], [assoc_z[cv],
+                                                                         v_mean[cv], v_cov[cv]])
+            # a small random walk keeps CVTs adaptable (their early estimates come from poorly
+            # localised vehicles; without it the first, biased information never fades)
+            steps_since = np.maximum(self._step - self.cvts.last_seen[keys], 1)
+            prior_cov = self.cvts.cov[keys] + (cfg.cvt_process_std_m**2 * steps_since)[:, None,
+                                                                                       None] * np.eye(3)
+            x, lw = self._proposal_update(self.cvts.mean[keys], prior_cov, z, mask,
                                           self._cvt_lin(vm, vc), cfg.n_cvt_particles,
                                           cfg.cvt_evidence_weight)
             self.cvts.x[keys], self.cvts.logw[keys] = x, lw
@@ -505,6 +544,33 @@ class CoopSlam(Estimator):
                                                       self.rng, cfg.cvt_bandwidth, cfg.cvt_jitter_m)
                 self.cvts.logw[c] = -np.log(cfg.n_cvt_particles)
             self.cvts.refresh(cvt_rows)
+
+    def _reassociate_uncertain(self, m_row, z, target, possible):
+        """Second association pass for uncertain vehicles (e.g. newcomers with a 5 m GNSS prior).
+
+        Their LoS (the known base station) is unambiguous; conditioning their Gaussian on it
+        (:meth:`_gauss_newton`, moments only) collapses the position along the line of sight,
+        and associating again with those moments resolves which CVT each reflection belongs
+        to. The particle update itself (eq. 28) then starts from the predicted prior with the
+        final association, so nothing is counted twice.
+        """
+        cfg = self.config
+        std = np.sqrt(np.trace(self.vcov[:, :2, :2], axis1=1, axis2=2))
+        unsure = (std[m_row] > cfg.reassociate_std_m) & (target == -2)
+        if not unsure.any():
+            return target, possible
+        rows, (zp,), mask, _, _ = self._pad(m_row[unsure], [z[unsure]])
+        lin = self._vehicle_lin(np.broadcast_to(self.bs, zp.shape).copy(),
+                                np.zeros(zp.shape[:2] + (3, 3)))
+        mean, cov, _, _ = self._gauss_newton(self.vmean[rows], self.vcov[rows], zp, mask, lin)
+        saved = self.vmean[rows].copy(), self.vcov[rows].copy()
+        self.vmean[rows], self.vcov[rows] = mean, cov + 1e-6 * np.eye(3)
+        redo = np.isin(m_row, rows)
+        t2, p2 = self._associate(m_row[redo], z[redo])
+        self.vmean[rows], self.vcov[rows] = saved
+        target, possible = target.copy(), possible.copy()
+        target[redo], possible[redo] = t2, p2
+        return target, possible
 
     def _recover_lost(self, rows: np.ndarray) -> None:
         """A vehicle whose LoS (the known base station) has not been associated for
@@ -548,7 +614,7 @@ class CoopSlam(Estimator):
                     continue
                 if len(set(self.buf_vehicle[cl].tolist())) < cfg.min_cluster_vehicles:
                     continue
-                if np.linalg.norm(self.buf_vt[cl].mean(axis=0) - self.bs) < cfg.merge_distance_m:
+                if np.linalg.norm(self.buf_vt[cl].mean(axis=0) - self.bs) < cfg.anchor_exclusion_m:
                     used[cl] = True  # LoS measurements that missed the base station: no CVT
                     continue
                 self._new_cvt(self.buf_vt[cl], step, g, len(cl))
@@ -610,6 +676,7 @@ class CoopSlam(Estimator):
     def step(self, inp: StepInput) -> StepEstimate:
         cfg = self.config
         odo, meas = inp.odometry, inp.measurements
+        self._step = inp.step
         self._sync_vehicles(inp)
         row_of = {v: i for i, v in enumerate(self.vid)}
         odo_rows = np.array([row_of.get(v, -1) for v in odo.vehicles], dtype=np.int64)
@@ -630,45 +697,50 @@ class CoopSlam(Estimator):
         # predicted Gaussian moments of every vehicle (the marginals used by eqs. (11), (27))
         self.vmean, self.vcov = weighted_mean_cov(self.vx, self.vlogw)
         self.vcov = self.vcov + 1e-6 * np.eye(3)
-        heading_of = dict(zip(odo.vehicles.tolist(), odo.heading_rad.tolist()))
-        assoc_row, assoc_z, assoc_target = [], [], []
-        new_vt, new_vehicle = [], []
+        assoc_row = np.zeros(0, dtype=np.int64)
+        assoc_z, assoc_target = np.zeros((0, 3)), np.zeros(0, dtype=np.int64)
         seen_now: dict[int, set[int]] = {}
         if len(meas):
-            order = np.argsort(meas.vehicles.astype(str), kind="stable")
-            veh_sorted = meas.vehicles[order]
-            bounds = np.flatnonzero(veh_sorted[1:] != veh_sorted[:-1]) + 1
-            for grp in np.split(order, bounds):
-                vid = meas.vehicles[grp[0]]
-                r = row_of.get(vid)
-                if r is None:
-                    continue  # not positioned (no GNSS): nothing to anchor it yet
-                z = np.stack([meas.toa_m[grp],
-                              wrap_angle(meas.azimuth_rad[grp] + heading_of[vid]),
-                              meas.polar_rad[grp]], axis=1)
-                target, possible = self._associate(r, z)
-                self.vlost[r] = 0 if (target == -2).any() else self.vlost[r] + 1
-                seen_now[r] = set(self.cvts.ids[target[target >= 0]].tolist())
+            # measurements of positioned vehicles, azimuth rotated to the world frame (eq. 2)
+            odo_index = {v: i for i, v in enumerate(odo.vehicles.tolist())}
+            m_odo = np.array([odo_index[v] for v in meas.vehicles.tolist()], dtype=np.int64)
+            m_row = odo_rows[m_odo]
+            use = m_row >= 0  # vehicles with no GNSS fix are not positioned yet
+            m_row, m_odo = m_row[use], m_odo[use]
+            z = np.stack([meas.toa_m[use],
+                          wrap_angle(meas.azimuth_rad[use] + odo.heading_rad[m_odo]),
+                          meas.polar_rad[use]], axis=1)
+            if len(m_row):
+                target, possible = self._associate(m_row, z)
+                target, possible = self._reassociate_uncertain(m_row, z, target, possible)
+                los_rows = np.unique(m_row[target == -2])
+                with_meas = np.unique(m_row)
+                self.vlost[with_meas] += 1
+                self.vlost[los_rows] = 0
                 ok = target != -1
-                assoc_row += [r] * int(ok.sum())
-                assoc_z.append(z[ok])
-                assoc_target.append(target[ok])
+                for r in with_meas:
+                    t = target[(m_row == r) & (target >= 0)]
+                    seen_now[r] = set(self.cvts.ids[t].tolist())
+                assoc_row, assoc_z, assoc_target = m_row[ok], z[ok], target[ok]
                 self.stats["associated"] += int((target >= 0).sum())
                 self.stats["to_bs"] += int((target == -2).sum())
-                free = ~ok
-                fa = free & (possible < cfg.delta_fa)
+                fa = ~ok & (possible < cfg.delta_fa)
                 self.stats["false_alarm"] += int(fa.sum())
-                cand = free & ~fa
+                # only vehicles anchored by their LoS at this step recast VTs for new CVTs:
+                # a vehicle that lost its LoS may hold a wrong state and would spawn ghosts
+                anchored = np.isin(m_row, los_rows)
+                cand = ~ok & ~fa & anchored
                 if cand.any():
-                    mean = self.vmean[r]
-                    vt = recast_vt(self._antenna(mean)[None], mean[2], z[cand, 0], z[cand, 1],
+                    mean = self.vmean[m_row[cand]]
+                    vt = recast_vt(self._antenna(mean), mean[:, 2], z[cand, 0], z[cand, 1],
                                    z[cand, 2])  # eq. (2)
-                    new_vt.append(vt)
-                    new_vehicle += [vid] * len(vt)
+                    veh = np.empty(len(vt), dtype=object)
+                    veh[:] = [self.vid[r] for r in m_row[cand]]
+                    self.buf_vt = np.concatenate([self.buf_vt, vt])
+                    self.buf_vehicle = np.concatenate([self.buf_vehicle, veh])
+                    self.buf_step = np.concatenate([self.buf_step,
+                                                    np.full(len(vt), inp.step, dtype=np.int64)])
                     self.stats["new"] += len(vt)
-        assoc_row = np.asarray(assoc_row, dtype=np.int64)
-        assoc_z = np.concatenate(assoc_z) if assoc_z else np.zeros((0, 3))
-        assoc_target = np.concatenate(assoc_target) if assoc_target else np.zeros(0, np.int64)
         cvt_rows = np.unique(assoc_target[assoc_target >= 0])
         self._joint_update(assoc_row, assoc_z, assoc_target)
         if len(cvt_rows):
@@ -680,12 +752,6 @@ class CoopSlam(Estimator):
         for r in rows:
             self.vseen[r] = seen_now.get(r, set())
         self.vage[rows] += 1
-        if new_vt:
-            self.buf_vt = np.concatenate([self.buf_vt, np.concatenate(new_vt)])
-            veh = np.empty(len(new_vehicle), dtype=object)
-            veh[:] = new_vehicle
-            self.buf_vehicle = np.concatenate([self.buf_vehicle, veh])
-            self.buf_step = np.concatenate([self.buf_step, np.full(len(new_vehicle), inp.step)])
         if inp.step % cfg.cluster_every_steps == 0:
             self._establish(inp.step)
             self._merge_and_prune(inp.step)

@@ -20,7 +20,7 @@ class DeadReckoning(Estimator):
 
     name = "dead-reckoning"
 
-    def __init__(self, info, rng) -> None:
+    def __init__(self, info, rng, config=None) -> None:
         super().__init__(info, rng)
         self._xy: dict[str, np.ndarray] = {}
 
