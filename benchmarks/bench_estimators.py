@@ -3,6 +3,7 @@
     python benchmarks/bench_estimators.py [--scenario paper_road] [--seconds 900]
         [--skip-vehicles 300] [--seed 1] [--methods dead-reckoning,channel-slam,coop-slam]
         [--set clutter.false_alarm_mean=1 --set clutter.detection_probability=0.9]
+        [--option persistence=paper]   # coop-slam / channel-slam options
 
 Simulates the scenario once (same seed for every method), runs every estimator offline over
 the same run directory and evaluates it after the first ``--skip-vehicles`` vehicles (the
@@ -43,6 +44,8 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--methods", default="dead-reckoning,channel-slam,coop-slam")
     ap.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE")
+    ap.add_argument("--option", action="append", default=[], metavar="KEY=VALUE",
+                    help="an option of coop-slam and channel-slam ([estimator.<method>])")
     ap.add_argument("--quick", action="store_true", help="60 s, no vehicles skipped")
     args = ap.parse_args()
     if args.quick:
@@ -51,18 +54,25 @@ def main() -> None:
     for item in args.set:
         key, _, value = item.partition("=")
         overrides[key] = parse_value(value)
+    options = {}
+    for item in args.option:
+        key, _, value = item.partition("=")
+        options[key] = parse_value(value)
     config = load_scenario(args.scenario)
     if overrides:
         config = with_overrides(config, overrides)
     out: dict = {"scenario": args.scenario, "seconds": args.seconds, "seed": args.seed,
-                 "skip_vehicles": args.skip_vehicles, "overrides": overrides, "methods": {}}
+                 "skip_vehicles": args.skip_vehicles, "overrides": overrides,
+                 "options": options, "methods": {}}
     with tempfile.TemporaryDirectory() as tmp:
         sim, _ = pipeline.simulate(config, f"{tmp}/run", seconds=args.seconds, seed=args.seed)
         out["vehicles"] = sim.vehicles
         out["steps"] = sim.steps
         for method in args.methods.split(","):
             t0 = time.perf_counter()
-            res = pipeline.estimate(f"{tmp}/run", f"{tmp}/{method}", method=method, seed=args.seed)
+            opts = options if method in ("coop-slam", "channel-slam") else None
+            res = pipeline.estimate(f"{tmp}/run", f"{tmp}/{method}", method=method,
+                                    seed=args.seed, options=opts)
             wall = time.perf_counter() - t0
             m = pipeline.evaluate(f"{tmp}/run", f"{tmp}/{method}", skip_vehicles=args.skip_vehicles)
             out["methods"][method] = {

@@ -57,8 +57,9 @@ from .base import Estimator, MapEstimate, StepEstimate
 from .gaussian import (
     chol3, inv3, log_gaussian, predict_measurement, vehicle_jacobian, wrap_residual,
 )
-from .likelihood import NoiseModel, recast_vt
+from .likelihood import NoiseModel, log_likelihood, recast_vt
 from .particles import (
+    logsumexp,
     effective_sample_size,
     normalize_log_weights,
     regularized_resample,
@@ -77,7 +78,10 @@ class CoopSlamConfig:
     ----------
     n_vehicle_particles : N_V
     n_cvt_particles : N_C
-    batch_size : particles of the other party each particle integrates over (eqs. 27-28)
+    integration : how a particle's weight integrates over the other party (eqs. 27-28):
+        "gaussian" (its Gaussian marginal, linearised: exact for a Gaussian cloud, no Monte
+        Carlo noise) or "batch" (stochastic batches of ``batch_size`` of its particles)
+    batch_size : particles of the other party each particle integrates over ("batch")
     new_vt_intensity : mu_new, expected measurements of new VTs per vehicle and step
     p_visible_seen, p_visible_unseen : reflective probability of a CVT the vehicle associated
         at the previous step / of any other CVT (f0 of eq. 34 without a map)
@@ -111,6 +115,7 @@ class CoopSlamConfig:
 
     n_vehicle_particles: int = 120
     n_cvt_particles: int = 120
+    integration: Literal["gaussian", "batch"] = "gaussian"
     batch_size: int = 16
     new_vt_intensity: float = 0.05
     p_visible_seen: float = 0.95
@@ -150,6 +155,8 @@ class CoopSlamConfig:
                        "merge_distance_m", "cvt_timeout_s", "tentative_timeout_s")
         check_probability(self, "cvt_evidence_weight", "p_visible_seen", "p_visible_unseen", "delta_fa",
                           "resample_ess")
+        if self.integration not in ("gaussian", "batch"):
+            raise ConfigError(f"integration must be 'gaussian' or 'batch', got {self.integration!r}")
         if self.persistence not in ("timeout", "paper"):
             raise ConfigError(f"persistence must be 'timeout' or 'paper', got {self.persistence!r}")
 
@@ -342,9 +349,11 @@ class CoopSlam(Estimator):
         p_vis = np.full(targets.shape[0], cfg.p_visible_unseen)[None].repeat(len(rows), 0)
         p_vis[:, 0] = cfg.p_visible_seen  # the base station: LoS expected
         if len(self.cvts):
+            col_of = {int(c): j for j, c in enumerate(self.cvts.ids)}
             for i, r in enumerate(rows):
-                if self.vseen[r]:
-                    p_vis[i, 1:][np.isin(self.cvts.ids, list(self.vseen[r]))] = cfg.p_visible_seen
+                cols = [col_of[c] for c in self.vseen[r] if c in col_of]
+                if cols:
+                    p_vis[i, 1 + np.asarray(cols)] = cfg.p_visible_seen
         cand = self._candidate_mask(rows)
         p_obs = np.where(cand, self.p_d * p_vis, 0.0)
         log_beta = np.log(np.maximum(p_obs, 1e-300))[..., None] + log_f - self.log_lambda
@@ -364,7 +373,7 @@ class CoopSlam(Estimator):
 
     # -- joint update ------------------------------------------------------------------------
 
-    def _gauss_newton(self, mean, cov, z, mask, lin, evidence_weight=1.0):
+    def _gauss_newton(self, mean, cov, z, mask, lin, evidence_weight=1.0, iterations=None):
         """Iterated extended-Kalman update of B Gaussian states with padded measurements.
 
         Parameters
@@ -373,6 +382,7 @@ class CoopSlam(Estimator):
         z : (B, K, 3) measurements, mask : (B, K) bool (padding False)
         lin : callable x (B, L, 3) -> (h (B, L, K, 3), H (B, L, K, 3, 3), S (B, L, K, 3, 3))
         evidence_weight : exponent on the likelihood (tempering; 1 = plain Bayes)
+        iterations : Gauss-Newton iterations (default ``gauss_newton_iterations``)
 
         Returns
         -------
@@ -385,7 +395,7 @@ class CoopSlam(Estimator):
         post_mean, post_cov = mean, cov
         prior_inv, _ = inv3(cov + 1e-9 * eye)
         s_inv = np.broadcast_to(eye, z.shape[:2] + (3, 3))
-        for _ in range(self.config.gauss_newton_iterations):
+        for _ in range(iterations or self.config.gauss_newton_iterations):
             h, H, S = lin(x_lin)  # (B, 1, K, ...)
             h, H, S = h[:, 0], H[:, 0], S[:, 0]
             dx = x_lin[:, 0] - mean
@@ -403,7 +413,8 @@ class CoopSlam(Estimator):
             x_lin = post_mean[:, None, :]
         return post_mean, post_cov, s_inv, prior_inv
 
-    def _proposal_update(self, mean, cov, z, mask, lin, n_particles, evidence_weight=1.0):
+    def _proposal_update(self, mean, cov, z, mask, lin, n_particles, evidence_weight=1.0,
+                         iterations=None, particle_loglik=None):
         """Particle update with an extended-Kalman proposal, for B states at once.
 
         The prior is the Gaussian of the (predicted) particles, the proposal q the iterated
@@ -413,7 +424,9 @@ class CoopSlam(Estimator):
 
         Parameters
         ----------
-        as :meth:`_gauss_newton`, and n_particles : N
+        as :meth:`_gauss_newton`, and n_particles : N; particle_loglik : optional callable
+        x (B, N, 3) -> (B, N, K) per-measurement log-likelihoods of the particles (the
+        stochastic-batch integrals); default: Gaussian in the linearised innovation
 
         Returns
         -------
@@ -422,7 +435,7 @@ class CoopSlam(Estimator):
         cfg = self.config
         eye = np.eye(3)
         post_mean, post_cov, s_inv, prior_inv = self._gauss_newton(mean, cov, z, mask, lin,
-                                                                   evidence_weight)
+                                                                   evidence_weight, iterations)
         b = mean.shape[0]
         chol = chol3(cfg.proposal_inflation**2 * post_cov + 1e-10 * eye)
         eps = self.rng.standard_normal((b, n_particles, 3))
@@ -433,9 +446,12 @@ class CoopSlam(Estimator):
         prior = -0.5 * np.sum((dev @ prior_inv) * dev, axis=-1)
         # likelihood of every particle (eqs. (27)-(28)); the innovation covariance of the
         # linearisation point serves all particles of a state
-        h, _, _ = lin(x, jacobian=False)  # (B, N, K, 3)
-        r = wrap_residual(z[:, None] - h)
-        ll = -0.5 * np.sum((r[..., None, :] @ s_inv[:, None])[..., 0, :] * r, axis=-1)
+        if particle_loglik is None:
+            h, _, _ = lin(x, jacobian=False)  # (B, N, K, 3)
+            r = wrap_residual(z[:, None] - h)
+            ll = -0.5 * np.sum((r[..., None, :] @ s_inv[:, None])[..., 0, :] * r, axis=-1)
+        else:
+            ll = evidence_weight * particle_loglik(x)
         ll = np.sum(np.where(mask[:, None, :], ll, 0.0), axis=-1)
         return x, normalize_log_weights(prior + ll - logq)
 
@@ -484,11 +500,43 @@ class CoopSlam(Estimator):
         out = []
         for v in values:
             pad = np.zeros((len(keys), k) + v.shape[1:])
-            if v.ndim >= 3:
-                pad[...] = np.eye(v.shape[-1]) * 1.0  # harmless covariance padding
+            if v.ndim == 3 and v.shape[1:] == (3, 3):
+                pad[...] = np.eye(3)  # harmless covariance padding
             pad[inverse, slot] = v
             out.append(pad)
         return keys, out, mask, inverse, slot
+
+    def _batch_loglik(self, z, other, other_logw, vehicle_side: bool):
+        """Stochastic-batch integral over the other party's particles (eqs. (27)-(28)).
+
+        Each particle integrates the likelihood of eq. (8) over ``batch_size`` particles drawn
+        at random from the other party, self-normalised by their weights:
+        log sum_j w_j p(z | x, y_j) / sum_j w_j.
+
+        Parameters
+        ----------
+        z : (B, K, 3); other : (B, K, M, 3) particles of the other party (vehicles: VT
+        positions; CVTs: vehicle [x, y, b]); other_logw : (B, K, M)
+        vehicle_side : the updated states are vehicles (else CVT positions)
+        """
+        cfg = self.config
+
+        def loglik(x):  # x (B, N, 3) -> (B, N, K)
+            b, n = x.shape[:2]
+            k, m = other.shape[1], other.shape[2]
+            sel = self.rng.integers(0, m, size=(b, n, k, cfg.batch_size))
+            bi = np.arange(b)[:, None, None, None]
+            ki = np.arange(k)[None, None, :, None]
+            y, lw = other[bi, ki, sel], other_logw[bi, ki, sel]  # (B, N, K, S, ...)
+            zz = z[:, None, :, None, :]
+            if vehicle_side:
+                ant, bias, vt = self._antenna(x)[:, :, None, None, :], x[:, :, None, None, 2], y
+            else:
+                ant, bias, vt = self._antenna(y), y[..., 2], x[:, :, None, None, :]
+            ll = log_likelihood(zz[..., 0], zz[..., 1], zz[..., 2], ant, bias, vt, self.noise)
+            return logsumexp(lw + ll, axis=-1) - logsumexp(lw, axis=-1)
+
+        return loglik
 
     def _joint_update(self, assoc_row, assoc_z, assoc_target) -> None:
         """Joint update of vehicles (eq. 28) and CVTs (eq. 27) from this step's associations.
@@ -506,17 +554,32 @@ class CoopSlam(Estimator):
         t_cov[~is_bs] = self.cvts.cov[assoc_target[~is_bs]]
         v_mean = self.vmean[assoc_row].copy()
         v_cov = self.vcov[assoc_row].copy()
+        batch = cfg.integration == "batch"
+        if batch:  # the particles of the other party, as predicted (before this update)
+            v_parts, v_logw = self.vx[assoc_row].copy(), self.vlogw[assoc_row].copy()
+            nc = cfg.n_cvt_particles
+            t_parts = np.broadcast_to(self.bs, (len(assoc_row), nc, 3)).copy()
+            t_logw = np.full((len(assoc_row), nc), -np.log(nc))
+            t_parts[~is_bs] = self.cvts.x[assoc_target[~is_bs]]
+            t_logw[~is_bs] = self.cvts.logw[assoc_target[~is_bs]]
         # eq. (28): vehicles
-        rows, (z, tm, tc), mask, _, _ = self._pad(assoc_row, [assoc_z, t_mean, t_cov])
+        extra = [t_parts, t_logw] if batch else []
+        rows, padded, mask, _, _ = self._pad(assoc_row, [assoc_z, t_mean, t_cov] + extra)
+        z, tm, tc = padded[:3]
+        loglik = self._batch_loglik(z, padded[3], padded[4], True) if batch else None
         x, lw = self._proposal_update(self.vmean[rows], self.vcov[rows], z, mask,
-                                      self._vehicle_lin(tm, tc), cfg.n_vehicle_particles)
+                                      self._vehicle_lin(tm, tc), cfg.n_vehicle_particles,
+                                      particle_loglik=loglik)
         self.vx[rows], self.vlogw[rows] = x, lw
         # eq. (27): CVTs
         # CVTs learn only from vehicles anchored by their LoS at this step
         cv = (assoc_target >= 0) & np.isin(assoc_row, assoc_row[is_bs])
         if cv.any():
-            keys, (z, vm, vc), mask, _, _ = self._pad(assoc_target[cv], [assoc_z[cv],
-                                                                         v_mean[cv], v_cov[cv]])
+            extra = [v_parts[cv], v_logw[cv]] if batch else []
+            keys, padded, mask, _, _ = self._pad(assoc_target[cv], [assoc_z[cv], v_mean[cv],
+                                                                    v_cov[cv]] + extra)
+            z, vm, vc = padded[:3]
+            loglik = self._batch_loglik(z, padded[3], padded[4], False) if batch else None
             # a small random walk keeps CVTs adaptable (their early estimates come from poorly
             # localised vehicles; without it the first, biased information never fades)
             steps_since = np.maximum(self._step - self.cvts.last_seen[keys], 1)
@@ -524,7 +587,8 @@ class CoopSlam(Estimator):
                                                                                        None] * np.eye(3)
             x, lw = self._proposal_update(self.cvts.mean[keys], prior_cov, z, mask,
                                           self._cvt_lin(vm, vc), cfg.n_cvt_particles,
-                                          cfg.cvt_evidence_weight)
+                                          cfg.cvt_evidence_weight, iterations=1,
+                                          particle_loglik=loglik)
             self.cvts.x[keys], self.cvts.logw[keys] = x, lw
 
     def _resample(self, rows: np.ndarray, cvt_rows: np.ndarray) -> None:
