@@ -16,7 +16,7 @@ import math
 import tomllib
 import types
 import typing
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any, Literal, TypeVar, Union, get_args, get_origin
 
@@ -26,6 +26,7 @@ T = TypeVar("T")
 
 __all__ = [
     "from_mapping",
+    "load_file",
     "load_toml",
     "to_mapping",
     "check_positive",
@@ -35,18 +36,31 @@ __all__ = [
 ]
 
 
-def load_toml(path: str | Path) -> dict[str, Any]:
-    """Parse a TOML file, raising :class:`InputFileError` naming the file on any failure."""
+def load_file(path: str | Path, parse: Callable[[bytes], Any], kind: str) -> Any:
+    """Read and parse a file; any failure is an :class:`InputFileError` naming the file.
+
+    Parameters
+    ----------
+    path : the file
+    parse : bytes -> parsed document (raises ValueError, e.g. a decode error, on bad input)
+    kind : what the file should be ("TOML", "JSON"), for the message
+    """
     path = Path(path)
     try:
-        with path.open("rb") as fh:
-            return tomllib.load(fh)
+        data = path.read_bytes()
     except FileNotFoundError:
         raise InputFileError(f"{path}: file not found") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise InputFileError(f"{path}: invalid TOML: {exc}") from None
     except OSError as exc:
         raise InputFileError(f"{path}: cannot read: {exc}") from None
+    try:
+        return parse(data)
+    except ValueError as exc:
+        raise InputFileError(f"{path}: invalid {kind}: {exc}") from None
+
+
+def load_toml(path: str | Path) -> dict[str, Any]:
+    """Parse a TOML file, raising :class:`InputFileError` naming the file on any failure."""
+    return load_file(path, lambda data: tomllib.loads(data.decode("utf-8")), "TOML")
 
 
 def _type_name(tp: Any) -> str:

@@ -41,6 +41,7 @@ from .configtools import (
     check_positive,
     check_probability,
     from_mapping,
+    load_file,
     load_toml,
     to_mapping,
 )
@@ -1196,15 +1197,7 @@ def _points(value: Any, where: str, path: Path, min_points: int) -> np.ndarray:
 
 
 def _load_json(path: Path) -> Any:
-    try:
-        with path.open(encoding="utf-8") as fh:
-            return json.load(fh)
-    except FileNotFoundError:
-        raise InputFileError(f"{path}: file not found") from None
-    except json.JSONDecodeError as exc:
-        raise InputFileError(f"{path}: invalid JSON: {exc}") from None
-    except OSError as exc:
-        raise InputFileError(f"{path}: cannot read: {exc}") from None
+    return load_file(path, json.loads, "JSON")
 
 
 def _entry_id(entry: Mapping[str, Any], where: str, path: Path, seen: set) -> str:

@@ -26,9 +26,11 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 try:
     from tcse_sumo.traffic.binaries import binary, sumo_env
+    from tcse_sumo.traffic.network import sumocfg_xml
 except ImportError:  # running from a checkout without an installed package
     sys.path.insert(0, str(HERE.parents[1]))
     from tcse_sumo.traffic.binaries import binary, sumo_env
+    from tcse_sumo.traffic.network import sumocfg_xml
 
 NAME = "paper_road"
 ROAD_LENGTH_M = 100.0
@@ -72,17 +74,7 @@ def routes_xml() -> str:
 """
 
 
-SUMOCFG = f"""<?xml version="1.0" encoding="UTF-8"?>
-<configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/sumoConfiguration.xsd">
-    <input>
-        <net-file value="{NAME}.net.xml"/>
-        <route-files value="{NAME}.rou.xml"/>
-    </input>
-    <time>
-        <begin value="0"/>
-    </time>
-</configuration>
-"""
+SUMOCFG = sumocfg_xml(f"{NAME}.net.xml", [f"{NAME}.rou.xml"])
 
 
 def build(out_dir: Path = HERE) -> dict[str, Path]:

@@ -37,9 +37,11 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 try:
     from tcse_sumo.traffic.binaries import binary, sumo_env, tool
+    from tcse_sumo.traffic.network import sumocfg_xml
 except ImportError:  # running from a checkout without an installed package
     sys.path.insert(0, str(ROOT))
     from tcse_sumo.traffic.binaries import binary, sumo_env, tool
+    from tcse_sumo.traffic.network import sumocfg_xml
 
 NAME = "urban_grid"
 BUILDINGS_DIR = ROOT / "buildings" / NAME
@@ -76,17 +78,7 @@ VTYPES = """<?xml version="1.0" encoding="UTF-8"?>
 </additional>
 """
 
-SUMOCFG = f"""<?xml version="1.0" encoding="UTF-8"?>
-<configuration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/sumoConfiguration.xsd">
-    <input>
-        <net-file value="{NAME}.net.xml"/>
-        <route-files value="{NAME}.rou.xml"/>
-    </input>
-    <time>
-        <begin value="0"/>
-    </time>
-</configuration>
-"""
+SUMOCFG = sumocfg_xml(f"{NAME}.net.xml", [f"{NAME}.rou.xml"])
 
 
 def grid_coordinates() -> np.ndarray:

@@ -9,7 +9,7 @@ sumo_home, binary, tool, sumo_env : the SUMO installation of the eclipse-sumo pa
 """
 
 from .binaries import binary, sumo_env, sumo_home, tool
-from .network import RoadNetwork, load_network
+from .network import RoadNetwork, load_network, sumocfg_xml
 from .simulation import SumoConfig, TrafficSimulation
 from .states import VehicleStates
 
@@ -19,6 +19,7 @@ __all__ = [
     "TrafficSimulation",
     "RoadNetwork",
     "load_network",
+    "sumocfg_xml",
     "sumo_home",
     "binary",
     "tool",
