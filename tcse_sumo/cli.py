@@ -94,6 +94,12 @@ def _print_metrics(metrics) -> None:
     for src, s in metrics.position_error_by_source_m.items():
         print(f"{'  position, ' + src:<26}{s.median:>10.3f}{s.mean:>10.3f}{s.p90:>10.3f}"
               f"{s.rmse:>10.3f}{s.count:>10d}")
+    wake = metrics.wakeup
+    if wake.get("newcomers_without_fix"):
+        sync = metrics.clock_bias_error_by_source_m.get("wakeup")
+        print(f"wake-up: {wake['woken_up']} of {wake['newcomers_without_fix']} newcomers without "
+              f"GNSS woken up, {100 * wake['share_woken_within_1s']:.1f}% within 1 s"
+              + (f"; sync error median {sync.median:.3f} m" if sync else ""))
     print(f"coverage {metrics.coverage:.3f} of vehicle-steps, {metrics.vehicles} vehicles"
           + (f" (first {metrics.skip_vehicles} skipped)" if metrics.skip_vehicles else ""))
 

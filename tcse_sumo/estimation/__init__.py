@@ -13,12 +13,13 @@ from ..rundir import RunInfo
 from .base import SOURCES, Estimator, MapEstimate, StepEstimate
 from .coop_slam import ChannelSlam, CoopSlam, CoopSlamConfig
 from .dead_reckoning import DeadReckoning
+from .tcse import Tcse, TcseConfig
 
-__all__ = ["CoopSlam", "ChannelSlam", "CoopSlamConfig", "ESTIMATORS", "make_estimator", "Estimator", "StepEstimate", "MapEstimate", "SOURCES"]
+__all__ = ["CoopSlam", "ChannelSlam", "CoopSlamConfig", "Tcse", "TcseConfig", "ESTIMATORS", "make_estimator", "Estimator", "StepEstimate", "MapEstimate", "SOURCES"]
 
 #: method name -> estimator class
 ESTIMATORS: dict[str, type[Estimator]] = {
-    cls.name: cls for cls in (DeadReckoning, CoopSlam, ChannelSlam)
+    cls.name: cls for cls in (DeadReckoning, CoopSlam, ChannelSlam, Tcse)
 }
 
 

@@ -247,6 +247,7 @@ class CoopSlam(Estimator):
         self.buf_vt = np.zeros((0, 3))
         self.buf_vehicle = np.zeros(0, dtype=object)
         self.buf_step = np.zeros(0, dtype=np.int64)
+        self._woken: set[str] = set()  # vehicles initialised by wake-up at this step
         self.stats = {"associated": 0, "to_bs": 0, "new": 0, "false_alarm": 0,
                       "cvts_created": 0, "cvts_merged": 0, "cvts_pruned": 0}
 
@@ -279,12 +280,21 @@ class CoopSlam(Estimator):
             parts[:, :, :2] = odo.gnss_xy[new_rows][:, None, :] + self.rng.standard_normal(
                 (k, nv, 2)) * noise.sigma_gnss_m
             parts[:, :, 2] = self.rng.standard_normal((k, nv)) * noise.sigma_clock_m
-            self.vid += [odo.vehicles[i] for i in new_rows]
-            self.vx = np.concatenate([self.vx, parts])
-            self.vlogw = np.concatenate([self.vlogw, np.full((k, nv), -np.log(nv))])
-            self.vage = np.concatenate([self.vage, np.zeros(k, dtype=np.int64)])
-            self.vseen += [set() for _ in new_rows]
-            self.vlost = np.concatenate([self.vlost, np.zeros(k, dtype=np.int64)])
+            self._add_vehicles([odo.vehicles[i] for i in new_rows], parts)
+        self._initialise_without_fix(inp)
+
+    def _add_vehicles(self, ids: list[str], parts: np.ndarray) -> None:
+        """Start tracking vehicles from equally weighted particles (k, N_V, 3)."""
+        k, nv = len(ids), self.config.n_vehicle_particles
+        self.vid += list(ids)
+        self.vx = np.concatenate([self.vx, parts])
+        self.vlogw = np.concatenate([self.vlogw, np.full((k, nv), -np.log(nv))])
+        self.vage = np.concatenate([self.vage, np.zeros(k, dtype=np.int64)])
+        self.vseen += [set() for _ in ids]
+        self.vlost = np.concatenate([self.vlost, np.zeros(k, dtype=np.int64)])
+
+    def _initialise_without_fix(self, inp: StepInput) -> None:
+        """Hook for vehicles with no GNSS fix (coop-slam leaves them unknown; tcse wakes them)."""
 
     def _predict(self, rows: np.ndarray, speed: np.ndarray, heading: np.ndarray) -> None:
         """Eq. (26): r_k = r_{k-1} + (v + n_v) t_slot (cos, sin)(alpha + n_alpha) per particle."""
@@ -828,6 +838,10 @@ class CoopSlam(Estimator):
             mean, _ = weighted_mean_cov(self.vx[rows], self.vlogw[rows])
             est[tracked] = mean
         source = np.where(tracked, "slam", "unknown").astype(object)
+        for i, v in enumerate(odo.vehicles.tolist()):
+            if v in self._woken:
+                source[i] = "wakeup"
+        self._woken = set()
         return StepEstimate(inp.step, inp.time_s, odo.vehicles, est[:, 0], est[:, 1], est[:, 2],
                             source)
 

@@ -10,7 +10,9 @@ import numpy as np
 
 from ..errors import RunFormatError
 
-__all__ = ["ErrorStats", "Metrics", "match_estimates", "compute_metrics", "write_metrics"]
+__all__ = [
+    "ErrorStats", "Metrics", "match_estimates", "compute_metrics", "wakeup_summary", "write_metrics",
+]
 
 
 @dataclass(frozen=True)
@@ -52,6 +54,10 @@ class Metrics:
     coverage : fraction of truth rows (vehicle-steps) that have a position estimate
     rows_by_source : number of estimate rows per source
     position_error_by_source_m : position error per source
+    clock_bias_error_by_source_m : clock-bias error per source (``wakeup``: the wake-up
+        synchronisation error)
+    wakeup : newcomers that entered with no position (source ``unknown`` at their first step):
+        how many, how many were woken up, the share woken within 1 s and the median latency
     skip_vehicles : vehicles entering first that were excluded (the paper's convergence point)
     vehicles : vehicles evaluated
     """
@@ -61,6 +67,8 @@ class Metrics:
     coverage: float
     rows_by_source: dict[str, int]
     position_error_by_source_m: dict[str, ErrorStats]
+    clock_bias_error_by_source_m: dict[str, ErrorStats] = field(default_factory=dict)
+    wakeup: dict = field(default_factory=dict)
     skip_vehicles: int = 0
     vehicles: int = 0
     extra: dict = field(default_factory=dict)
@@ -123,6 +131,41 @@ def match_estimates(truth: dict, est: dict) -> dict[str, np.ndarray]:
         "error_m": error,
         "bias_error_m": bias_error,
         "source": source,
+        "time_s": np.asarray(truth["time_s"], dtype=float) if "time_s" in truth else
+        t_step.astype(float),
+    }
+
+
+def wakeup_summary(m: dict[str, np.ndarray], keep: np.ndarray) -> dict:
+    """Newcomers with no position at entry: how many were woken up, and how fast.
+
+    Parameters
+    ----------
+    m : output of :func:`match_estimates`; keep : (R,) bool rows to consider
+    """
+    order = np.lexsort((m["step"], m["vehicle"]))
+    order = order[keep[order]]
+    veh, src, t = m["vehicle"][order], m["source"][order], m["time_s"][order]
+    if veh.size == 0:
+        return {"newcomers_without_fix": 0}
+    starts = np.flatnonzero(np.r_[True, veh[1:] != veh[:-1]])
+    ends = np.r_[starts[1:], veh.size]
+    latencies, blind = [], 0
+    for a, b in zip(starts, ends):
+        if src[a] not in ("unknown", "wakeup"):
+            continue  # positioned at entry (GNSS)
+        blind += 1
+        woke = np.flatnonzero(src[a:b] == "wakeup")
+        latencies.append(t[a + woke[0]] - t[a] if woke.size else np.inf)
+    if not blind:
+        return {"newcomers_without_fix": 0}
+    lat = np.asarray(latencies, dtype=float)
+    done = np.isfinite(lat)
+    return {
+        "newcomers_without_fix": int(blind),
+        "woken_up": int(done.sum()),
+        "share_woken_within_1s": float(np.mean(lat <= 1.0 + 1e-9)),
+        "latency_s_median": float(np.median(lat[done])) if done.any() else float("nan"),
     }
 
 
@@ -149,6 +192,10 @@ def compute_metrics(truth: dict, est: dict, skip_vehicles: int = 0) -> Metrics:
         position_error_by_source_m={
             str(s): ErrorStats.of(err[source == s]) for s in sources if s != "unknown"
         },
+        clock_bias_error_by_source_m={
+            str(s): ErrorStats.of(bias[source == s]) for s in sources if s != "unknown"
+        },
+        wakeup=wakeup_summary(m, keep),
         skip_vehicles=int(skip_vehicles),
         vehicles=int(np.unique(m["vehicle"][keep]).size),
     )

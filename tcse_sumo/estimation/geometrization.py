@@ -1,0 +1,313 @@
+"""Radio geometrization (paper Sec. V): Viterbi reflector decoding and CWLS wake-up positioning.
+
+A newcomer without a position fix measures P paths (ToA with its unknown clock bias, AoA in the
+world frame via its odometry heading). Their virtual transmitters are VT_p = r + kappa(d_p - b,
+theta_p, phi_p), so the *relative* geometry of any three of them, VT_a - VT_b, does not depend
+on the unknown position r: **Viterbi decoding** (eqs. 35-43) matches it against triples of
+mapped points (the base station and the CVTs / reflector image points) along the chain of
+layers V^(d) = (z_d, z_d+1, z_d+2). The clock bias b enters the recast offsets; it is searched
+jointly on a grid (the decoding with the best path probability wins).
+
+With every path linked to a known point, **wake-up positioning and synchronisation** solves the
+TDoA (eqs. 44-45) and AoA (eq. 46) equations jointly (eq. 47) by constrained weighted least
+squares (eqs. 48-51): theta = (chi, delta_1), chi = r - R_1, subject to |chi| = delta_1, solved
+through the Lagrange multiplier eta (the real roots of a polynomial of degree <= 6), the weight
+matrix of eq. (49) rebuilt from the current estimate, iterated to convergence.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import GeometryError
+from .likelihood import NoiseModel
+
+__all__ = ["ViterbiResult", "WakeupResult", "viterbi_decode", "cwls_position", "ordered_triples"]
+
+
+@dataclass(frozen=True)
+class ViterbiResult:
+    """Decoded association of a newcomer's paths.
+
+    Attributes
+    ----------
+    assignment : (P,) int, index into the candidate points of each measurement (input order)
+    bias_m : float, the clock bias of the best decoding (grid value)
+    log_prob : float, log-probability of the best state path (eq. 41, up to a constant)
+    """
+
+    assignment: np.ndarray
+    bias_m: float
+    log_prob: float
+
+
+@dataclass(frozen=True)
+class WakeupResult:
+    """CWLS solution.
+
+    Attributes
+    ----------
+    position : (3,) float [m], r = chi + R_1 (eq. 51)
+    bias_m : float [m], b = d_1 - |chi| (eq. 51)
+    cost : float, the weighted least-squares cost J_LS at the solution
+    iterations : int
+    residual_rms : float, RMS of the measurement residuals in units of their std (ToA, angles)
+    """
+
+    position: np.ndarray
+    bias_m: float
+    cost: float
+    iterations: int
+    residual_rms: float
+
+
+def ordered_triples(n: int) -> np.ndarray:
+    """(U, 3) int, all ordered triples of distinct indices < n (eq. (40): rank(q_u) = 3)."""
+    if n < 3:
+        return np.zeros((0, 3), dtype=np.int64)
+    g = np.array(np.meshgrid(np.arange(n), np.arange(n), np.arange(n), indexing="ij"))
+    t = g.reshape(3, -1).T
+    keep = (t[:, 0] != t[:, 1]) & (t[:, 1] != t[:, 2]) & (t[:, 0] != t[:, 2])
+    return t[keep]
+
+
+def _unit(azimuth: np.ndarray, polar: np.ndarray) -> np.ndarray:
+    s = np.sin(polar)
+    return np.stack([np.cos(azimuth) * s, np.sin(azimuth) * s, np.cos(polar)], axis=-1)
+
+
+def viterbi_decode(
+    z: np.ndarray, points: np.ndarray, sigma_m: float, bias_grid_m: np.ndarray
+) -> ViterbiResult:
+    """Viterbi reflector decoding (eqs. 35-43) with the clock bias searched on a grid.
+
+    Parameters
+    ----------
+    z : (P, 3) float, measurements [toa_m, azimuth_world_rad, polar_rad], P >= 3
+    points : (L, 3) float [m], candidate VT positions (base station, CVTs / image points), L >= 3
+    sigma_m : std of the relative-geometry mismatch varpi of eq. (37) [m]
+    bias_grid_m : (G,) float [m], clock-bias values tried
+
+    Returns
+    -------
+    ViterbiResult (assignment in the input order of z)
+    """
+    z = np.asarray(z, dtype=float)
+    points = np.asarray(points, dtype=float)
+    p, n = z.shape[0], points.shape[0]
+    if p < 3 or n < 3:
+        raise GeometryError(f"Viterbi decoding needs >= 3 paths and >= 3 mapped points, got {p}, {n}")
+    order = np.argsort(z[:, 0], kind="stable")  # layers follow increasing ToA
+    zs = z[order]
+    u = _unit(zs[:, 1], zs[:, 2])  # (P, 3) arrival directions
+    bias = np.asarray(bias_grid_m, dtype=float)
+    # recast offsets o_p(b) = kappa(d_p - b, theta_p, phi_p): (G, P, 3)
+    offsets = (zs[None, :, 0] - bias[:, None])[..., None] * u[None]
+    triples = ordered_triples(n)  # states: (U, 3)
+    diff = points[:, None, :] - points[None, :, :]  # (L, L, 3): R_i - R_j
+    # the relative geometry of state (i, j, k): R_i - R_j, R_j - R_k, R_k - R_i (eq. 37, Delta)
+    q_rel = np.stack([diff[triples[:, 0], triples[:, 1]], diff[triples[:, 1], triples[:, 2]],
+                      diff[triples[:, 2], triples[:, 0]]], axis=1)  # (U, 3, 3)
+    n_layers = p - 2
+    # log emissions b_u(V^(d)) per bias: (G, D, U)
+    log_b = np.empty((len(bias), n_layers, len(triples)))
+    for d in range(n_layers):
+        o = offsets[:, d:d + 3]  # (G, 3, 3)
+        o_rel = np.stack([o[:, 0] - o[:, 1], o[:, 1] - o[:, 2], o[:, 2] - o[:, 0]], axis=1)
+        varpi2 = np.sum((q_rel[None] - o_rel[:, None]) ** 2, axis=(-1, -2))  # (G, U)
+        log_b[:, d] = -0.5 * varpi2 / sigma_m**2  # eq. (37), Gaussian in varpi
+    # Viterbi over layers on the dense (i, j, k) cube; -inf marks invalid (repeated) states
+    neg = -np.inf
+    cube = np.full((len(bias), n, n, n), neg)
+    cube[:, triples[:, 0], triples[:, 1], triples[:, 2]] = log_b[:, 0]  # eq. (40) uniform prior
+    back = []
+    not_same = ~np.eye(n, dtype=bool)  # transition (eq. 39): shared pair, and i != l
+    for d in range(1, n_layers):
+        # delta^(d+1)(j, k, l) = max_i delta^(d)(i, j, k) a + log b(V^(d+1)) (eq. 42)
+        cand = cube[:, :, :, :, None] + np.where(not_same[:, None, None, :], 0.0, neg)
+        best_i = np.argmax(cand, axis=1)  # (G, j, k, l), eq. (43)
+        best = np.take_along_axis(cand, best_i[:, None], axis=1)[:, 0]
+        emis = np.full((len(bias), n, n, n), neg)
+        emis[:, triples[:, 0], triples[:, 1], triples[:, 2]] = log_b[:, d]
+        cube = best + emis
+        back.append(best_i)
+    flat = cube.reshape(len(bias), -1)
+    g = int(np.argmax(flat.max(axis=1)))
+    state = np.unravel_index(int(np.argmax(flat[g])), (n, n, n))  # q_D* (step 3)
+    path = list(state)  # measurements D-1 .. D+1 (0-based: n_layers-1 .. n_layers+1)
+    for d in range(n_layers - 2, -1, -1):  # step 4: backtracking
+        j, k, l_ = path[0], path[1], path[2]
+        i = int(back[d][g, j, k, l_])
+        path.insert(0, i)
+    assignment = np.empty(p, dtype=np.int64)
+    assignment[order] = np.asarray(path, dtype=np.int64)
+    return ViterbiResult(assignment, float(bias[g]), float(flat[g].max()))
+
+
+def _weights(z, vts, theta, noise: NoiseModel, height_sigma_m: float | None) -> np.ndarray:
+    """Inverse covariance of the equation errors N of eq. (47) (eq. 49), first order."""
+    p = z.shape[0]
+    delta1 = max(float(theta[3]), 1e-3)
+    r_p1 = z[:, 0] - z[0, 0]
+    delta = np.maximum(delta1 + r_p1, 1e-3)  # delta_p ~ r_p1 + delta_1
+    sin_phi = np.sin(z[:, 2])
+    rows = 3 * p - 1 + (height_sigma_m is not None)
+    # error sources: ToA (P), azimuth (P), polar (P)
+    jac = np.zeros((rows, 3 * p))
+    # TDoA rows p = 2..P: d e / d d_p = delta_p, d e / d d_1 = -delta_p
+    for i in range(1, p):
+        jac[i - 1, i] = delta[i]
+        jac[i - 1, 0] = -delta[i]
+    # horizontal AoA rows p = 1..P: d e / d theta_p = -delta_p sin(phi_p)
+    base = p - 1
+    for i in range(p):
+        jac[base + i, p + i] = -delta[i] * sin_phi[i]
+    # polar rows: d e / d phi_p = -delta_p sin(phi_p), d e / d d_p = cos(phi_p) (p >= 2)
+    base = 2 * p - 1
+    for i in range(p):
+        jac[base + i, 2 * p + i] = -delta[i] * sin_phi[i]
+        if i > 0:
+            jac[base + i, i] = np.cos(z[i, 2])
+            jac[base + i, 0] = -np.cos(z[i, 2])
+    sig = np.concatenate([np.full(p, noise.sigma_toa_m), np.full(p, noise.sigma_azimuth_rad),
+                          np.full(p, noise.sigma_polar_rad)])
+    cov = (jac * sig**2) @ jac.T
+    if height_sigma_m is not None:
+        cov[-1, -1] = height_sigma_m**2
+    cov += 1e-9 * np.eye(rows)
+    return np.linalg.inv(cov)
+
+
+def _equations(z, vts, antenna_height_m):
+    """A theta = q of eqs. (45)-(47) (with a known-height row when the height is given)."""
+    p = z.shape[0]
+    r1 = vts[0]
+    rel = vts - r1  # R_p - R_1
+    r_p1 = z[:, 0] - z[0, 0]
+    a_rows, q_rows = [], []
+    for i in range(1, p):  # TDoA, eq. (45): (R_p - R_1).chi + r_p1 delta_1 = (|R_p - R_1|^2 - r_p1^2)/2
+        a_rows.append([*rel[i], r_p1[i]])
+        q_rows.append(0.5 * (rel[i] @ rel[i] - r_p1[i] ** 2))
+    s, c = np.sin(z[:, 1]), np.cos(z[:, 1])
+    for i in range(p):  # horizontal AoA: sin(theta)(x - x_p) - cos(theta)(y - y_p) = 0
+        a_rows.append([s[i], -c[i], 0.0, 0.0])
+        q_rows.append(s[i] * rel[i, 0] - c[i] * rel[i, 1])
+    for i in range(p):  # polar AoA: chi_z + cos(phi) delta_1 = z_p - z_1 - r_p1 cos(phi)
+        cp = np.cos(z[i, 2])
+        a_rows.append([0.0, 0.0, 1.0, cp])
+        q_rows.append(rel[i, 2] - r_p1[i] * cp)
+    if antenna_height_m is not None:  # the antenna height is known: chi_z = h - z_1
+        a_rows.append([0.0, 0.0, 1.0, 0.0])
+        q_rows.append(antenna_height_m - r1[2])
+    return np.asarray(a_rows), np.asarray(q_rows)
+
+
+def _constrained_solve(a: np.ndarray, q: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """min (A t - q)^T W (A t - q) s.t. t^T Sigma t = 0, Sigma = diag(1, 1, 1, -1) (eq. 50).
+
+    Lagrange: (A^T W A + eta Sigma) t = A^T W q; with M = L L^T and L^-1 Sigma L^-T = Q Lam Q^T,
+    t(eta) = L^-T Q (I + eta Lam)^-1 Q^T L^-1 A^T W q, and the constraint is a rational function
+    of eta whose numerator is a polynomial of degree <= 6; every real root is a candidate.
+    """
+    sigma = np.diag([1.0, 1.0, 1.0, -1.0])
+    m = a.T @ w @ a + 1e-12 * np.eye(4)
+    rhs = a.T @ w @ q
+    low = np.linalg.cholesky(m)
+    linv = np.linalg.inv(low)
+    lam, qmat = np.linalg.eigh(linv @ sigma @ linv.T)
+    bmat = linv.T @ qmat
+    c = qmat.T @ linv @ rhs
+    g = bmat.T @ sigma @ bmat
+    poly = np.zeros(1)
+    lin = [np.array([lam_i, 1.0]) for lam_i in lam]  # (1 + eta lam_i), highest power first
+    for i in range(4):
+        for j in range(4):
+            term = np.array([g[i, j] * c[i] * c[j]])
+            for k in range(4):
+                if k != i:
+                    term = np.polymul(term, lin[k])
+                if k != j:
+                    term = np.polymul(term, lin[k])
+            poly = np.polyadd(poly, term)
+    roots = np.roots(poly) if np.any(np.abs(poly) > 0) else np.zeros(0)
+    cands = [np.linalg.solve(m, rhs)]  # the unconstrained solution as a fallback
+    for eta in roots[np.abs(roots.imag) < 1e-6 * np.maximum(1.0, np.abs(roots.real))].real:
+        mat = m + eta * sigma
+        if abs(np.linalg.det(mat)) < 1e-12 * abs(np.linalg.det(m)):
+            continue
+        cands.append(np.linalg.solve(mat, rhs))
+
+    def cost(t):
+        r = a @ t - q
+        return float(r @ w @ r)
+
+    def violation(t):
+        return abs(t[:3] @ t[:3] - t[3] ** 2) / max(t[3] ** 2, 1.0)
+
+    feasible = [t for t in cands if t[3] > 0 and violation(t) < 1e-3]
+    pool = feasible or [t for t in cands if t[3] > 0] or cands
+    return min(pool, key=cost)
+
+
+def cwls_position(
+    z: np.ndarray, vts: np.ndarray, noise: NoiseModel, antenna_height_m: float | None = None,
+    max_iter: int = 10, tol_m: float = 1e-4, height_sigma_m: float = 0.01,
+) -> WakeupResult:
+    """Wake-up positioning and synchronisation by separate constrained WLS (eqs. 44-51).
+
+    Parameters
+    ----------
+    z : (P, 3) float, [toa_m, azimuth_world_rad, polar_rad], P >= 3 (the first row is the
+        reference path of eq. 44; pass the shortest ToA first for the best conditioning)
+    vts : (P, 3) float [m], the decoded virtual transmitter of each path
+    noise : NoiseModel
+    antenna_height_m : the known antenna height (adds the row chi_z = h - z_1), or None
+    max_iter, tol_m : iterations of step 3 (W rebuilt by eq. 49) and convergence on chi
+
+    Returns
+    -------
+    WakeupResult
+
+    Raises
+    ------
+    GeometryError
+        fewer than 3 paths, non-finite input, or a singular system
+    """
+    z = np.asarray(z, dtype=float)
+    vts = np.asarray(vts, dtype=float)
+    if z.shape[0] < 3 or vts.shape != (z.shape[0], 3):
+        raise GeometryError(f"wake-up needs >= 3 paths with a VT each, got {z.shape[0]}")
+    if not (np.all(np.isfinite(z)) and np.all(np.isfinite(vts))):
+        raise GeometryError("wake-up got non-finite measurements or VTs")
+    a, q = _equations(z, vts, antenna_height_m)
+    hs = height_sigma_m if antenna_height_m is not None else None
+    w = np.eye(len(q))  # step 0: W = I
+    theta = None
+    it = 0
+    try:
+        for it in range(1, max_iter + 1):
+            new = _constrained_solve(a, q, w)  # steps 1-2
+            if theta is not None and np.linalg.norm(new[:3] - theta[:3]) < tol_m:
+                theta = new
+                break
+            theta = new
+            w = _weights(z, vts, theta, noise, hs)  # step 3: eq. (49)
+    except np.linalg.LinAlgError as exc:
+        raise GeometryError(f"wake-up system is singular ({exc}); the paths' VTs are degenerate")
+    chi = theta[:3]
+    position = chi + vts[0]
+    bias = float(z[0, 0] - np.linalg.norm(chi))  # eq. (51)
+    # residuals of the original measurements at the solution, in units of their std
+    d = vts - position
+    rng = np.linalg.norm(d, axis=1)
+    az = np.arctan2(d[:, 1], d[:, 0])
+    pol = np.arccos(np.clip(d[:, 2] / np.maximum(rng, 1e-9), -1, 1))
+    res = np.concatenate([
+        (z[:, 0] - rng - bias) / noise.sigma_toa_m,
+        np.angle(np.exp(1j * (z[:, 1] - az))) / noise.sigma_azimuth_rad,
+        (z[:, 2] - pol) / noise.sigma_polar_rad,
+    ])
+    r = a @ theta - q
+    return WakeupResult(position, bias, float(r @ w @ r), it, float(np.sqrt(np.mean(res**2))))

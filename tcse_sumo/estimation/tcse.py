@@ -1,0 +1,148 @@
+"""TCSE (work in progress): cooperative SLAM plus radio-geometrization wake-up (paper Sec. V-VI).
+
+``--method tcse`` runs :class:`~tcse_sumo.estimation.coop_slam.CoopSlam` and wakes up
+newcomers that have no GNSS fix: once the map is reliable (at least ``wakeup_min_points``
+mapped points: the base station and CVTs with ``wakeup_min_observations`` associated
+measurements), a newcomer with at least ``wakeup_min_paths`` paths is positioned and
+synchronised by Viterbi reflector decoding and constrained WLS
+(:mod:`.geometrization`); its particles start around that estimate (source ``wakeup``). Until
+then it is reported as ``unknown`` rather than guessed.
+
+Not yet implemented (issue 4): reflective sensing and mapping (FTRL plane learning, edges,
+reflective probability, reflector-CVT association, crossover/mutation sampling); the wake-up
+decodes against CVT positions instead of reflector image points.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..configtools import check_positive
+from ..errors import ConfigError, GeometryError
+from ..geometry import wrap_angle
+from ..rundir import RunInfo, StepInput
+from .coop_slam import CoopSlam, CoopSlamConfig
+from .geometrization import cwls_position, viterbi_decode
+
+__all__ = ["TcseConfig", "Tcse"]
+
+
+@dataclass(frozen=True)
+class TcseConfig(CoopSlamConfig):
+    """coop-slam settings plus the wake-up ones.
+
+    Attributes
+    ----------
+    wakeup_min_paths : a newcomer needs this many paths (the paper: more than three)
+    wakeup_min_points : mapped points (base station included) for the map to count as reliable
+    wakeup_min_observations : associated measurements that make a CVT a mapped point
+    wakeup_sigma_m : std of the relative-geometry mismatch in the Viterbi emission (eq. 37)
+    wakeup_bias_step_m : grid step of the clock-bias search during decoding
+    wakeup_max_rms : accept a solution whose normalised measurement residual RMS is below this
+    wakeup_std_m : std of the particles drawn around an accepted solution (position and bias)
+    wakeup_refine : refine the CWLS solution by maximum likelihood (Gauss-Newton on eq. 8)
+    """
+
+    wakeup_min_paths: int = 4
+    wakeup_min_points: int = 4
+    wakeup_min_observations: int = 200
+    wakeup_sigma_m: float = 1.0
+    wakeup_bias_step_m: float = 0.5
+    wakeup_max_rms: float = 3.0
+    wakeup_std_m: float = 0.5
+    wakeup_refine: bool = True
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if self.wakeup_min_paths < 3 or self.wakeup_min_points < 3:
+            raise ConfigError("wakeup_min_paths and wakeup_min_points must be >= 3")
+        check_positive(self, "wakeup_sigma_m", "wakeup_bias_step_m", "wakeup_max_rms",
+                       "wakeup_std_m")
+
+
+class Tcse(CoopSlam):
+    """coop-slam with wake-up positioning of GNSS-less newcomers (``--method tcse``)."""
+
+    name = "tcse"
+    config_class = TcseConfig
+
+    def __init__(self, info: RunInfo, rng: np.random.Generator,
+                 config: TcseConfig | None = None) -> None:
+        super().__init__(info, rng, config or TcseConfig())
+        sigma = info.noise.sigma_clock_m
+        self._bias_grid = np.arange(-4 * sigma, 4 * sigma + 1e-9, self.config.wakeup_bias_step_m)
+        self.stats.update({"wakeup_attempts": 0, "wakeups": 0})
+
+    def mapped_points(self) -> np.ndarray:
+        """(L, 3): the base station and the CVTs mature enough to decode against."""
+        mature = self.cvts.n_obs >= self.config.wakeup_min_observations
+        return np.concatenate([self.bs[None], self.cvts.mean[mature]])
+
+    def wake_up(self, z: np.ndarray):
+        """Viterbi decoding and CWLS for one newcomer's measurements (P, 3) (world azimuth).
+
+        Returns
+        -------
+        WakeupResult or None when the decoding is inconsistent
+        """
+        cfg = self.config
+        points = self.mapped_points()
+        decoded = viterbi_decode(z, points, cfg.wakeup_sigma_m, self._bias_grid)
+        if len(set(decoded.assignment.tolist())) < len(z):
+            return None  # two paths decoded to one point: not a consistent geometry
+        order = np.argsort(z[:, 0], kind="stable")  # the shortest path is the reference
+        try:
+            sol = cwls_position(z[order], points[decoded.assignment[order]], self.noise,
+                                antenna_height_m=self.h)
+        except GeometryError:
+            return None
+        if not np.isfinite(sol.residual_rms) or sol.residual_rms > cfg.wakeup_max_rms:
+            return None
+        if cfg.wakeup_refine:
+            # refine the closed-form CWLS solution to the maximum-likelihood one: iterated
+            # Gauss-Newton on eq. (8) with the decoded points' uncertainty, a vague prior
+            idx = decoded.assignment
+            tcov = np.zeros((len(idx), 3, 3))
+            mapped = np.flatnonzero(self.cvts.n_obs >= cfg.wakeup_min_observations)
+            cvt_of = idx > 0
+            tcov[cvt_of] = self.cvts.cov[mapped[idx[cvt_of] - 1]]
+            lin = self._vehicle_lin(points[idx][None], tcov[None])
+            prior = np.array([[sol.position[0], sol.position[1], sol.bias_m]])
+            mean, _, _, _ = self._gauss_newton(prior, np.eye(3)[None] * 100.0**2, z[None],
+                                               np.ones((1, len(z)), dtype=bool), lin,
+                                               iterations=5)
+            sol = dataclasses.replace(sol, position=np.array([mean[0, 0], mean[0, 1], self.h]),
+                                      bias_m=float(mean[0, 2]))
+        return sol
+
+    def _initialise_without_fix(self, inp: StepInput) -> None:
+        cfg = self.config
+        odo, meas = inp.odometry, inp.measurements
+        known = set(self.vid)
+        waiting = [i for i, v in enumerate(odo.vehicles.tolist()) if v not in known]
+        if not waiting or len(meas) == 0:
+            return
+        if len(self.mapped_points()) < cfg.wakeup_min_points:
+            return
+        vehicles = meas.vehicles.tolist()
+        for i in waiting:
+            vid = odo.vehicles[i]
+            mine = np.array([j for j, v in enumerate(vehicles) if v == vid], dtype=np.int64)
+            if len(mine) < cfg.wakeup_min_paths:
+                continue  # fewer than 4 usable paths: wait
+            self.stats["wakeup_attempts"] += 1
+            z = np.stack([meas.toa_m[mine], wrap_angle(meas.azimuth_rad[mine] + odo.heading_rad[i]),
+                          meas.polar_rad[mine]], axis=1)
+            sol = self.wake_up(z)
+            if sol is None:
+                continue
+            nv = cfg.n_vehicle_particles
+            parts = np.empty((1, nv, 3))
+            parts[0, :, :2] = sol.position[:2] + self.rng.standard_normal((nv, 2)) * cfg.wakeup_std_m
+            parts[0, :, 2] = sol.bias_m + self.rng.standard_normal(nv) * cfg.wakeup_std_m
+            self._add_vehicles([vid], parts)
+            self._woken.add(vid)
+            self.stats["wakeups"] += 1
