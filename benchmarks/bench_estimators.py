@@ -79,6 +79,11 @@ def main() -> None:
                 "position_error_m": m.position_error_m.__dict__,
                 "clock_bias_error_m": m.clock_bias_error_m.__dict__,
                 "coverage": m.coverage,
+                "position_error_by_source_m": {k: v.__dict__ for k, v in
+                                               m.position_error_by_source_m.items()},
+                "clock_bias_error_by_source_m": {k: v.__dict__ for k, v in
+                                                 m.clock_bias_error_by_source_m.items()},
+                "wakeup": m.wakeup,
                 "ms_per_step": 1e3 * wall / max(res.steps, 1),
                 "real_time_factor": sim.simulated_s / wall,
             }
