@@ -15,7 +15,6 @@ decodes against CVT positions instead of reflector image points.
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -44,6 +43,8 @@ class TcseConfig(CoopSlamConfig):
     wakeup_max_rms : accept a solution whose normalised measurement residual RMS is below this
     wakeup_std_m : std of the particles drawn around an accepted solution (position and bias)
     wakeup_refine : refine the CWLS solution by maximum likelihood (Gauss-Newton on eq. 8)
+    wakeup_snapshots : decoded snapshots (steps with enough paths) combined, through the
+        odometry, before waking a vehicle up: 1 is the paper's single-shot wake-up
     """
 
     wakeup_min_paths: int = 4
@@ -54,9 +55,12 @@ class TcseConfig(CoopSlamConfig):
     wakeup_max_rms: float = 3.0
     wakeup_std_m: float = 0.5
     wakeup_refine: bool = True
+    wakeup_snapshots: int = 5
 
     def __post_init__(self) -> None:
         super().__post_init__()
+        if self.wakeup_snapshots < 1:
+            raise ConfigError(f"wakeup_snapshots must be >= 1, got {self.wakeup_snapshots}")
         if self.wakeup_min_paths < 3 or self.wakeup_min_points < 3:
             raise ConfigError("wakeup_min_paths and wakeup_min_points must be >= 3")
         check_positive(self, "wakeup_sigma_m", "wakeup_bias_step_m", "wakeup_max_rms",
@@ -75,18 +79,20 @@ class Tcse(CoopSlam):
         sigma = info.noise.sigma_clock_m
         self._bias_grid = np.arange(-4 * sigma, 4 * sigma + 1e-9, self.config.wakeup_bias_step_m)
         self.stats.update({"wakeup_attempts": 0, "wakeups": 0})
+        self._pending: dict[str, list] = {}  # decoded snapshots of vehicles waiting to wake
 
     def mapped_points(self) -> np.ndarray:
         """(L, 3): the base station and the CVTs mature enough to decode against."""
         mature = self.cvts.n_obs >= self.config.wakeup_min_observations
         return np.concatenate([self.bs[None], self.cvts.mean[mature]])
 
-    def wake_up(self, z: np.ndarray):
-        """Viterbi decoding and CWLS for one newcomer's measurements (P, 3) (world azimuth).
+    def decode(self, z: np.ndarray):
+        """Viterbi decoding and CWLS for one snapshot of a newcomer (P, 3) (world azimuth).
 
         Returns
         -------
-        WakeupResult or None when the decoding is inconsistent
+        (WakeupResult, decoded points (P, 3), their covariances (P, 3, 3)) or None when the
+        decoding is inconsistent
         """
         cfg = self.config
         points = self.mapped_points()
@@ -101,28 +107,44 @@ class Tcse(CoopSlam):
             return None
         if not np.isfinite(sol.residual_rms) or sol.residual_rms > cfg.wakeup_max_rms:
             return None
-        if cfg.wakeup_refine:
-            # refine the closed-form CWLS solution to the maximum-likelihood one: iterated
-            # Gauss-Newton on eq. (8) with the decoded points' uncertainty, a vague prior
-            idx = decoded.assignment
-            tcov = np.zeros((len(idx), 3, 3))
-            mapped = np.flatnonzero(self.cvts.n_obs >= cfg.wakeup_min_observations)
-            cvt_of = idx > 0
-            tcov[cvt_of] = self.cvts.cov[mapped[idx[cvt_of] - 1]]
-            lin = self._vehicle_lin(points[idx][None], tcov[None])
-            prior = np.array([[sol.position[0], sol.position[1], sol.bias_m]])
-            mean, _, _, _ = self._gauss_newton(prior, np.eye(3)[None] * 100.0**2, z[None],
-                                               np.ones((1, len(z)), dtype=bool), lin,
-                                               iterations=5)
-            sol = dataclasses.replace(sol, position=np.array([mean[0, 0], mean[0, 1], self.h]),
-                                      bias_m=float(mean[0, 2]))
-        return sol
+        idx = decoded.assignment
+        tcov = np.zeros((len(idx), 3, 3))
+        mapped = np.flatnonzero(self.cvts.n_obs >= cfg.wakeup_min_observations)
+        cvt_of = idx > 0
+        tcov[cvt_of] = self.cvts.cov[mapped[idx[cvt_of] - 1]]
+        return sol, points[idx], tcov
+
+    def refine(self, start: np.ndarray, snapshots: list) -> np.ndarray:
+        """Maximum-likelihood (x, y, b) now from one or more decoded snapshots.
+
+        Iterated Gauss-Newton on eq. (8) from the CWLS solution ``start`` (x, y, b) with a vague
+        prior; each snapshot is (z (P, 3), points (P, 3), covariances (P, 3, 3), offset (2,))
+        where offset is the odometry displacement from that snapshot to now: the vehicle was at
+        (x, y) - offset, which is the same as the points shifted by + offset.
+        """
+        z = np.concatenate([snap[0] for snap in snapshots])[None]
+        pts = np.concatenate([snap[1] + np.r_[snap[3], 0.0] for snap in snapshots])[None]
+        cov = np.concatenate([snap[2] for snap in snapshots])[None]
+        lin = self._vehicle_lin(pts, cov)
+        mean, _, _, _ = self._gauss_newton(start[None], np.eye(3)[None] * 100.0**2, z,
+                                           np.ones(z.shape[:2], dtype=bool), lin, iterations=5)
+        return mean[0]
 
     def _initialise_without_fix(self, inp: StepInput) -> None:
         cfg = self.config
         odo, meas = inp.odometry, inp.measurements
         known = set(self.vid)
         waiting = [i for i, v in enumerate(odo.vehicles.tolist()) if v not in known]
+        # forget vehicles that left while waiting; move the stored snapshots with the odometry
+        present = set(odo.vehicles.tolist())
+        self._pending = {v: snaps for v, snaps in self._pending.items() if v in present}
+        for i in waiting:
+            snaps = self._pending.get(odo.vehicles[i])
+            if snaps:
+                step = self.info.slot_s * odo.speed_mps[i] * np.array(
+                    [np.cos(odo.heading_rad[i]), np.sin(odo.heading_rad[i])])
+                for snap in snaps:
+                    snap[3] += step
         if not waiting or len(meas) == 0:
             return
         if len(self.mapped_points()) < cfg.wakeup_min_points:
@@ -136,13 +158,21 @@ class Tcse(CoopSlam):
             self.stats["wakeup_attempts"] += 1
             z = np.stack([meas.toa_m[mine], wrap_angle(meas.azimuth_rad[mine] + odo.heading_rad[i]),
                           meas.polar_rad[mine]], axis=1)
-            sol = self.wake_up(z)
-            if sol is None:
+            out = self.decode(z)
+            if out is None:
                 continue
+            sol, points, tcov = out
+            snaps = self._pending.setdefault(vid, [])
+            snaps.append([z, points, tcov, np.zeros(2)])
+            if len(snaps) < cfg.wakeup_snapshots:
+                continue
+            start = np.array([sol.position[0], sol.position[1], sol.bias_m])
+            est = self.refine(start, snaps) if cfg.wakeup_refine else start
+            del self._pending[vid]
             nv = cfg.n_vehicle_particles
             parts = np.empty((1, nv, 3))
-            parts[0, :, :2] = sol.position[:2] + self.rng.standard_normal((nv, 2)) * cfg.wakeup_std_m
-            parts[0, :, 2] = sol.bias_m + self.rng.standard_normal(nv) * cfg.wakeup_std_m
+            parts[0, :, :2] = est[:2] + self.rng.standard_normal((nv, 2)) * cfg.wakeup_std_m
+            parts[0, :, 2] = est[2] + self.rng.standard_normal(nv) * cfg.wakeup_std_m
             self._add_vehicles([vid], parts)
             self._woken.add(vid)
             self.stats["wakeups"] += 1
