@@ -220,17 +220,18 @@ def _constrained_solve(a: np.ndarray, q: np.ndarray, w: np.ndarray) -> np.ndarra
     bmat = linv.T @ qmat
     c = qmat.T @ linv @ rhs
     g = bmat.T @ sigma @ bmat
-    poly = np.zeros(1)
-    lin = [np.array([lam_i, 1.0]) for lam_i in lam]  # (1 + eta lam_i), highest power first
+    # p_i(eta) = prod_{k != i} (1 + eta lam_k): coefficients, highest power first (4, 4)
+    pmat = np.zeros((4, 4))
     for i in range(4):
-        for j in range(4):
-            term = np.array([g[i, j] * c[i] * c[j]])
-            for k in range(4):
-                if k != i:
-                    term = np.polymul(term, lin[k])
-                if k != j:
-                    term = np.polymul(term, lin[k])
-            poly = np.polyadd(poly, term)
+        coef = np.ones(1)
+        for k in range(4):
+            if k != i:
+                coef = np.convolve(coef, [lam[k], 1.0])
+        pmat[i] = coef
+    # numerator sum_ij g_ij c_i c_j p_i p_j: the anti-diagonal sums of P^T (g c c^T) P
+    outer = pmat.T @ (g * np.outer(c, c)) @ pmat  # (4, 4), entry (a, b) pairs powers a + b
+    flipped = outer[:, ::-1]
+    poly = np.array([np.trace(flipped, offset=k) for k in range(3, -4, -1)])
     roots = np.roots(poly) if np.any(np.abs(poly) > 0) else np.zeros(0)
     cands = [np.linalg.solve(m, rhs)]  # the unconstrained solution as a fallback
     for eta in roots[np.abs(roots.imag) < 1e-6 * np.maximum(1.0, np.abs(roots.real))].real:

@@ -18,13 +18,15 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import linear_sum_assignment
 
 from ..configtools import check_positive
 from ..errors import ConfigError, GeometryError
 from ..geometry import wrap_angle
 from ..rundir import RunInfo, StepInput
 from .coop_slam import CoopSlam, CoopSlamConfig
-from .geometrization import cwls_position, viterbi_decode
+from .gaussian import predict_measurement, wrap_residual
+from .geometrization import WakeupResult, cwls_position, viterbi_decode
 
 __all__ = ["TcseConfig", "Tcse"]
 
@@ -114,6 +116,34 @@ class Tcse(CoopSlam):
         tcov[cvt_of] = self.cvts.cov[mapped[idx[cvt_of] - 1]]
         return sol, points[idx], tcov
 
+    def follow(self, z: np.ndarray, guess: np.ndarray):
+        """Associate a later snapshot by gating against the first one's solution (no decoding).
+
+        ``guess`` is (x, y, b) now (the first solution moved by the odometry); each path takes
+        the mapped point whose predicted (ToA, azimuth, polar) is closest in Mahalanobis
+        distance (an optimal one-to-one assignment). Returns as :meth:`decode`, or None if a
+        path is farther than 5 sigma from every point.
+        """
+        cfg = self.config
+        points = self.mapped_points()
+        ant = np.array([guess[0], guess[1], self.h])
+        hz, _ = predict_measurement(points - ant, jacobian=False)
+        hz[:, 0] += guess[2]
+        spread = np.array([1.0 + self.noise.sigma_toa_m, self.noise.sigma_azimuth_rad + 0.05,
+                           self.noise.sigma_polar_rad + 0.05])  # the guess is ~1 m off
+        r = wrap_residual(z[:, None, :] - hz[None, :, :]) / spread
+        cost = np.sum(r * r, axis=-1)  # (P, L)
+        rows, cols = linear_sum_assignment(cost)
+        if len(rows) < len(z) or np.any(cost[rows, cols] > 25.0 * 3):
+            return None
+        idx = np.empty(len(z), dtype=np.int64)
+        idx[rows] = cols
+        tcov = np.zeros((len(idx), 3, 3))
+        mapped = np.flatnonzero(self.cvts.n_obs >= cfg.wakeup_min_observations)
+        tcov[idx > 0] = self.cvts.cov[mapped[idx[idx > 0] - 1]]
+        sol = WakeupResult(np.array([guess[0], guess[1], self.h]), float(guess[2]), 0.0, 0, 0.0)
+        return sol, points[idx], tcov
+
     def refine(self, start: np.ndarray, snapshots: list) -> np.ndarray:
         """Maximum-likelihood (x, y, b) now from one or more decoded snapshots.
 
@@ -158,15 +188,19 @@ class Tcse(CoopSlam):
             self.stats["wakeup_attempts"] += 1
             z = np.stack([meas.toa_m[mine], wrap_angle(meas.azimuth_rad[mine] + odo.heading_rad[i]),
                           meas.polar_rad[mine]], axis=1)
-            out = self.decode(z)
+            snaps = self._pending.setdefault(vid, [])
+            if snaps:  # the first snapshot fixed the geometry: track it instead of decoding
+                out = self.follow(z, snaps[0][4] + np.r_[snaps[0][3], 0.0])
+            else:
+                out = self.decode(z)
             if out is None:
                 continue
             sol, points, tcov = out
-            snaps = self._pending.setdefault(vid, [])
-            snaps.append([z, points, tcov, np.zeros(2)])
+            start_now = np.array([sol.position[0], sol.position[1], sol.bias_m])
+            snaps.append([z, points, tcov, np.zeros(2), start_now])
             if len(snaps) < cfg.wakeup_snapshots:
                 continue
-            start = np.array([sol.position[0], sol.position[1], sol.bias_m])
+            start = snaps[0][4] + np.r_[snaps[0][3], 0.0]
             est = self.refine(start, snaps) if cfg.wakeup_refine else start
             del self._pending[vid]
             nv = cfg.n_vehicle_particles
