@@ -84,6 +84,7 @@ def main() -> None:
                 "clock_bias_error_by_source_m": {k: v.__dict__ for k, v in
                                                  m.clock_bias_error_by_source_m.items()},
                 "wakeup": m.wakeup,
+                "map": {k: v for k, v in m.extra.get("map", {}).items()},
                 "ms_per_step": 1e3 * wall / max(res.steps, 1),
                 "real_time_factor": sim.simulated_s / wall,
             }

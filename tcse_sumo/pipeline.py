@@ -12,6 +12,7 @@ functions are the library API behind the command line:
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import logging
 import time
@@ -21,9 +22,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .errors import ConfigError
+from .errors import ConfigError, InputFileError
 from .estimation import Estimator, make_estimator
 from .evaluation import Metrics, compute_metrics, write_metrics
+from .evaluation.map_metrics import map_metrics
 from .measurements import MeasurementModel
 from .raytrace import KIND_NAMES, ImageSourceTracer
 from .rundir import (
@@ -31,6 +33,10 @@ from .rundir import (
     RunTablesWriter,
     load_run,
     read_estimates,
+    read_map_json,
+    read_run_info,
+    read_surfaces_json,
+    read_truth,
     read_truth_vehicles,
     write_map_json,
     write_scenario_toml,
@@ -353,8 +359,28 @@ def evaluate(run_dir: str | Path, est_dir: str | Path, skip_vehicles: int = 0) -
     truth_vehicles = read_truth_vehicles(run_dir)
     est = read_estimates(est_dir)
     metrics = compute_metrics(truth_vehicles, est, skip_vehicles=skip_vehicles)
+    map_eval = _evaluate_map(Path(run_dir), Path(est_dir))
+    if map_eval is not None:
+        metrics = dataclasses.replace(metrics, extra={**metrics.extra, "map": map_eval})
     write_metrics(Path(est_dir) / "metrics.json", metrics)
     return metrics
+
+
+def _evaluate_map(run_dir: Path, est_dir: Path) -> dict | None:
+    """Map accuracy when the estimator wrote a map and the run has the truth to judge it."""
+    if not (est_dir / "map.json").is_file() or not (run_dir / "truth" / "surfaces.json").is_file():
+        return None
+    doc = read_map_json(est_dir / "map.json")
+    if not doc["cvts"] and not doc["surfaces"]:
+        return None
+    try:
+        _, paths = read_truth(run_dir)
+    except InputFileError:
+        return None
+    sel = (paths["kind"] != "los") & (paths["kind"] != "clutter") & (paths["detected"] == 1)
+    vts = np.unique(np.round(np.c_[paths["vt_x"], paths["vt_y"], paths["vt_z"]][sel], 6), axis=0)
+    info = read_run_info(run_dir)
+    return map_metrics(doc, read_surfaces_json(run_dir), vts, np.asarray(info.base_station))
 
 
 def run_scenario(

@@ -317,6 +317,12 @@ class CoopSlam(Estimator):
 
     # -- association -----------------------------------------------------------------------
 
+    def _reflective_probability(self, antenna: np.ndarray, p_vis: np.ndarray) -> None:
+        """Hook: replace p_R (V, 1 + C) where a mapped reflector knows better (tcse, eq. 34)."""
+
+    def _after_update(self, assoc_row: np.ndarray, assoc_target: np.ndarray) -> None:
+        """Hook called after the joint update with this step's associations (tcse mapping)."""
+
     def _candidate_mask(self, rows: np.ndarray) -> np.ndarray:
         """(V, 1 + C) bool: which targets (base station, then CVTs) each vehicle may observe."""
         mask = np.ones((len(rows), 1 + len(self.cvts)), dtype=bool)
@@ -364,6 +370,7 @@ class CoopSlam(Estimator):
                 cols = [col_of[c] for c in self.vseen[r] if c in col_of]
                 if cols:
                     p_vis[i, 1 + np.asarray(cols)] = cfg.p_visible_seen
+        self._reflective_probability(ant, p_vis)
         cand = self._candidate_mask(rows)
         p_obs = np.where(cand, self.p_d * p_vis, 0.0)
         log_beta = np.log(np.maximum(p_obs, 1e-300))[..., None] + log_f - self.log_lambda
@@ -822,6 +829,7 @@ class CoopSlam(Estimator):
             self.cvts.n_obs += counts
             self.cvts.last_seen[cvt_rows] = inp.step
         self._resample(rows, cvt_rows)
+        self._after_update(assoc_row, assoc_target)
         self._recover_lost(rows)
         for r in rows:
             self.vseen[r] = seen_now.get(r, set())

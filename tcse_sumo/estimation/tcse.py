@@ -25,7 +25,10 @@ from ..errors import ConfigError, GeometryError
 from ..geometry import wrap_angle
 from ..rundir import RunInfo, StepInput
 from .coop_slam import CoopSlam, CoopSlamConfig
+from .association import bp_association, most_probable_association
 from .gaussian import predict_measurement, wrap_residual
+from .mapping import MappingConfig, Reflector, reflecting_elements, reflective_probabilities
+from .particles import normalize_log_weights, weighted_mean_cov
 from .geometrization import WakeupResult, cwls_position, viterbi_decode
 
 __all__ = ["TcseConfig", "Tcse"]
@@ -45,6 +48,11 @@ class TcseConfig(CoopSlamConfig):
     wakeup_max_rms : accept a solution whose normalised measurement residual RMS is below this
     wakeup_std_m : std of the particles drawn around an accepted solution (position and bias)
     wakeup_refine : refine the CWLS solution by maximum likelihood (Gauss-Newton on eq. 8)
+    mapping : learn reflectors (Sec. IV) and feed them back (Sec. VI)
+    reflector_min_observations : a CVT this mature without a reflector founds one
+    reflector_sigma_m : spread of p(r_n | R_l) in the reflector-CVT association (eqs. 18-19)
+        and the CVT weight update (eq. 23) [m]
+    crossover_alpha, mutation_probability : alpha_C and p_M of eq. (24) (Table I)
     wakeup_snapshots : decoded snapshots (steps with enough paths) combined, through the
         odometry, before waking a vehicle up: 1 is the paper's single-shot wake-up
     """
@@ -58,6 +66,11 @@ class TcseConfig(CoopSlamConfig):
     wakeup_std_m: float = 0.5
     wakeup_refine: bool = True
     wakeup_snapshots: int = 5
+    mapping: bool = True
+    reflector_min_observations: int = 200
+    reflector_sigma_m: float = 0.3
+    crossover_alpha: float = 0.95
+    mutation_probability: float = 0.05
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -82,6 +95,12 @@ class Tcse(CoopSlam):
         self._bias_grid = np.arange(-4 * sigma, 4 * sigma + 1e-9, self.config.wakeup_bias_step_m)
         self.stats.update({"wakeup_attempts": 0, "wakeups": 0})
         self._pending: dict[str, list] = {}  # decoded snapshots of vehicles waiting to wake
+        self.mapping_config = MappingConfig()
+        ratio = info.noise.sigma_toa_m / max(np.deg2rad(info.noise.sigma_aoa_deg), 1e-6)
+        self.lambda_ref = self.mapping_config.lambda_ref_factor * ratio**2  # Table I
+        self.reflectors: list[Reflector] = []
+        self.rho: dict[int, int] = {}  # CVT id -> reflector index (the rho_n of eq. 22)
+        self.stats.update({"reflectors": 0, "elements": 0})
 
     def mapped_points(self) -> np.ndarray:
         """(L, 3): the base station and the CVTs mature enough to decode against."""
@@ -210,3 +229,126 @@ class Tcse(CoopSlam):
             self._add_vehicles([vid], parts)
             self._woken.add(vid)
             self.stats["wakeups"] += 1
+
+    # -- reflective sensing and mapping (Sec. IV) and its feedback (Sec. VI) -----------------
+
+    def _reflective_probability(self, antenna: np.ndarray, p_vis: np.ndarray) -> None:
+        """p_R of eq. (34) from the mapped reflector of each CVT (eqs. 9-13, 20)."""
+        if not self.config.mapping or not self.rho:
+            return
+        cols = [(j, self.rho[int(c)]) for j, c in enumerate(self.cvts.ids.tolist())
+                if int(c) in self.rho]
+        if not cols:
+            return
+        j, l = map(np.asarray, zip(*cols))
+        p_r = reflective_probabilities([self.reflectors[i] for i in l], antenna, self.bs)
+        live = np.array([self.reflectors[i].density_factor() > 0 for i in l])
+        p_vis[:, 1 + j[live]] = p_r[:, live]
+
+    def _after_update(self, assoc_row: np.ndarray, assoc_target: np.ndarray) -> None:
+        cfg = self.config
+        if not cfg.mapping or len(self.cvts) == 0:
+            return
+        step = self._step
+        if step % cfg.cluster_every_steps == 0:
+            self._associate_reflectors()
+        # reflecting elements of this step's paths (Sec. IV-A), per reflector
+        cv = assoc_target >= 0
+        if cv.any():
+            ids = self.cvts.ids[assoc_target[cv]]
+            refl = np.array([self.rho.get(int(c), -1) for c in ids])
+            use = refl >= 0
+            if use.any():
+                mean, _ = weighted_mean_cov(self.vx[assoc_row[cv][use]],
+                                            self.vlogw[assoc_row[cv][use]])
+                ant = self._antenna(mean)
+                pts, th, ph = reflecting_elements(self.cvts.mean[assoc_target[cv][use]], ant,
+                                                  self.bs)
+                for l in np.unique(refl[use]):
+                    sel = refl[use] == l
+                    self.reflectors[l].learn(pts[sel], th[sel], ph[sel])  # eqs. (29)-(30)
+                    self.stats["elements"] += int(sel.sum())
+        if step % cfg.cluster_every_steps == 0:
+            for r in self.reflectors:
+                r.estimate_edge()  # eqs. (31)-(32)
+        self._sampling_strategy(np.unique(assoc_target[cv]) if cv.any() else np.zeros(0, int))
+
+    def _associate_reflectors(self) -> None:
+        """Reflector-CVT association by BP (Sec. III-B, eqs. 17-22); new reflectors."""
+        cfg = self.config
+        mature = np.flatnonzero((self.cvts.n_obs >= cfg.reflector_min_observations)
+                                & (self.cvts.mean[:, 2] > 0.0))  # below ground: ground-type, rho=0
+        if mature.size == 0:
+            return
+        if self.reflectors:
+            images = np.array([r.image_point(self.bs) for r in self.reflectors])  # R_l (eq. 4)
+            d2 = np.sum((self.cvts.mean[mature][:, None] - images[None]) ** 2, axis=-1)
+            var = cfg.reflector_sigma_m**2 + np.trace(self.cvts.cov[mature], axis1=1, axis2=2)[:, None] / 3
+            # xi(gamma_l = n) of eq. (18): Gaussian similarity of the CVT and the image point
+            beta = np.exp(-0.5 * d2 / var) / (2 * np.pi * var) ** 1.5 * 1e3
+            prob, _ = bp_association(beta, np.ones(len(mature)))  # (L, C + 1)
+            best = most_probable_association(prob)  # eq. (22), one CVT per reflector
+            self.rho = {}
+            for l, n in enumerate(best):
+                if n > 0:
+                    self.rho[int(self.cvts.ids[mature[n - 1]])] = l
+        images = np.array([r.image_point(self.bs) for r in self.reflectors]).reshape(-1, 3)
+        for n in mature:
+            cid = int(self.cvts.ids[n])
+            if cid in self.rho:
+                continue
+            near = np.linalg.norm(images - self.cvts.mean[n], axis=1) if len(images) else []
+            if len(near) and near.min() < cfg.merge_distance_m:
+                continue  # its reflector exists (taken by a closer CVT): no duplicate
+            if True:  # a mature CVT that no reflector explains: a new reflector
+                self.reflectors.append(Reflector.from_cvt(self.cvts.mean[n], self.bs,
+                                                          self.mapping_config, self.lambda_ref))
+                self.rho[cid] = len(self.reflectors) - 1
+                self.stats["reflectors"] += 1
+
+    def _sampling_strategy(self, cvt_rows: np.ndarray) -> None:
+        """Weight update (eq. 23) and crossover / mutation (eq. 24) of mapped CVTs' particles."""
+        cfg = self.config
+        nc = cfg.n_cvt_particles
+        rows, images = [], []
+        for c in cvt_rows:
+            l = self.rho.get(int(self.cvts.ids[c]))
+            if l is not None and self.reflectors[l].density_factor() >= 0.5:
+                rows.append(c)
+                images.append(self.reflectors[l].image_point(self.bs))
+        if not rows:
+            return
+        rows, images = np.asarray(rows), np.asarray(images)
+        x = self.cvts.x[rows]  # (B, N, 3)
+        d2 = np.sum((x - images[:, None]) ** 2, axis=-1)
+        lw = normalize_log_weights(self.cvts.logw[rows] - 0.5 * d2 / cfg.reflector_sigma_m**2)
+        w = np.exp(lw)
+        n_eff = np.clip(np.floor(1.0 / np.sum(w**2, axis=1)), 1, nc - 1).astype(int)  # step 1
+        order = np.argsort(-lw, axis=1)  # step 2: by descending weight
+        rank = np.empty_like(order)
+        np.put_along_axis(rank, order, np.arange(nc)[None].repeat(len(rows), 0), axis=1)
+        low = rank >= n_eff[:, None]  # lower-weighted particles
+        partner_rank = (self.rng.random(low.shape) * n_eff[:, None]).astype(int)
+        partner = np.take_along_axis(order, partner_rank, axis=1)  # a higher-weighted one
+        xh = np.take_along_axis(x, partner[..., None], axis=1)
+        mutate = self.rng.random(low.shape) <= cfg.mutation_probability
+        a = cfg.crossover_alpha
+        crossed = np.where(mutate[..., None], a * (2 * xh - x) + (1 - a) * xh,
+                           a * x + (1 - a) * xh)  # step 3, eq. (24)
+        self.cvts.x[rows] = np.where(low[..., None], crossed, x)
+        high_mean = np.log(np.sum(np.where(low, 0.0, w), axis=1) / n_eff)
+        self.cvts.logw[rows] = normalize_log_weights(np.where(low, high_mean[:, None], lw))
+        self.cvts.refresh(rows)
+
+    def finish(self):
+        out = super().finish()
+        surfaces = []
+        for l, r in enumerate(self.reflectors):
+            if r.count == 0:
+                continue
+            surfaces.append({"id": f"reflector{l}", "normal": [float(v) for v in r.normal],
+                             "offset": r.offset, "edge": [[float(v) for v in p] for p in r.edge],
+                             "image_point": [float(v) for v in r.image_point(self.bs)],
+                             "elements": int(r.count)})
+        return type(out)(cvts=out.cvts, surfaces=surfaces)
+

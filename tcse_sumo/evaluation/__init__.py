@@ -1,5 +1,6 @@
 """Evaluation against SUMO ground truth."""
 
+from .map_metrics import gospa, map_metrics
 from .metrics import ErrorStats, Metrics, compute_metrics, match_estimates, write_metrics
 
-__all__ = ["ErrorStats", "Metrics", "compute_metrics", "match_estimates", "write_metrics"]
+__all__ = ["gospa", "map_metrics", "ErrorStats", "Metrics", "compute_metrics", "match_estimates", "write_metrics"]

@@ -1,0 +1,292 @@
+"""Reflective sensing and mapping (paper Sec. IV): reflecting elements, FTRL planes, edges, p_R.
+
+A path recast from a CVT r_n and seen by a vehicle at r_m was reflected on the perpendicular
+bisector of the base station and r_n. Its **reflecting element** (Sec. IV-A, Fig. 3) is the
+reflection point (where the segment r_n -> r_m crosses that plane) and the plane normal
+kappa^-1(x_bs - r_n). Each reflector learns its plane w = (theta, phi, d) online by
+**FTRL-Proximal** with per-coordinate learning rates (eqs. 29-30), gives the image point R_l of
+eq. (4), an **edge** polygon from its elements (eqs. 31-32) and the **reflective probability**
+of eqs. (33)-(34) by ray crossing.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..geometry import reflect_points, wrap_angle
+
+__all__ = ["MappingConfig", "reflecting_elements", "plane_normal", "Reflector",
+           "point_in_polygon_2d", "reflective_probabilities"]
+
+
+@dataclass(frozen=True)
+class MappingConfig:
+    """Table I values and the mapping knobs.
+
+    Attributes
+    ----------
+    l_alpha, l_beta : FTRL per-coordinate learning-rate parameters (eq. 30, Table I), used for
+        the angles theta and phi
+    l_alpha_offset : l_alpha of the plane offset d [m]: with Table I's 1.98e-3 the
+        AdaGrad-style step budget (~ l_alpha sqrt(T)) moves d by ~0.1 m in 3000 updates, so a
+        plane started 0.6 m off stays off (measured in ``test_ftrl_recovers_a_known_plane``)
+    lambda_ref_factor : lambda_ref = factor x (sigma_d / sigma_theta)^2 (Table I: 20)
+    f0 : activation reflective probability of an unreliable reflector (eq. 34)
+    h_scale : H_scale of the reflector density factor
+    edge_directions : number of edge directions V (eq. 32)
+    edge_quantile : in each direction, the edge is this quantile of the elements' distances
+        from the centre within a cone of half the sector (a simplification of the areal-density
+        criterion of eq. 32, whose literal form under-reaches in sectors spanning a corner)
+    max_elements : reflecting elements kept per reflector for the edge (most recent)
+    """
+
+    l_alpha: float = 1.98e-3
+    l_alpha_offset: float = 0.05
+    l_beta: float = 0.99
+    lambda_ref_factor: float = 20.0
+    f0: float = 0.5
+    h_scale: float = 100.0
+    edge_directions: int = 8
+    edge_quantile: float = 0.98
+    max_elements: int = 4000
+
+
+def plane_normal(theta: np.ndarray, phi: np.ndarray) -> np.ndarray:
+    """n = (sin phi cos theta, sin phi sin theta, cos phi) (Sec. II-D)."""
+    return np.stack([np.sin(phi) * np.cos(theta), np.sin(phi) * np.sin(theta), np.cos(phi)],
+                    axis=-1)
+
+
+def reflecting_elements(cvt: np.ndarray, vehicle: np.ndarray, bs: np.ndarray):
+    """Reflecting elements of paths (Sec. IV-A).
+
+    Parameters
+    ----------
+    cvt : (A, 3) VT positions; vehicle : (A, 3) antenna positions; bs : (3,) base station
+
+    Returns
+    -------
+    points : (A, 3) reflection points; theta, phi : (A,) angles of the plane normal
+        kappa^-1(x_bs - r_n) (pointing from the image to the base station, i.e. to the
+        reflecting side)
+    """
+    n = bs[None] - cvt
+    n = n / np.linalg.norm(n, axis=1, keepdims=True)
+    mid = 0.5 * (bs[None] + cvt)
+    d = vehicle - cvt
+    denom = np.einsum("ij,ij->i", d, n)
+    t = np.einsum("ij,ij->i", mid - cvt, n) / np.where(np.abs(denom) > 1e-9, denom, np.nan)
+    points = cvt + t[:, None] * d
+    theta = np.arctan2(n[:, 1], n[:, 0])
+    phi = np.arccos(np.clip(n[:, 2], -1.0, 1.0))
+    return points, theta, phi
+
+
+def point_in_polygon_2d(pt: np.ndarray, poly: np.ndarray) -> np.ndarray:
+    """Ray crossing (eq. 33): odd number of edge crossings of a ray along -x means inside.
+
+    Parameters
+    ----------
+    pt : (..., 2) points; poly : (..., V, 2) polygon vertices (closed implicitly), broadcast
+        against the points' leading axes
+
+    Returns
+    -------
+    (...,) bool
+    """
+    x, y = pt[..., 0:1], pt[..., 1:2]
+    a, b = poly, np.roll(poly, -1, axis=-2)
+    cond = (a[..., 1] > y) != (b[..., 1] > y)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        xc = a[..., 0] + (y - a[..., 1]) * (b[..., 0] - a[..., 0]) / (b[..., 1] - a[..., 1])
+    crossings = np.sum(cond & (xc < x), axis=-1)  # crossings of the ray towards -x
+    return crossings % 2 == 1
+
+
+def reflective_probabilities(reflectors: list, antenna: np.ndarray, bs: np.ndarray) -> np.ndarray:
+    """p_R(1 | x_m; R_l) of eq. (34) for Q antennas and L reflectors at once: (Q, L).
+
+    The potential reflecting point P_ml is where the segment antenna -> R_l crosses the plane;
+    eq. (33) tests it against the edge polygon by ray crossing; eq. (34) blends with f0 by the
+    reflector density factor.
+    """
+    q, l = len(antenna), len(reflectors)
+    out = np.empty((q, l))
+    if l == 0:
+        return out
+    f0 = np.array([r.config.f0 for r in reflectors])
+    f_d = np.array([r.density_factor() for r in reflectors])
+    out[:] = f0
+    live = np.flatnonzero(f_d > 0)
+    if live.size == 0:
+        return out
+    refl = [reflectors[i] for i in live]
+    basis = [r._basis() for r in refl]
+    n = np.array([b[0] for b in basis])
+    u = np.array([b[1] for b in basis])
+    v = np.array([b[2] for b in basis])
+    off = np.array([r.offset for r in refl])
+    img = np.array([r.image_point(bs) for r in refl])
+    edge = np.array([r.edge for r in refl])  # (L', V, 3)
+    d = img[None] - antenna[:, None]  # (Q, L', 3)
+    s0 = antenna @ n.T + off  # (Q, L')
+    denom = np.einsum("qld,ld->ql", d, n)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = -s0 / denom
+    p = antenna[:, None] + t[..., None] * d
+    p2 = np.stack([np.einsum("qld,ld->ql", p, u), np.einsum("qld,ld->ql", p, v)], axis=-1)
+    e2 = np.stack([np.einsum("lvd,ld->lv", edge, u), np.einsum("lvd,ld->lv", edge, v)], axis=-1)
+    inside = point_in_polygon_2d(p2, e2[None]) & (t > 0) & (t < 1)
+    out[:, live] = inside * f_d[live] + f0[live] * (1.0 - f_d[live])
+    return out
+
+
+@dataclass
+class Reflector:
+    """One learned reflecting surface R_l = {R_l, w_l, n_l, Gamma_l, gamma_l}.
+
+    Attributes
+    ----------
+    w : (3,) float, (theta, phi, d) of sin(phi)cos(theta) x + sin(phi)sin(theta) y + cos(phi) z + d = 0
+    z_ftrl, n_ftrl : FTRL state per coordinate (eq. 30)
+    points : (H, 3) recent reflecting points (for the edge); count : H_l, elements seen
+    edge : (V, 3) edge points Gamma_l (empty until estimated)
+    """
+
+    w: np.ndarray
+    config: MappingConfig
+    lambda_ref: float
+    z_ftrl: np.ndarray = field(default=None)
+    n_ftrl: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    points: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    count: int = 0
+    edge: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    _basis_cache: tuple | None = None
+    _density: float = 0.0
+
+    def __post_init__(self) -> None:
+        eta0 = self._alpha / self.config.l_beta
+        if self.z_ftrl is None:
+            self.z_ftrl = -np.asarray(self.w, dtype=float) / eta0  # w_0 = -eta_0 z_0
+
+    @property
+    def _alpha(self) -> np.ndarray:
+        """Per-coordinate l_alpha for (theta, phi, d)."""
+        return np.array([self.config.l_alpha, self.config.l_alpha, self.config.l_alpha_offset])
+
+    @classmethod
+    def from_cvt(cls, cvt: np.ndarray, bs: np.ndarray, config: MappingConfig,
+                 lambda_ref: float) -> "Reflector":
+        """Start from the perpendicular bisector of the base station and the CVT."""
+        n = (bs - cvt) / np.linalg.norm(bs - cvt)
+        d = -float(n @ (0.5 * (bs + cvt)))
+        w = np.array([np.arctan2(n[1], n[0]), np.arccos(np.clip(n[2], -1, 1)), d])
+        return cls(w=w, config=config, lambda_ref=lambda_ref)
+
+    @property
+    def normal(self) -> np.ndarray:
+        return plane_normal(self.w[0], self.w[1])
+
+    @property
+    def offset(self) -> float:
+        return float(self.w[2])
+
+    def image_point(self, bs: np.ndarray) -> np.ndarray:
+        """R_l, the base station mirrored about the plane (eq. 4)."""
+        return reflect_points(bs, self.normal, self.offset)
+
+    def gradient(self, points: np.ndarray, theta_bar: np.ndarray, phi_bar: np.ndarray):
+        """dJ/dw of the loss of eq. (29) over a batch of elements."""
+        th, ph, d = self.w
+        n = plane_normal(th, ph)
+        r = points @ n + d  # point-to-plane residuals
+        dn_dth = np.array([-np.sin(ph) * np.sin(th), np.sin(ph) * np.cos(th), 0.0])
+        dn_dph = np.array([np.cos(ph) * np.cos(th), np.cos(ph) * np.sin(th), -np.sin(ph)])
+        h = len(points)
+        g = np.array([
+            np.sum(r * (points @ dn_dth)) / h + 2 * self.lambda_ref * np.mean(
+                wrap_angle(th - theta_bar)),
+            np.sum(r * (points @ dn_dph)) / h + 2 * self.lambda_ref * np.mean(ph - phi_bar),
+            np.sum(r) / h,
+        ])
+        return g
+
+    def learn(self, points: np.ndarray, theta_bar: np.ndarray, phi_bar: np.ndarray) -> None:
+        """One FTRL-Proximal step (eq. 30, steps 1-2) on a batch of reflecting elements."""
+        cfg = self.config
+        ok = np.all(np.isfinite(points), axis=1)
+        points, theta_bar, phi_bar = points[ok], theta_bar[ok], phi_bar[ok]
+        if len(points) == 0:
+            return
+        g = self.gradient(points, theta_bar, phi_bar)
+        alpha = self._alpha
+        sigma = (np.sqrt(self.n_ftrl + g * g) - np.sqrt(self.n_ftrl)) / alpha
+        self.z_ftrl = self.z_ftrl + g - sigma * self.w
+        self.n_ftrl = self.n_ftrl + g * g
+        eta = alpha / (cfg.l_beta + np.sqrt(self.n_ftrl))
+        self.w = -eta * self.z_ftrl  # w_{t+1,i} = -eta_{t,i} z_{t,i}
+        self.count += len(points)
+        self.points = np.concatenate([self.points, points])[-cfg.max_elements:]
+
+    def _basis(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(n, u, v): the normal and an in-plane basis, refreshed by :meth:`estimate_edge`."""
+        if self._basis_cache is None:
+            self._basis_cache = self._make_basis()
+        return self._basis_cache
+
+    def _make_basis(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        n = self.normal
+        helper = np.array([0.0, 0.0, 1.0]) if abs(n[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
+        u = np.cross(helper, n)
+        u /= np.linalg.norm(u)
+        return n, u, np.cross(n, u)
+
+    def estimate_edge(self) -> None:
+        """Edge points Gamma_l in ``edge_directions`` sectors around the elements' centre."""
+        cfg = self.config
+        if len(self.points) < 3 * cfg.edge_directions:
+            return
+        self._basis_cache = self._make_basis()
+        n, u, v = self._basis_cache
+        proj = self.points - (self.points @ n + self.offset)[:, None] * n  # onto the plane
+        centre = proj.mean(axis=0)
+        rel = proj - centre
+        a, b = rel @ u, rel @ v
+        ang = np.arctan2(b, a)
+        rad = np.hypot(a, b)
+        edges = []
+        width = 2 * np.pi / cfg.edge_directions
+        for k in range(cfg.edge_directions):
+            th = -np.pi + (k + 0.5) * width
+            off = np.abs(wrap_angle(ang - th))
+            # the elements of a narrow cone around the direction (half the sector) keep the
+            # corners of the sector from pushing the edge outwards; the edge is where their
+            # radial density runs out (a high quantile of their distances from the centre)
+            sel = off <= width / 4
+            if sel.sum() < 3:
+                sel = off <= width / 2
+            r = float(np.quantile(rad[sel], cfg.edge_quantile)) if sel.any() else 0.0
+            edges.append(centre + r * (np.cos(th) * u + np.sin(th) * v))
+        self.edge = np.asarray(edges)
+        area = self.area()
+        self._density = 0.0 if self.count <= cfg.h_scale or area <= 0 else float(
+            1.0 - np.exp(-self.count / (cfg.h_scale * area)))
+
+    def area(self) -> float:
+        """Area of the edge polygon [m^2] (0 before the edge exists)."""
+        if len(self.edge) < 3:
+            return 0.0
+        _, u, v = self._basis()
+        p = np.c_[self.edge @ u, self.edge @ v]
+        return 0.5 * abs(np.dot(p[:, 0], np.roll(p[:, 1], -1)) - np.dot(p[:, 1], np.roll(p[:, 0], -1)))
+
+    def density_factor(self) -> float:
+        """f_D(R_l): 0 below H_scale elements, else 1 - exp(-H_l / (H_scale area)); refreshed
+        with the edge (:meth:`estimate_edge`)."""
+        return self._density
+
+    def reflective_probability(self, antenna: np.ndarray, bs: np.ndarray) -> np.ndarray:
+        """p_R(1 | x_m; R_l) of eq. (34) for antenna positions (Q, 3)."""
+        return reflective_probabilities([self], antenna, bs)[:, 0]

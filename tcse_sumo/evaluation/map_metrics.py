@@ -1,0 +1,120 @@
+"""Accuracy of an estimated map (``map.json``) against the truth (surfaces and virtual transmitters)."""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+from shapely.geometry import Point, Polygon
+
+from ..geometry import reflect_points
+
+__all__ = ["gospa", "plane_of_polygon", "map_metrics"]
+
+
+def gospa(est: np.ndarray, truth: np.ndarray, c: float = 2.0, p: float = 2.0) -> dict:
+    """Generalised OSPA (alpha = 2) between two point sets (n, 3) and (m, 3).
+
+    Returns {"gospa", "localisation", "missed", "false", "c", "p"}: the GOSPA distance, the
+    assigned pairs' part, and the numbers of missed and false points.
+    """
+    n, m = len(est), len(truth)
+    if n == 0 and m == 0:
+        return {"gospa": 0.0, "localisation": 0.0, "missed": 0, "false": 0, "c": c, "p": p}
+    if n and m:
+        d = np.linalg.norm(est[:, None] - truth[None], axis=-1)
+        cost = np.minimum(d, c) ** p
+        rows, cols = linear_sum_assignment(cost)
+        ok = d[rows, cols] < c
+        loc = float(np.sum(d[rows, cols][ok] ** p))
+        assigned = int(ok.sum())
+    else:
+        loc, assigned = 0.0, 0
+    missed, false = m - assigned, n - assigned
+    total = (loc + 0.5 * c**p * (missed + false)) ** (1.0 / p)
+    return {"gospa": float(total), "localisation": loc ** (1.0 / p), "missed": int(missed),
+            "false": int(false), "c": c, "p": p}
+
+
+def plane_of_polygon(poly: np.ndarray) -> tuple[np.ndarray, float]:
+    """Unit normal (Newell's method) and offset d (n.x + d = 0) of a planar polygon (V, 3)."""
+    poly = np.asarray(poly, dtype=float)
+    nxt = np.roll(poly, -1, axis=0)
+    n = np.array([
+        np.sum((poly[:, 1] - nxt[:, 1]) * (poly[:, 2] + nxt[:, 2])),
+        np.sum((poly[:, 2] - nxt[:, 2]) * (poly[:, 0] + nxt[:, 0])),
+        np.sum((poly[:, 0] - nxt[:, 0]) * (poly[:, 1] + nxt[:, 1])),
+    ])
+    n /= np.linalg.norm(n)
+    return n, -float(n @ poly.mean(axis=0))
+
+
+def _edge_error(edge: np.ndarray, poly: np.ndarray, n: np.ndarray, d: float) -> float:
+    """Mean distance of estimated edge points to the true facade polygon (0 inside it)."""
+    helper = np.array([0.0, 0.0, 1.0]) if abs(n[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
+    u = np.cross(helper, n)
+    u /= np.linalg.norm(u)
+    v = np.cross(n, u)
+    shape = Polygon(np.c_[poly @ u, poly @ v])
+    out = []
+    for q in edge:
+        off_plane = abs(q @ n + d)
+        in_plane = shape.distance(Point(q @ u, q @ v))
+        out.append(np.hypot(off_plane, in_plane))
+    return float(np.mean(out)) if out else float("nan")
+
+
+def map_metrics(map_doc: dict, surfaces: list[dict], true_vts: np.ndarray, bs: np.ndarray,
+                gospa_c: float = 2.0, gospa_p: float = 2.0) -> dict:
+    """Errors of the estimated reflectors and CVTs.
+
+    Parameters
+    ----------
+    map_doc : ``map.json`` ({"cvts": [...], "surfaces": [...]})
+    surfaces : ``truth/surfaces.json`` (id, polygon)
+    true_vts : (K, 3) the distinct true virtual transmitters of the detected paths (LoS excluded)
+    bs : (3,) base station
+
+    Returns
+    -------
+    dict with per-reflector and mean image-point, normal-angle, offset and edge errors (each
+    reflector matched to the true surface whose image point is nearest) and the GOSPA of the
+    CVT map (c and p stated)
+    """
+    truth = []
+    for s in surfaces:
+        poly = np.asarray(s["polygon"], dtype=float)
+        n, d = plane_of_polygon(poly)
+        truth.append((s["id"], poly, n, d, reflect_points(bs, n, d)))
+    reflectors = []
+    for s in map_doc.get("surfaces", []):
+        n = np.asarray(s["normal"], dtype=float)
+        d = float(s["offset"])
+        img = reflect_points(bs, n, d)
+        if not truth:
+            break
+        dist = [np.linalg.norm(img - t[4]) for t in truth]
+        j = int(np.argmin(dist))
+        tid, poly, tn, td, timg = truth[j]
+        if n @ tn < 0:  # same orientation before comparing offsets
+            tn, td = -tn, -td
+        edge = np.asarray(s.get("edge", []), dtype=float).reshape(-1, 3)
+        reflectors.append({
+            "id": s["id"], "surface": tid, "image_point_error_m": float(dist[j]),
+            "normal_error_deg": float(np.degrees(np.arccos(np.clip(n @ tn, -1.0, 1.0)))),
+            "offset_error_m": float(abs(d - td)),
+            "edge_error_m": _edge_error(edge, poly, tn, td) if len(edge) else float("nan"),
+        })
+
+    def mean(key):
+        vals = [r[key] for r in reflectors if np.isfinite(r[key])]
+        return float(np.mean(vals)) if vals else float("nan")
+
+    cvts = np.array([c["position"] for c in map_doc.get("cvts", [])], dtype=float).reshape(-1, 3)
+    return {
+        "reflectors": reflectors,
+        "image_point_error_m_mean": mean("image_point_error_m"),
+        "normal_error_deg_mean": mean("normal_error_deg"),
+        "offset_error_m_mean": mean("offset_error_m"),
+        "edge_error_m_mean": mean("edge_error_m"),
+        "cvt_gospa": gospa(cvts, np.asarray(true_vts, dtype=float).reshape(-1, 3), gospa_c, gospa_p),
+    }

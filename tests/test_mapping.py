@@ -1,0 +1,111 @@
+"""Reflective sensing and mapping: reflecting elements, FTRL planes, edges, ray crossing, p_R."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tcse_sumo.estimation.mapping import (
+    MappingConfig,
+    Reflector,
+    plane_normal,
+    point_in_polygon_2d,
+    reflecting_elements,
+    reflective_probabilities,
+)
+from tcse_sumo.geometry import reflect_points
+
+BS = np.array([50.0, 0.0, 8.0])
+# a facade y = 15 (normal -y, towards the road), x in [40, 60], z in [0, 20]
+NORMAL = np.array([0.0, -1.0, 0.0])
+OFFSET = 15.0  # n.x + d = 0  <=>  -y + 15 = 0
+IMAGE = reflect_points(BS, NORMAL, OFFSET)
+
+
+def test_reflecting_elements_lie_on_the_bisector_with_the_right_normal():
+    rng = np.random.default_rng(0)
+    veh = np.c_[rng.uniform(0, 100, 50), rng.uniform(-2, 2, 50), np.full(50, 1.5)]
+    pts, th, ph = reflecting_elements(np.repeat(IMAGE[None], 50, 0), veh, BS)
+    np.testing.assert_allclose(pts @ NORMAL + OFFSET, 0.0, atol=1e-9)  # on the facade plane
+    np.testing.assert_allclose(plane_normal(th, ph), np.repeat(NORMAL[None], 50, 0), atol=1e-12)
+    # the reflection point is on the segment image -> vehicle (unfolded path)
+    for p, v in zip(pts, veh):
+        assert np.linalg.norm(IMAGE - p) + np.linalg.norm(p - v) == pytest.approx(
+            np.linalg.norm(IMAGE - v))
+
+
+def test_ftrl_recovers_a_known_plane_from_noisy_points():
+    rng = np.random.default_rng(1)
+    true_n = plane_normal(np.deg2rad(-80.0), np.deg2rad(90.0))
+    true_d = -float(true_n @ np.array([50.0, 15.0, 5.0]))
+    # start from a plane off by 3 degrees and 0.6 m
+    start_n = plane_normal(np.deg2rad(-77.0), np.deg2rad(90.0))
+    refl = Reflector(w=np.array([np.deg2rad(-77.0), np.deg2rad(90.0), true_d + 0.6]),
+                     config=MappingConfig(), lambda_ref=20.0 * (0.2 / np.deg2rad(1.0)) ** 2)
+    del start_n
+    u = np.cross(true_n, [0, 0, 1.0])
+    for _ in range(3000):
+        a, h = rng.uniform(-10, 10, 20), rng.uniform(0, 10, 20)
+        pts = np.array([50.0, 15.0, 0.0]) + a[:, None] * u + h[:, None] * np.array([0, 0, 1.0])
+        pts = pts - (pts @ true_n + true_d)[:, None] * true_n  # on the true plane
+        pts += rng.normal(0, 0.2, pts.shape)  # noisy reflecting points
+        th = np.full(20, np.deg2rad(-80.0)) + rng.normal(0, np.deg2rad(1.0), 20)
+        ph = np.full(20, np.deg2rad(90.0)) + rng.normal(0, np.deg2rad(1.0), 20)
+        refl.learn(pts, th, ph)
+    angle = np.degrees(np.arccos(np.clip(refl.normal @ true_n, -1, 1)))
+    assert angle < 0.5
+    assert abs(refl.offset - true_d) < 0.15
+    assert refl.count == 3000 * 20
+
+
+def test_edge_estimation_recovers_a_known_rectangle():
+    rng = np.random.default_rng(2)
+    refl = Reflector(w=np.array([-np.pi / 2, np.pi / 2, OFFSET]), config=MappingConfig(),
+                     lambda_ref=1.0)
+    # elements uniform on the rectangle x in [40, 60], z in [0, 8] of the facade y = 15
+    pts = np.c_[rng.uniform(40, 60, 3000), np.full(3000, 15.0), rng.uniform(0, 8, 3000)]
+    refl.points, refl.count = pts, 3000
+    refl.estimate_edge()
+    assert refl.edge.shape == (8, 3)
+    np.testing.assert_allclose(refl.edge @ refl.normal + refl.offset, 0.0, atol=1e-9)
+    xs, zs = refl.edge[:, 0], refl.edge[:, 2]
+    assert 39.0 < xs.min() < 41.5 and 58.5 < xs.max() < 61.0
+    assert -0.5 < zs.min() < 1.5 and 6.5 < zs.max() < 8.5
+    assert refl.area() == pytest.approx(20 * 8, rel=0.35)  # an octagon inside the rectangle
+    assert 0 < refl.density_factor() < 1
+
+
+def test_ray_crossing_on_convex_and_concave_polygons():
+    square = np.array([[0, 0], [4, 0], [4, 4], [0, 4]], float)
+    pts = np.array([[2, 2], [5, 2], [-1, 2], [2, -0.1], [3.9, 3.9]], float)
+    assert point_in_polygon_2d(pts, square).tolist() == [True, False, False, False, True]
+    # a concave "U": the notch [1.5, 2.5] x [1, 4] is outside
+    u_shape = np.array([[0, 0], [4, 0], [4, 4], [2.5, 4], [2.5, 1], [1.5, 1], [1.5, 4], [0, 4]],
+                       float)
+    pts = np.array([[2, 3], [0.5, 3], [3.5, 3], [2, 0.5], [5, 0.5]], float)
+    assert point_in_polygon_2d(pts, u_shape).tolist() == [False, True, True, True, False]
+
+
+def test_reflective_probability_blends_the_edge_test_with_f0():
+    refl = Reflector(w=np.array([-np.pi / 2, np.pi / 2, OFFSET]), config=MappingConfig(),
+                     lambda_ref=1.0)
+    # unreliable (no elements): f0 everywhere (eq. 34 with f_D = 0)
+    ant = np.array([[50.0, -1.6, 1.5], [200.0, -1.6, 1.5]])
+    np.testing.assert_allclose(reflective_probabilities([refl], ant, BS)[:, 0], 0.5)
+    rng = np.random.default_rng(3)
+    refl.points = np.c_[rng.uniform(40, 60, 4000), np.full(4000, 15.0), rng.uniform(0, 8, 4000)]
+    refl.count = 4000
+    refl.estimate_edge()
+    p = reflective_probabilities([refl], ant, BS)[:, 0]
+    f_d = refl.density_factor()
+    # at x = 50 the reflection point (x = 50) is on the facade; at x = 200 it is far off it
+    assert p[0] == pytest.approx(f_d + 0.5 * (1 - f_d))
+    assert p[1] == pytest.approx(0.5 * (1 - f_d))
+    np.testing.assert_allclose(refl.reflective_probability(ant, BS), p)
+
+
+def test_image_point_is_the_mirrored_base_station():
+    refl = Reflector.from_cvt(IMAGE, BS, MappingConfig(), 1.0)
+    np.testing.assert_allclose(refl.normal, NORMAL, atol=1e-12)
+    assert refl.offset == pytest.approx(OFFSET)
+    np.testing.assert_allclose(refl.image_point(BS), IMAGE, atol=1e-9)
