@@ -36,6 +36,7 @@ class MappingConfig:
     f0 : activation reflective probability of an unreliable reflector (eq. 34)
     h_scale : H_scale of the reflector density factor
     edge_directions : number of edge directions V (eq. 32)
+    edge_every_steps : the edges (and the density factor) are re-estimated this often
     edge_quantile : in each direction, the edge is this quantile of the elements' distances
         from the centre within a cone of half the sector (a simplification of the areal-density
         criterion of eq. 32, whose literal form under-reaches in sectors spanning a corner)
@@ -50,6 +51,7 @@ class MappingConfig:
     h_scale: float = 100.0
     edge_directions: int = 8
     edge_quantile: float = 0.98
+    edge_every_steps: int = 50
     max_elements: int = 4000
 
 
@@ -164,6 +166,7 @@ class Reflector:
     count: int = 0
     edge: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     _basis_cache: tuple | None = None
+    _image_cache: tuple | None = None
     _density: float = 0.0
 
     def __post_init__(self) -> None:
@@ -194,8 +197,11 @@ class Reflector:
         return float(self.w[2])
 
     def image_point(self, bs: np.ndarray) -> np.ndarray:
-        """R_l, the base station mirrored about the plane (eq. 4)."""
-        return reflect_points(bs, self.normal, self.offset)
+        """R_l, the base station mirrored about the plane (eq. 4); cached until w changes."""
+        key = (self.w.tobytes(), bs.tobytes())
+        if self._image_cache is None or self._image_cache[0] != key:
+            self._image_cache = (key, reflect_points(bs, self.normal, self.offset))
+        return self._image_cache[1]
 
     def gradient(self, points: np.ndarray, theta_bar: np.ndarray, phi_bar: np.ndarray):
         """dJ/dw of the loss of eq. (29) over a batch of elements."""

@@ -268,7 +268,7 @@ class Tcse(CoopSlam):
                     sel = refl[use] == l
                     self.reflectors[l].learn(pts[sel], th[sel], ph[sel])  # eqs. (29)-(30)
                     self.stats["elements"] += int(sel.sum())
-        if step % cfg.cluster_every_steps == 0:
+        if step % self.mapping_config.edge_every_steps == 0:
             for r in self.reflectors:
                 r.estimate_edge()  # eqs. (31)-(32)
         self._sampling_strategy(np.unique(assoc_target[cv]) if cv.any() else np.zeros(0, int))
