@@ -1,4 +1,4 @@
-"""TCSE (work in progress): cooperative SLAM plus radio-geometrization wake-up (paper Sec. V-VI).
+"""TCSE (work in progress): cooperative SLAM with reflective mapping and wake-up (Secs. IV-VI).
 
 ``--method tcse`` runs :class:`~tcse_sumo.estimation.coop_slam.CoopSlam` and wakes up
 newcomers that have no GNSS fix: once the map is reliable (at least ``wakeup_min_points``
@@ -8,9 +8,12 @@ synchronised by Viterbi reflector decoding and constrained WLS
 (:mod:`.geometrization`); its particles start around that estimate (source ``wakeup``). Until
 then it is reported as ``unknown`` rather than guessed.
 
-Not yet implemented (issue 4): reflective sensing and mapping (FTRL plane learning, edges,
-reflective probability, reflector-CVT association, crossover/mutation sampling); the wake-up
-decodes against CVT positions instead of reflector image points.
+Reflective sensing and mapping (:mod:`.mapping`): mature CVTs found reflectors, associated to
+CVTs by BP (eqs. 17-22); reflecting elements train each reflector's plane by FTRL (eqs. 29-30);
+edges and the reflective probability (eqs. 31-34) replace coop-slam's visibility constants in
+the association; reliable reflectors steer their CVTs' particles (eqs. 23-24). The wake-up
+decodes against the mapped CVT positions (with their reflectors' image points they coincide
+once the map has converged).
 """
 
 from __future__ import annotations
@@ -283,10 +286,12 @@ class Tcse(CoopSlam):
         if self.reflectors:
             images = np.array([r.image_point(self.bs) for r in self.reflectors])  # R_l (eq. 4)
             d2 = np.sum((self.cvts.mean[mature][:, None] - images[None]) ** 2, axis=-1)
-            var = cfg.reflector_sigma_m**2 + np.trace(self.cvts.cov[mature], axis1=1, axis2=2)[:, None] / 3
-            # xi(gamma_l = n) of eq. (18): Gaussian similarity of the CVT and the image point
-            beta = np.exp(-0.5 * d2 / var) / (2 * np.pi * var) ** 1.5 * 1e3
-            prob, _ = bp_association(beta, np.ones(len(mature)))  # (L, C + 1)
+            var = cfg.reflector_sigma_m**2 + np.trace(
+                self.cvts.cov[mature], axis1=1, axis2=2)[:, None] / 3
+            # xi(gamma_l = n) of eqs. (18)-(19): Gaussian similarity of the CVT and the image
+            # point, against a new-reflector density of 1e-3 per m^3; eta(rho_n = 0) = 1
+            beta = np.exp(-0.5 * d2 / var) / (2 * np.pi * var) ** 1.5 * 1e3  # (C, L)
+            prob, _ = bp_association(beta, np.ones(len(mature)))  # (L, C + 1), eq. (21)
             best = most_probable_association(prob)  # eq. (22), one CVT per reflector
             self.rho = {}
             for l, n in enumerate(best):
@@ -300,11 +305,11 @@ class Tcse(CoopSlam):
             near = np.linalg.norm(images - self.cvts.mean[n], axis=1) if len(images) else []
             if len(near) and near.min() < cfg.merge_distance_m:
                 continue  # its reflector exists (taken by a closer CVT): no duplicate
-            if True:  # a mature CVT that no reflector explains: a new reflector
-                self.reflectors.append(Reflector.from_cvt(self.cvts.mean[n], self.bs,
-                                                          self.mapping_config, self.lambda_ref))
-                self.rho[cid] = len(self.reflectors) - 1
-                self.stats["reflectors"] += 1
+            # a mature CVT that no reflector explains: a new reflector
+            self.reflectors.append(Reflector.from_cvt(self.cvts.mean[n], self.bs,
+                                                      self.mapping_config, self.lambda_ref))
+            self.rho[cid] = len(self.reflectors) - 1
+            self.stats["reflectors"] += 1
 
     def _sampling_strategy(self, cvt_rows: np.ndarray) -> None:
         """Weight update (eq. 23) and crossover / mutation (eq. 24) of mapped CVTs' particles."""
