@@ -109,3 +109,25 @@ def test_image_point_is_the_mirrored_base_station():
     np.testing.assert_allclose(refl.normal, NORMAL, atol=1e-12)
     assert refl.offset == pytest.approx(OFFSET)
     np.testing.assert_allclose(refl.image_point(BS), IMAGE, atol=1e-9)
+
+
+def test_tcse_maps_the_facades_of_a_quiet_run(paper_config, tmp_path):
+    """With little noise, tcse's reflectors land on the true facades (map metrics)."""
+    from tcse_sumo import pipeline
+    from tcse_sumo.rundir import read_map_json
+    from tcse_sumo.scenario import with_overrides
+
+    config = with_overrides(paper_config, {
+        "noise.sigma_toa_m": 0.02, "noise.sigma_aoa_deg": 0.1, "noise.sigma_heading_deg": 0.1,
+        "noise.sigma_speed_mps": 0.02})
+    pipeline.simulate(config, tmp_path / "run", seconds=90.0, seed=4)
+    pipeline.estimate(tmp_path / "run", tmp_path / "tcse", method="tcse", seed=2)
+    doc = read_map_json(tmp_path / "tcse" / "map.json")
+    assert len(doc["surfaces"]) >= 4
+    metrics = pipeline.evaluate(tmp_path / "run", tmp_path / "tcse")
+    m = metrics.extra["map"]
+    assert m["image_point_error_m_mean"] < 0.5
+    assert m["normal_error_deg_mean"] < 1.0
+    assert len({r["surface"] for r in m["reflectors"]}) == len(m["reflectors"])  # no duplicates
+    # every true VT is in the CVT map, accurately (a few ghost CVTs may remain in a 90 s run)
+    assert m["cvt_gospa"]["missed"] == 0 and m["cvt_gospa"]["localisation"] < 1.0

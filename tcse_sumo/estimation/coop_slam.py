@@ -854,9 +854,12 @@ class CoopSlam(Estimator):
                             source)
 
     def finish(self) -> MapEstimate:
+        """The CVT map: every mature CVT (``mature_observations`` associated measurements);
+        tentative ones are left out."""
+        mature = self.cvts.n_obs >= self.config.mature_observations
         cvts = [
             {"id": f"cvt{int(i)}", "position": [float(v) for v in m]}
-            for i, m in zip(self.cvts.ids, self.cvts.mean)
+            for i, m in zip(self.cvts.ids[mature], self.cvts.mean[mature])
         ]
         return MapEstimate(cvts=cvts, surfaces=[])
 
