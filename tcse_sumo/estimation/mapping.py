@@ -36,6 +36,7 @@ class MappingConfig:
     f0 : activation reflective probability of an unreliable reflector (eq. 34)
     h_scale : H_scale of the reflector density factor
     edge_directions : number of edge directions V (eq. 32)
+    edge_margin_m : the ray-crossing test of eq. (33) uses the edge polygon grown by this [m]
     edge_every_steps : the edges (and the density factor) are re-estimated this often
     edge_quantile : in each direction, the edge is this quantile of the elements' distances
         from the centre within a cone of half the sector (a simplification of the areal-density
@@ -52,6 +53,7 @@ class MappingConfig:
     edge_directions: int = 8
     edge_quantile: float = 0.98
     edge_every_steps: int = 50
+    edge_margin_m: float = 0.0
     max_elements: int = 4000
 
 
@@ -140,6 +142,11 @@ def reflective_probabilities(reflectors: list, antenna: np.ndarray, bs: np.ndarr
     p = antenna[:, None] + t[..., None] * d
     p2 = np.stack([np.einsum("qld,ld->ql", p, u), np.einsum("qld,ld->ql", p, v)], axis=-1)
     e2 = np.stack([np.einsum("lvd,ld->lv", edge, u), np.einsum("lvd,ld->lv", edge, v)], axis=-1)
+    margin = np.array([r.config.edge_margin_m for r in refl])[:, None, None]
+    if np.any(margin > 0):  # grow each polygon outwards by the margin (radially)
+        c2 = e2.mean(axis=1, keepdims=True)
+        rad = np.linalg.norm(e2 - c2, axis=-1, keepdims=True)
+        e2 = c2 + (e2 - c2) * (1.0 + margin / np.maximum(rad, 1e-6))
     inside = point_in_polygon_2d(p2, e2[None]) & (t > 0) & (t < 1)
     out[:, live] = inside * f_d[live] + f0[live] * (1.0 - f_d[live])
     return out

@@ -52,6 +52,11 @@ class TcseConfig(CoopSlamConfig):
     wakeup_std_m : std of the particles drawn around an accepted solution (position and bias)
     wakeup_refine : refine the CWLS solution by maximum likelihood (Gauss-Newton on eq. 8)
     mapping : learn reflectors (Sec. IV) and feed them back (Sec. VI)
+    reflective_feedback : use their reflective probability in the association (eqs. 9-13);
+        off by default: measured on paper_road (600 s, after 300 vehicles) it raises the median
+        error from 0.092 m to 0.130 m (0.111 m with the edges grown by 3 m): the 8-point edges
+        of the reflective regions cut off legitimate reflections near their borders
+    sampling_strategy : steer mapped CVTs' particles by their reflectors (eqs. 23-24)
     reflector_min_observations : a CVT this mature without a reflector founds one
     reflector_sigma_m : spread of p(r_n | R_l) in the reflector-CVT association (eqs. 18-19)
         and the CVT weight update (eq. 23) [m]
@@ -70,6 +75,8 @@ class TcseConfig(CoopSlamConfig):
     wakeup_refine: bool = True
     wakeup_snapshots: int = 5
     mapping: bool = True
+    reflective_feedback: bool = False
+    sampling_strategy: bool = True
     reflector_min_observations: int = 200
     reflector_sigma_m: float = 0.3
     crossover_alpha: float = 0.95
@@ -237,7 +244,7 @@ class Tcse(CoopSlam):
 
     def _reflective_probability(self, antenna: np.ndarray, p_vis: np.ndarray) -> None:
         """p_R of eq. (34) from the mapped reflector of each CVT (eqs. 9-13, 20)."""
-        if not self.config.mapping or not self.rho:
+        if not (self.config.mapping and self.config.reflective_feedback) or not self.rho:
             return
         cols = [(j, self.rho[int(c)]) for j, c in enumerate(self.cvts.ids.tolist())
                 if int(c) in self.rho]
@@ -274,7 +281,8 @@ class Tcse(CoopSlam):
         if step % self.mapping_config.edge_every_steps == 0:
             for r in self.reflectors:
                 r.estimate_edge()  # eqs. (31)-(32)
-        self._sampling_strategy(np.unique(assoc_target[cv]) if cv.any() else np.zeros(0, int))
+        if cfg.sampling_strategy:
+            self._sampling_strategy(np.unique(assoc_target[cv]) if cv.any() else np.zeros(0, int))
 
     def _associate_reflectors(self) -> None:
         """Reflector-CVT association by BP (Sec. III-B, eqs. 17-22); new reflectors."""
