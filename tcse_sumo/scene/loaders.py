@@ -167,24 +167,17 @@ def _parse_number(text: Any) -> float | None:
 
 def _height(path: Path, bid: str, props: Mapping[str, Any], config: BuildingsConfig) -> float:
     """Height [m] from properties: height, else levels x level height, else the default."""
-    raw = props.get(config.height_property)
-    if raw is not None and str(raw).strip() != "":
+    for key, unit, scale in ((config.height_property, " [m]", 1.0),
+                             (config.levels_property, "", config.level_height_m)):
+        raw = props.get(key)
+        if raw is None or str(raw).strip() == "":
+            continue
         value = _parse_number(raw)
         if value is None or value <= 0:
             raise InputFileError(
-                f"{path}: building {bid!r}: {config.height_property} must be a positive number "
-                f"[m], got {raw!r}"
+                f"{path}: building {bid!r}: {key} must be a positive number{unit}, got {raw!r}"
             )
-        return value
-    raw = props.get(config.levels_property)
-    if raw is not None and str(raw).strip() != "":
-        value = _parse_number(raw)
-        if value is None or value <= 0:
-            raise InputFileError(
-                f"{path}: building {bid!r}: {config.levels_property} must be a positive number, "
-                f"got {raw!r}"
-            )
-        return value * config.level_height_m
+        return value * scale
     return config.default_height_m
 
 
