@@ -36,6 +36,7 @@ class MappingConfig:
     f0 : activation reflective probability of an unreliable reflector (eq. 34)
     h_scale : H_scale of the reflector density factor
     edge_directions : number of edge directions V (eq. 32)
+    element_gate_m : reflecting elements farther than this from the current plane are ignored
     edge_margin_m : the ray-crossing test of eq. (33) uses the edge polygon grown by this [m]
     edge_every_steps : the edges (and the density factor) are re-estimated this often
     edge_quantile : in each direction, the edge is this quantile of the elements' distances
@@ -54,6 +55,7 @@ class MappingConfig:
     edge_quantile: float = 0.98
     edge_every_steps: int = 50
     edge_margin_m: float = 0.0
+    element_gate_m: float = 1.0
     max_elements: int = 4000
 
 
@@ -82,6 +84,7 @@ def reflecting_elements(cvt: np.ndarray, vehicle: np.ndarray, bs: np.ndarray):
     d = vehicle - cvt
     denom = np.einsum("ij,ij->i", d, n)
     t = np.einsum("ij,ij->i", mid - cvt, n) / np.where(np.abs(denom) > 1e-9, denom, np.nan)
+    t = np.where((t > 0) & (t < 1), t, np.nan)  # the reflection lies between VT and vehicle
     points = cvt + t[:, None] * d
     theta = np.arctan2(n[:, 1], n[:, 0])
     phi = np.arccos(np.clip(n[:, 2], -1.0, 1.0))
@@ -230,6 +233,9 @@ class Reflector:
         """One FTRL-Proximal step (eq. 30, steps 1-2) on a batch of reflecting elements."""
         cfg = self.config
         ok = np.all(np.isfinite(points), axis=1)
+        # gate: elements far from the current plane belong to another surface (or a wrong
+        # association) and would drag the plane and the edge
+        ok[ok] = np.abs(points[ok] @ self.normal + self.offset) < cfg.element_gate_m
         points, theta_bar, phi_bar = points[ok], theta_bar[ok], phi_bar[ok]
         if len(points) == 0:
             return

@@ -305,6 +305,7 @@ class Tcse(CoopSlam):
             for l, n in enumerate(best):
                 if n > 0:
                     self.rho[int(self.cvts.ids[mature[n - 1]])] = l
+        self._merge_reflectors()
         images = np.array([r.image_point(self.bs) for r in self.reflectors]).reshape(-1, 3)
         for n in mature:
             cid = int(self.cvts.ids[n])
@@ -318,6 +319,26 @@ class Tcse(CoopSlam):
                                                       self.mapping_config, self.lambda_ref))
             self.rho[cid] = len(self.reflectors) - 1
             self.stats["reflectors"] += 1
+
+    def _merge_reflectors(self) -> None:
+        """Reflectors whose image points converged within ``merge_distance_m`` are one surface:
+        keep the one with more elements (CVT links to the other move to it)."""
+        i = 0
+        while i < len(self.reflectors):
+            img = self.reflectors[i].image_point(self.bs)
+            j = i + 1
+            while j < len(self.reflectors):
+                if np.linalg.norm(self.reflectors[j].image_point(self.bs) - img) < self.config.merge_distance_m:
+                    keep, drop = (i, j) if self.reflectors[i].count >= self.reflectors[j].count else (j, i)
+                    self.reflectors[keep].count += self.reflectors[drop].count
+                    self.reflectors[i] = self.reflectors[keep]
+                    del self.reflectors[j]
+                    self.rho = {c: (i if l in (i, j) else (l - 1 if l > j else l))
+                                for c, l in self.rho.items()}
+                    img = self.reflectors[i].image_point(self.bs)
+                else:
+                    j += 1
+            i += 1
 
     def _sampling_strategy(self, cvt_rows: np.ndarray) -> None:
         """Weight update (eq. 23) and crossover / mutation (eq. 24) of mapped CVTs' particles."""
