@@ -317,6 +317,13 @@ class CoopSlam(Estimator):
 
     # -- association -----------------------------------------------------------------------
 
+    def _vt_moments(self) -> tuple[np.ndarray, np.ndarray]:
+        """Where vehicles believe each CVT is: (C, 3) means and (C, 3, 3) covariances.
+
+        coop-slam: the CVT particles' moments; tcse: a mapped reflector's image point instead.
+        """
+        return self.cvts.mean, self.cvts.cov
+
     def _reflective_probability(self, antenna: np.ndarray, p_vis: np.ndarray) -> None:
         """Hook: replace p_R (V, 1 + C) where a mapped reflector knows better (tcse, eq. 34)."""
 
@@ -352,8 +359,9 @@ class CoopSlam(Estimator):
         cfg = self.config
         rows, (zp,), mmask, inverse, slot = self._pad(meas_row, [z])  # (V, K, 3)
         mu, cov = self.vmean[rows], self.vcov[rows]
-        targets = np.concatenate([self.bs[None], self.cvts.mean])  # (N, 3), BS first
-        tcov = np.concatenate([np.zeros((1, 3, 3)), self.cvts.cov])
+        vt_mean, vt_cov = self._vt_moments()
+        targets = np.concatenate([self.bs[None], vt_mean])  # (N, 3), BS first
+        tcov = np.concatenate([np.zeros((1, 3, 3)), vt_cov])
         ant = np.concatenate([mu[:, :2], np.full((len(rows), 1), self.h)], axis=1)
         hz, jac = predict_measurement(targets[None] - ant[:, None])  # (V, N, 3), (V, N, 3, 3)
         hz[..., 0] += mu[:, None, 2]
@@ -567,8 +575,9 @@ class CoopSlam(Estimator):
         is_bs = assoc_target == -2
         t_mean = np.broadcast_to(self.bs, (len(assoc_row), 3)).copy()
         t_cov = np.zeros((len(assoc_row), 3, 3))
-        t_mean[~is_bs] = self.cvts.mean[assoc_target[~is_bs]]
-        t_cov[~is_bs] = self.cvts.cov[assoc_target[~is_bs]]
+        vt_mean, vt_cov = self._vt_moments()
+        t_mean[~is_bs] = vt_mean[assoc_target[~is_bs]]
+        t_cov[~is_bs] = vt_cov[assoc_target[~is_bs]]
         v_mean = self.vmean[assoc_row].copy()
         v_cov = self.vcov[assoc_row].copy()
         batch = cfg.integration == "batch"
@@ -857,9 +866,10 @@ class CoopSlam(Estimator):
         """The CVT map: every mature CVT (``mature_observations`` associated measurements);
         tentative ones are left out."""
         mature = self.cvts.n_obs >= self.config.mature_observations
+        mean, _ = self._vt_moments()
         cvts = [
             {"id": f"cvt{int(i)}", "position": [float(v) for v in m]}
-            for i, m in zip(self.cvts.ids[mature], self.cvts.mean[mature])
+            for i, m in zip(self.cvts.ids[mature], mean[mature])
         ]
         return MapEstimate(cvts=cvts, surfaces=[])
 

@@ -57,6 +57,8 @@ class TcseConfig(CoopSlamConfig):
         error from 0.092 m to 0.130 m (0.111 m with the edges grown by 3 m): the 8-point edges
         of the reflective regions cut off legitimate reflections near their borders
     sampling_strategy : steer mapped CVTs' particles by their reflectors (eqs. 23-24)
+    use_image_points, image_point_std_m : vehicles use a reliable reflector's image point (with
+        this std) in place of its CVT's particle moments
     reflector_min_observations : a CVT this mature without a reflector founds one
     reflector_sigma_m : spread of p(r_n | R_l) in the reflector-CVT association (eqs. 18-19)
         and the CVT weight update (eq. 23) [m]
@@ -76,6 +78,8 @@ class TcseConfig(CoopSlamConfig):
     wakeup_snapshots: int = 5
     mapping: bool = True
     reflective_feedback: bool = False
+    use_image_points: bool = True
+    image_point_std_m: float = 0.1
     sampling_strategy: bool = True
     reflector_min_observations: int = 200
     reflector_sigma_m: float = 0.3
@@ -241,6 +245,22 @@ class Tcse(CoopSlam):
             self.stats["wakeups"] += 1
 
     # -- reflective sensing and mapping (Sec. IV) and its feedback (Sec. VI) -----------------
+
+    def _vt_moments(self) -> tuple[np.ndarray, np.ndarray]:
+        """Vehicles use a reliable reflector's image point R_l (eq. 4) for its CVT (Sec. VI):
+        a plane learned from thousands of reflecting elements locates the VT better than the
+        CVT's particle cloud."""
+        mean, cov = self.cvts.mean, self.cvts.cov
+        if not (self.config.mapping and self.config.use_image_points) or not self.rho:
+            return mean, cov
+        mean, cov = mean.copy(), cov.copy()
+        var = self.config.image_point_std_m**2 * np.eye(3)
+        for j, cid in enumerate(self.cvts.ids.tolist()):
+            l = self.rho.get(int(cid))
+            if l is not None and self.reflectors[l].density_factor() >= 0.5:
+                mean[j] = self.reflectors[l].image_point(self.bs)
+                cov[j] = var
+        return mean, cov
 
     def _reflective_probability(self, antenna: np.ndarray, p_vis: np.ndarray) -> None:
         """p_R of eq. (34) from the mapped reflector of each CVT (eqs. 9-13, 20)."""
