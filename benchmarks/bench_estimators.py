@@ -36,6 +36,18 @@ def parse_value(text: str):
     return {"true": True, "false": False}.get(text.lower(), text)
 
 
+def accepts(method: str, options: dict) -> bool:
+    """Whether ``method``'s config dataclass has every option key (e.g. wake-up keys: tcse)."""
+    import dataclasses
+
+    from tcse_sumo.estimation import ESTIMATORS
+
+    cls = ESTIMATORS[method].config_class
+    if not options or cls is None:
+        return False
+    return set(options) <= {f.name for f in dataclasses.fields(cls)}
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scenario", default="paper_road")
@@ -45,7 +57,8 @@ def main() -> None:
     ap.add_argument("--methods", default="dead-reckoning,channel-slam,coop-slam")
     ap.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE")
     ap.add_argument("--option", action="append", default=[], metavar="KEY=VALUE",
-                    help="an option of coop-slam and channel-slam ([estimator.<method>])")
+                    help="an estimator option ([estimator.<method>]), given to every method "
+                         "that has it")
     ap.add_argument("--quick", action="store_true", help="60 s, no vehicles skipped")
     args = ap.parse_args()
     if args.quick:
@@ -70,7 +83,7 @@ def main() -> None:
         out["steps"] = sim.steps
         for method in args.methods.split(","):
             t0 = time.perf_counter()
-            opts = options if method in ("coop-slam", "channel-slam") else None
+            opts = options if accepts(method, options) else None
             res = pipeline.estimate(f"{tmp}/run", f"{tmp}/{method}", method=method,
                                     seed=args.seed, options=opts)
             wall = time.perf_counter() - t0
