@@ -57,6 +57,9 @@ class TcseConfig(CoopSlamConfig):
         error from 0.092 m to 0.130 m (0.111 m with the edges grown by 3 m): the 8-point edges
         of the reflective regions cut off legitimate reflections near their borders
     sampling_strategy : steer mapped CVTs' particles by their reflectors (eqs. 23-24)
+    sampling_every_steps : the sampling strategy runs on the CVTs observed since its last run
+        this often (every 5 steps saves ~0.5 ms per step but raised the median from 0.084 to
+        0.091 m on paper_road)
     use_image_points, image_point_std_m : vehicles use a reliable reflector's image point (with
         this std) in place of its CVT's particle moments
     reflector_min_observations : a CVT this mature without a reflector founds one
@@ -78,6 +81,7 @@ class TcseConfig(CoopSlamConfig):
     wakeup_snapshots: int = 5
     mapping: bool = True
     reflective_feedback: bool = False
+    sampling_every_steps: int = 1
     use_image_points: bool = True
     image_point_std_m: float = 0.1
     sampling_strategy: bool = True
@@ -114,6 +118,7 @@ class Tcse(CoopSlam):
         self.lambda_ref = self.mapping_config.lambda_ref_factor * ratio**2  # Table I
         self.reflectors: list[Reflector] = []
         self.rho: dict[int, int] = {}  # CVT id -> reflector index (the rho_n of eq. 22)
+        self._sampled: set[int] = set()  # CVT ids observed since the last sampling step
         self.stats.update({"reflectors": 0, "elements": 0})
 
     def mapped_points(self) -> np.ndarray:
@@ -302,7 +307,11 @@ class Tcse(CoopSlam):
             for r in self.reflectors:
                 r.estimate_edge()  # eqs. (31)-(32)
         if cfg.sampling_strategy:
-            self._sampling_strategy(np.unique(assoc_target[cv]) if cv.any() else np.zeros(0, int))
+            self._sampled.update(self.cvts.ids[assoc_target[cv]].tolist())  # ids survive merges
+            if step % cfg.sampling_every_steps == 0:
+                rows = np.flatnonzero(np.isin(self.cvts.ids, list(self._sampled)))
+                self._sampling_strategy(rows)
+                self._sampled = set()
 
     def _associate_reflectors(self) -> None:
         """Reflector-CVT association by BP (Sec. III-B, eqs. 17-22); new reflectors."""
