@@ -480,35 +480,47 @@ class CoopSlam(Estimator):
         ll = np.sum(np.where(mask[:, None, :], ll, 0.0), axis=-1)
         return x, normalize_log_weights(prior + ll - logq)
 
-    def _vehicle_lin(self, targets, tcov):
-        """Linearised measurements of vehicles (x, y, b) towards targets with covariance."""
+    def _linearisation(self, state: str, other_mean: np.ndarray, other_cov: np.ndarray):
+        """Linearised measurement model for a batch of B states and K measurements each.
+
+        Parameters
+        ----------
+        state : "vehicle" (the state is (x, y, b), the other party a VT) or "cvt" (the state
+            is a VT position, the other party a vehicle (x, y, b))
+        other_mean : (B, K, 3), other_cov : (B, K, 3, 3), the other party's Gaussian
+
+        Returns
+        -------
+        lin : x (B, L, 3) -> h (B, L, K, 3), H (B, L, K, 3, 3) wrt the state, and the innovation
+            covariance S = R + J_other P_other J_other^T (B, L, K, 3, 3)
+        """
+
+        def antenna(xyb):
+            return np.concatenate([xyb[..., :2], np.full(xyb.shape[:-1] + (1,), self.h)], axis=-1)
 
         def lin(x, jacobian=True):
-            ant = np.concatenate([x[..., :2], np.full(x.shape[:-1] + (1,), self.h)], axis=-1)
-            h, jac = predict_measurement(targets[:, None] - ant[:, :, None, :], jacobian)
-            h[..., 0] += x[:, :, None, 2]
-            if not jacobian:
-                return h, None, None
-            H = vehicle_jacobian(jac)
-            S = self.R + jac @ tcov[:, None] @ np.swapaxes(jac, -1, -2)
-            return h, H, S
-
-        return lin
-
-    def _cvt_lin(self, vmean, vcov):
-        """Linearised measurements of CVT positions from vehicles with Gaussian uncertainty."""
-        ant = np.concatenate([vmean[..., :2], np.full(vmean.shape[:-1] + (1,), self.h)], axis=-1)
-
-        def lin(x, jacobian=True):
-            h, jac = predict_measurement(x[:, :, None, :] - ant[:, None], jacobian)
-            h[..., 0] += vmean[:, None, :, 2]
+            if state == "vehicle":
+                d, bias = other_mean[:, None] - antenna(x)[:, :, None, :], x[:, :, None, 2]
+            else:
+                d, bias = x[:, :, None, :] - antenna(other_mean)[:, None], other_mean[:, None, :, 2]
+            h, jac = predict_measurement(d, jacobian)
+            h[..., 0] += bias
             if not jacobian:
                 return h, None, None
             hv = vehicle_jacobian(jac)
-            S = self.R + hv @ vcov[:, None] @ np.swapaxes(hv, -1, -2)
-            return h, jac, S
+            h_state, h_other = (hv, jac) if state == "vehicle" else (jac, hv)
+            S = self.R + h_other @ other_cov[:, None] @ np.swapaxes(h_other, -1, -2)
+            return h, h_state, S
 
         return lin
+
+    def _vehicle_lin(self, targets, tcov):
+        """Linearised measurements of vehicles (x, y, b) towards VTs with covariance."""
+        return self._linearisation("vehicle", targets, tcov)
+
+    def _cvt_lin(self, vmean, vcov):
+        """Linearised measurements of CVT positions from vehicles with Gaussian uncertainty."""
+        return self._linearisation("cvt", vmean, vcov)
 
     @staticmethod
     def _pad(groups: np.ndarray, values: list[np.ndarray]):
