@@ -177,6 +177,7 @@ class Reflector:
     edge: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     _basis_cache: tuple | None = None
     _image_cache: tuple | None = None
+    _normal_cache: tuple | None = None
     _density: float = 0.0
 
     def __post_init__(self) -> None:
@@ -200,7 +201,10 @@ class Reflector:
 
     @property
     def normal(self) -> np.ndarray:
-        return plane_normal(self.w[0], self.w[1])
+        """n_l, cached until w changes."""
+        if self._normal_cache is None or self._normal_cache[0] != (self.w[0], self.w[1]):
+            self._normal_cache = ((self.w[0], self.w[1]), plane_normal(self.w[0], self.w[1]))
+        return self._normal_cache[1]
 
     @property
     def offset(self) -> float:
@@ -216,7 +220,7 @@ class Reflector:
     def gradient(self, points: np.ndarray, theta_bar: np.ndarray, phi_bar: np.ndarray):
         """dJ/dw of the loss of eq. (29) over a batch of elements."""
         th, ph, d = self.w
-        n = plane_normal(th, ph)
+        n = self.normal
         r = points @ n + d  # point-to-plane residuals
         dn_dth = np.array([-np.sin(ph) * np.sin(th), np.sin(ph) * np.cos(th), 0.0])
         dn_dph = np.array([np.cos(ph) * np.cos(th), np.cos(ph) * np.sin(th), -np.sin(ph)])
