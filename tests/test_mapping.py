@@ -131,3 +131,28 @@ def test_tcse_maps_the_facades_of_a_quiet_run(paper_config, tmp_path):
     assert len({r["surface"] for r in m["reflectors"]}) == len(m["reflectors"])  # no duplicates
     # every true VT is in the CVT map, accurately (a few ghost CVTs may remain in a 90 s run)
     assert m["cvt_gospa"]["missed"] == 0 and m["cvt_gospa"]["localisation"] < 1.0
+
+
+def test_learn_many_equals_one_reflector_at_a_time():
+    rng = np.random.default_rng(5)
+    cfg = MappingConfig()
+
+    def make():
+        return [Reflector(w=np.array([-np.pi / 2 + 0.01 * k, np.pi / 2, OFFSET + 0.1 * k]),
+                          config=cfg, lambda_ref=50.0) for k in range(3)]
+
+    a, b = make(), make()
+    for _ in range(20):
+        which = rng.integers(0, 3, 30)
+        pts = np.c_[rng.uniform(40, 60, 30), 15.0 + rng.normal(0, 0.3, 30), rng.uniform(0, 8, 30)]
+        th = -np.pi / 2 + rng.normal(0, 0.02, 30)
+        ph = np.pi / 2 + rng.normal(0, 0.02, 30)
+        for k in range(3):
+            a[k].learn(pts[which == k], th[which == k], ph[which == k])
+        from tcse_sumo.estimation.mapping import learn_many
+
+        learn_many(b, which, pts, th, ph)
+    for x, y in zip(a, b):
+        np.testing.assert_allclose(x.w, y.w, rtol=1e-10, atol=1e-12)
+        assert x.count == y.count
+        np.testing.assert_allclose(x.points, y.points)

@@ -18,7 +18,7 @@ import numpy as np
 from ..geometry import reflect_points, wrap_angle
 
 __all__ = ["MappingConfig", "reflecting_elements", "plane_normal", "Reflector",
-           "point_in_polygon_2d", "reflective_probabilities"]
+           "point_in_polygon_2d", "reflective_probabilities", "learn_many"]
 
 
 @dataclass(frozen=True)
@@ -313,3 +313,56 @@ class Reflector:
     def reflective_probability(self, antenna: np.ndarray, bs: np.ndarray) -> np.ndarray:
         """p_R(1 | x_m; R_l) of eq. (34) for antenna positions (Q, 3)."""
         return reflective_probabilities([self], antenna, bs)[:, 0]
+
+
+def learn_many(reflectors: list, which: np.ndarray, points: np.ndarray, theta_bar: np.ndarray,
+               phi_bar: np.ndarray) -> None:
+    """One FTRL-Proximal step (eqs. 29-30) for several reflectors at once.
+
+    Same result as ``reflectors[k].learn(points[which == k], ...)`` for every k, with the
+    gradients of all reflectors computed in one vectorised pass.
+
+    Parameters
+    ----------
+    reflectors : list of Reflector
+    which : (A,) int, the reflector of each element; points : (A, 3); theta_bar, phi_bar : (A,)
+    """
+    if len(points) == 0:
+        return
+    ks = np.unique(which)
+    refl = [reflectors[k] for k in ks]
+    pos = np.searchsorted(ks, which)
+    w = np.array([r.w for r in refl])  # (K, 3)
+    th, ph, d = w[:, 0], w[:, 1], w[:, 2]
+    n = plane_normal(th, ph)  # (K, 3)
+    dn_dth = np.stack([-np.sin(ph) * np.sin(th), np.sin(ph) * np.cos(th), np.zeros_like(th)], -1)
+    dn_dph = np.stack([np.cos(ph) * np.cos(th), np.cos(ph) * np.sin(th), -np.sin(ph)], -1)
+    r = np.einsum("ad,ad->a", points, n[pos]) + d[pos]  # point-to-plane residuals
+    gate = np.array([x.config.element_gate_m for x in refl])[pos]
+    ok = np.all(np.isfinite(points), axis=1) & (np.abs(r) < gate)
+    k_count = np.bincount(pos[ok], minlength=len(ks)).astype(float)
+    h = np.maximum(k_count, 1.0)
+    lam = np.array([x.lambda_ref for x in refl])
+
+    def per(values):
+        return np.bincount(pos[ok], weights=values[ok], minlength=len(ks))
+
+    g = np.stack([
+        per(r * np.einsum("ad,ad->a", points, dn_dth[pos])) / h
+        + 2 * lam * per(wrap_angle(th[pos] - theta_bar)) / h,
+        per(r * np.einsum("ad,ad->a", points, dn_dph[pos])) / h
+        + 2 * lam * per(ph[pos] - phi_bar) / h,
+        per(r) / h,
+    ], axis=1)  # (K, 3): dJ/dw of eq. (29)
+    for i, x in enumerate(refl):
+        if k_count[i] == 0:
+            continue
+        alpha, cfg = x._alpha, x.config
+        sigma = (np.sqrt(x.n_ftrl + g[i] ** 2) - np.sqrt(x.n_ftrl)) / alpha
+        x.z_ftrl = x.z_ftrl + g[i] - sigma * x.w
+        x.n_ftrl = x.n_ftrl + g[i] ** 2
+        x.w = -alpha / (cfg.l_beta + np.sqrt(x.n_ftrl)) * x.z_ftrl  # w = -eta z (eq. 30)
+        mine = ok & (pos == i)
+        x.count += int(k_count[i])
+        x.points = np.concatenate([x.points, points[mine]])[-cfg.max_elements:]
+

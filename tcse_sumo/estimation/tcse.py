@@ -30,7 +30,9 @@ from ..rundir import RunInfo, StepInput
 from .coop_slam import CoopSlam, CoopSlamConfig
 from .association import bp_association, most_probable_association
 from .gaussian import predict_measurement, wrap_residual
-from .mapping import MappingConfig, Reflector, reflecting_elements, reflective_probabilities
+from .mapping import (
+    MappingConfig, Reflector, learn_many, reflecting_elements, reflective_probabilities,
+)
 from .particles import normalize_log_weights, weighted_mean_cov
 from .geometrization import WakeupResult, cwls_position, viterbi_decode
 
@@ -299,10 +301,8 @@ class Tcse(CoopSlam):
                 ant = self._antenna(mean)
                 pts, th, ph = reflecting_elements(self.cvts.mean[assoc_target[cv][use]], ant,
                                                   self.bs)
-                for l in np.unique(refl[use]):
-                    sel = refl[use] == l
-                    self.reflectors[l].learn(pts[sel], th[sel], ph[sel])  # eqs. (29)-(30)
-                    self.stats["elements"] += int(sel.sum())
+                learn_many(self.reflectors, refl[use], pts, th, ph)  # eqs. (29)-(30)
+                self.stats["elements"] += int(use.sum())
         if step % self.mapping_config.edge_every_steps == 0:
             for r in self.reflectors:
                 r.estimate_edge()  # eqs. (31)-(32)
