@@ -68,6 +68,11 @@ class TcseConfig(CoopSlamConfig):
     reflector_sigma_m : spread of p(r_n | R_l) in the reflector-CVT association (eqs. 18-19)
         and the CVT weight update (eq. 23) [m]
     crossover_alpha, mutation_probability : alpha_C and p_M of eq. (24) (Table I)
+    wakeup_with_gnss : also position newcomers that have a GNSS fix by radio geometrization
+        (single snapshot) and start them from it when it agrees with the fix; off by default:
+        on paper_road (600 s, after 300 vehicles) it gave a median of 0.090 m vs 0.084 m and a
+        mean clock-bias error of 0.172 m vs 0.129 m, the single-shot errors outweighing the gain
+        over the 5 m prior that the LoS-conditioned association already collapses
     wakeup_snapshots : decoded snapshots (steps with enough paths) combined, through the
         odometry, before waking a vehicle up: 1 is the paper's single-shot wake-up
     """
@@ -81,6 +86,7 @@ class TcseConfig(CoopSlamConfig):
     wakeup_std_m: float = 0.5
     wakeup_refine: bool = True
     wakeup_snapshots: int = 5
+    wakeup_with_gnss: bool = False
     mapping: bool = True
     reflective_feedback: bool = False
     sampling_every_steps: int = 1
@@ -199,6 +205,44 @@ class Tcse(CoopSlam):
         mean, _, _, _ = self._gauss_newton(start[None], np.eye(3)[None] * 100.0**2, z,
                                            np.ones(z.shape[:2], dtype=bool), lin, iterations=5)
         return mean[0]
+
+    def _sync_vehicles(self, inp: StepInput) -> None:
+        """As coop-slam; with ``wakeup_with_gnss``, a newcomer that has a GNSS fix is also
+        positioned by radio geometrization when the map is reliable, and starts from that
+        (sub-metre) solution instead of the 5 m GNSS prior if the two agree within 3 sigma_G."""
+        known = set(self.vid)
+        super()._sync_vehicles(inp)
+        cfg = self.config
+        if not cfg.wakeup_with_gnss or len(inp.measurements) == 0:
+            return
+        new = [i for i, v in enumerate(self.vid) if v not in known and v not in self._woken]
+        if not new or len(self.mapped_points()) < cfg.wakeup_min_points:
+            return
+        odo, meas = inp.odometry, inp.measurements
+        heading = dict(zip(odo.vehicles.tolist(), odo.heading_rad.tolist()))
+        fix = dict(zip(odo.vehicles.tolist(), odo.gnss_xy.tolist()))
+        vehicles = meas.vehicles.tolist()
+        nv = cfg.n_vehicle_particles
+        for r in new:
+            vid = self.vid[r]
+            mine = np.array([j for j, v in enumerate(vehicles) if v == vid], dtype=np.int64)
+            if len(mine) < cfg.wakeup_min_paths:
+                continue
+            z = np.stack([meas.toa_m[mine], wrap_angle(meas.azimuth_rad[mine] + heading[vid]),
+                          meas.polar_rad[mine]], axis=1)
+            out = self.decode(z)
+            if out is None:
+                continue
+            sol, points, tcov = out
+            est = np.array([sol.position[0], sol.position[1], sol.bias_m])
+            if cfg.wakeup_refine:
+                est = self.refine(est, [[z, points, tcov, np.zeros(2)]])
+            if np.hypot(*(est[:2] - np.asarray(fix[vid]))) > 3 * self.info.noise.sigma_gnss_m:
+                continue  # the radio solution contradicts the fix: keep the GNSS prior
+            self.vx[r, :, :2] = est[:2] + self.rng.standard_normal((nv, 2)) * cfg.wakeup_std_m
+            self.vx[r, :, 2] = est[2] + self.rng.standard_normal(nv) * cfg.wakeup_std_m
+            self.vlogw[r] = -np.log(nv)
+            self.stats["gnss_wakeups"] = self.stats.get("gnss_wakeups", 0) + 1
 
     def _initialise_without_fix(self, inp: StepInput) -> None:
         cfg = self.config
