@@ -156,3 +156,17 @@ def test_learn_many_equals_one_reflector_at_a_time():
         np.testing.assert_allclose(x.w, y.w, rtol=1e-10, atol=1e-12)
         assert x.count == y.count
         np.testing.assert_allclose(x.points, y.points)
+
+
+def test_hull_edges_follow_the_region():
+    rng = np.random.default_rng(6)
+    refl = Reflector(w=np.array([-np.pi / 2, np.pi / 2, OFFSET]),
+                     config=MappingConfig(edge_method="hull"), lambda_ref=1.0)
+    refl.points = np.c_[rng.uniform(40, 60, 3000), np.full(3000, 15.0), rng.uniform(0, 8, 3000)]
+    refl.count = 3000
+    refl.estimate_edge()
+    assert len(refl.edge) > 8
+    assert refl.area() == pytest.approx(160.0, rel=0.1)
+    ant = np.array([[50.0, -1.6, 1.5], [200.0, -1.6, 1.5]])
+    p = reflective_probabilities([refl], ant, BS)[:, 0]
+    assert p[0] > 0.9 and p[1] < 0.1

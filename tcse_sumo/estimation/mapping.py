@@ -38,6 +38,8 @@ class MappingConfig:
     edge_directions : number of edge directions V (eq. 32)
     element_gate_m : reflecting elements farther than this from the current plane are ignored
     edge_margin_m : the ray-crossing test of eq. (33) uses the edge polygon grown by this [m]
+    edge_method : "directions" (the paper's V edge points) or "hull" (a concave hull of the
+        elements, shapely.concave_hull with ``hull_ratio``)
     edge_every_steps : the edges (and the density factor) are re-estimated this often
     edge_quantile : in each direction, the edge is this quantile of the elements' distances
         from the centre within a cone of half the sector (a simplification of the areal-density
@@ -54,6 +56,8 @@ class MappingConfig:
     edge_directions: int = 8
     edge_quantile: float = 0.98
     edge_every_steps: int = 50
+    edge_method: str = "directions"
+    hull_ratio: float = 0.3
     edge_margin_m: float = 0.0
     element_gate_m: float = 1.0
     max_elements: int = 4000
@@ -136,7 +140,9 @@ def reflective_probabilities(reflectors: list, antenna: np.ndarray, bs: np.ndarr
     v = np.array([b[2] for b in basis])
     off = np.array([r.offset for r in refl])
     img = np.array([r.image_point(bs) for r in refl])
-    edge = np.array([r.edge for r in refl])  # (L', V, 3)
+    v_max = max(len(r.edge) for r in refl)  # pad by repeating the last vertex (no crossing)
+    edge = np.array([np.concatenate([r.edge, np.repeat(r.edge[-1:], v_max - len(r.edge), 0)])
+                     for r in refl])  # (L', V, 3)
     d = img[None] - antenna[:, None]  # (Q, L', 3)
     s0 = antenna @ n.T + off  # (Q, L')
     denom = np.einsum("qld,ld->ql", d, n)
@@ -279,6 +285,18 @@ class Reflector:
         a, b = rel @ u, rel @ v
         ang = np.arctan2(b, a)
         rad = np.hypot(a, b)
+        if cfg.edge_method == "hull":
+            import shapely
+            from shapely.geometry import MultiPoint
+
+            hull = shapely.concave_hull(MultiPoint(np.c_[a, b]), ratio=cfg.hull_ratio)
+            if hull.geom_type == "Polygon" and hull.area > 0:
+                ring = np.asarray(hull.exterior.coords)[:-1]
+                self.edge = centre + ring[:, :1] * u + ring[:, 1:2] * v
+                area = self.area()
+                self._density = 0.0 if self.count <= cfg.h_scale or area <= 0 else float(
+                    1.0 - np.exp(-self.count / (cfg.h_scale * area)))
+                return
         edges = []
         width = 2 * np.pi / cfg.edge_directions
         for k in range(cfg.edge_directions):
