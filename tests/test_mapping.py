@@ -169,4 +169,5 @@ def test_hull_edges_follow_the_region():
     assert refl.area() == pytest.approx(160.0, rel=0.1)
     ant = np.array([[50.0, -1.6, 1.5], [200.0, -1.6, 1.5]])
     p = reflective_probabilities([refl], ant, BS)[:, 0]
-    assert p[0] > 0.9 and p[1] < 0.1
+    f_d = refl.density_factor()
+    assert p[0] == pytest.approx(f_d + 0.5 * (1 - f_d)) and p[1] == pytest.approx(0.5 * (1 - f_d))
