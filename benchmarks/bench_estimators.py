@@ -15,13 +15,11 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import sys
 import tempfile
 import time
 
-os.environ.setdefault("OMP_NUM_THREADS", "1")
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+import _common  # noqa: E402,F401  (sets the BLAS / OpenMP thread variables before numpy)
 
 from tcse_sumo import pipeline  # noqa: E402
 from tcse_sumo.scenario import load_scenario, with_overrides  # noqa: E402

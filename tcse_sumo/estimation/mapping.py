@@ -223,41 +223,9 @@ class Reflector:
             self._image_cache = (key, reflect_points(bs, self.normal, self.offset))
         return self._image_cache[1]
 
-    def gradient(self, points: np.ndarray, theta_bar: np.ndarray, phi_bar: np.ndarray):
-        """dJ/dw of the loss of eq. (29) over a batch of elements."""
-        th, ph, d = self.w
-        n = self.normal
-        r = points @ n + d  # point-to-plane residuals
-        dn_dth = np.array([-np.sin(ph) * np.sin(th), np.sin(ph) * np.cos(th), 0.0])
-        dn_dph = np.array([np.cos(ph) * np.cos(th), np.cos(ph) * np.sin(th), -np.sin(ph)])
-        h = len(points)
-        g = np.array([
-            np.sum(r * (points @ dn_dth)) / h + 2 * self.lambda_ref * np.mean(
-                wrap_angle(th - theta_bar)),
-            np.sum(r * (points @ dn_dph)) / h + 2 * self.lambda_ref * np.mean(ph - phi_bar),
-            np.sum(r) / h,
-        ])
-        return g
-
     def learn(self, points: np.ndarray, theta_bar: np.ndarray, phi_bar: np.ndarray) -> None:
         """One FTRL-Proximal step (eq. 30, steps 1-2) on a batch of reflecting elements."""
-        cfg = self.config
-        ok = np.all(np.isfinite(points), axis=1)
-        # gate: elements far from the current plane belong to another surface (or a wrong
-        # association) and would drag the plane and the edge
-        ok[ok] = np.abs(points[ok] @ self.normal + self.offset) < cfg.element_gate_m
-        points, theta_bar, phi_bar = points[ok], theta_bar[ok], phi_bar[ok]
-        if len(points) == 0:
-            return
-        g = self.gradient(points, theta_bar, phi_bar)
-        alpha = self._alpha
-        sigma = (np.sqrt(self.n_ftrl + g * g) - np.sqrt(self.n_ftrl)) / alpha
-        self.z_ftrl = self.z_ftrl + g - sigma * self.w
-        self.n_ftrl = self.n_ftrl + g * g
-        eta = alpha / (cfg.l_beta + np.sqrt(self.n_ftrl))
-        self.w = -eta * self.z_ftrl  # w_{t+1,i} = -eta_{t,i} z_{t,i}
-        self.count += len(points)
-        self.points = np.concatenate([self.points, points])[-cfg.max_elements:]
+        learn_many([self], np.zeros(len(points), dtype=np.int64), points, theta_bar, phi_bar)
 
     def _basis(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(n, u, v): the normal and an in-plane basis, refreshed by :meth:`estimate_edge`."""
