@@ -24,20 +24,25 @@ import numpy as np
 
 from .errors import ConfigError, InputFileError
 from .estimation import Estimator, make_estimator
-from .evaluation import Metrics, compute_metrics, write_metrics
+from .evaluation import Metrics, compute_metrics, match_estimates, write_errors, write_metrics
 from .evaluation.map_metrics import map_metrics
 from .measurements import MeasurementModel
 from .raytrace import KIND_NAMES, ImageSourceTracer
 from .rundir import (
+    MAP_HISTORY_FILE,
+    ESTIMATES_STEM,
     EstimatesWriter,
     RunTablesWriter,
+    append_map_snapshot,
     load_run,
     read_estimates,
+    read_map_history,
     read_map_json,
     read_run_info,
     read_surfaces_json,
     read_truth,
     read_truth_vehicles,
+    resolve_table,
     write_map_json,
     write_scenario_toml,
     write_surfaces_json,
@@ -162,18 +167,30 @@ def build_scene(config: ScenarioConfig) -> Scene:
 
 
 class _EstimatorSink:
-    """Runs an estimator step by step and writes its estimates."""
+    """Runs an estimator step by step, writes its estimates and, every ``map_every_steps``
+    steps, a snapshot of its map (``map_history.jsonl``; 0: none)."""
 
-    def __init__(self, estimator: Estimator, out_dir: Path, fmt: str, flush_rows: int) -> None:
+    def __init__(self, estimator: Estimator, out_dir: Path, fmt: str, flush_rows: int,
+                 map_every_steps: int = 0) -> None:
         self.estimator = estimator
         self.out_dir = Path(out_dir)
         self.out_dir.mkdir(parents=True, exist_ok=True)
         self.writer = EstimatesWriter(self.out_dir, fmt, flush_rows=flush_rows)
         self.steps = 0
+        has_map = type(estimator).current_map is not Estimator.current_map
+        self.map_every_steps = map_every_steps if has_map else 0
+        (self.out_dir / MAP_HISTORY_FILE).unlink(missing_ok=True)
+        self._seen: set[str] = set()
 
     def __call__(self, inp) -> None:
         self.writer.append(self.estimator.step(inp).columns())
         self.steps += 1
+        if self.map_every_steps:
+            self._seen.update(inp.odometry.vehicles.tolist())
+            if self.steps % self.map_every_steps == 0:
+                snap = self.estimator.current_map()
+                append_map_snapshot(self.out_dir, inp.step, inp.time_s, len(self._seen),
+                                    snap.cvts, snap.surfaces)
 
     def close(self) -> None:
         self.writer.close()
@@ -245,7 +262,8 @@ def simulate(
     sink = None
     if method is not None:
         estimator = make_estimator(method, info, est_rng, config.estimator_options(method))
-        sink = _EstimatorSink(estimator, Path(estimate_dir or out_dir / "estimate"), fmt, rows)
+        sink = _EstimatorSink(estimator, Path(estimate_dir or out_dir / "estimate"), fmt, rows,
+                              _map_every_steps(config.output.map_history_s, config.time.slot_s))
 
     timer = StageTimer()
     per_position: Counter[int] = Counter()
@@ -326,19 +344,25 @@ def simulate(
     return result, est_result
 
 
+def _map_every_steps(map_history_s: float, slot_s: float) -> int:
+    return int(round(map_history_s / slot_s)) if map_history_s > 0 else 0
+
+
 def estimate(
     run_dir: str | Path, out_dir: str | Path, method: str = "dead-reckoning", seed: int = 1,
     progress: bool = False, fmt: str = "parquet", options: dict | None = None,
+    map_history_s: float = 10.0,
 ) -> EstimateResult:
     """Run an estimator offline over a run directory (reads only what the contract allows).
 
-    ``options`` are the method's settings (as ``[estimator.<method>]`` of a scenario).
+    ``options`` are the method's settings (as ``[estimator.<method>]`` of a scenario);
+    ``map_history_s`` the interval of map snapshots [s] (0: none).
     """
     wall0 = time.perf_counter()
     _, est_rng = seed_generators(seed)
     run = load_run(run_dir)
     sink = _EstimatorSink(make_estimator(method, run.info, est_rng, options), Path(out_dir), fmt,
-                          200_000)
+                          200_000, _map_every_steps(map_history_s, run.info.slot_s))
     steps = run.iter_steps()
     if progress:
         from tqdm import tqdm
@@ -353,25 +377,44 @@ def estimate(
 
 
 def evaluate(run_dir: str | Path, est_dir: str | Path, skip_vehicles: int = 0) -> Metrics:
-    """Compare ``est_dir/estimates.*`` with ``run_dir/truth/`` and write ``est_dir/metrics.json``."""
+    """Compare ``est_dir/estimates.*`` with ``run_dir/truth/``.
+
+    Writes ``est_dir/metrics.json`` (the summary) and ``est_dir/errors.*`` (the error of every
+    truth row, for figures over vehicle index and CDFs). The map, when the estimator wrote one,
+    is judged at the end (``extra["map"]``) and at every snapshot of ``map_history.jsonl``
+    (``extra["map_history"]``).
+    """
     if skip_vehicles < 0:
         raise ConfigError(f"skip_vehicles must be >= 0, got {skip_vehicles}")
+    run_dir, est_dir = Path(run_dir), Path(est_dir)
     truth_vehicles = read_truth_vehicles(run_dir)
     est = read_estimates(est_dir)
-    metrics = compute_metrics(truth_vehicles, est, skip_vehicles=skip_vehicles)
-    map_eval = _evaluate_map(Path(run_dir), Path(est_dir))
-    if map_eval is not None:
-        metrics = dataclasses.replace(metrics, extra={**metrics.extra, "map": map_eval})
-    write_metrics(Path(est_dir) / "metrics.json", metrics)
+    matched = match_estimates(truth_vehicles, est)
+    metrics = compute_metrics(truth_vehicles, est, skip_vehicles=skip_vehicles, matched=matched)
+    write_errors(est_dir, matched, fmt=resolve_table(est_dir / ESTIMATES_STEM).suffix[1:])
+    extra = dict(metrics.extra)
+    judge = _map_judge(run_dir, est_dir)
+    if judge is not None:
+        if (est_dir / "map.json").is_file():
+            doc = read_map_json(est_dir / "map.json")
+            if doc["cvts"] or doc["surfaces"]:
+                extra["map"] = judge(doc)
+        if (est_dir / MAP_HISTORY_FILE).is_file():
+            extra["map_history"] = [
+                {"step": snap["step"], "time_s": snap["time_s"],
+                 "vehicles_seen": snap["vehicles_seen"], "cvts": len(snap["cvts"]),
+                 "reflectors": len(snap["surfaces"]),
+                 **{k: v for k, v in judge(snap).items() if k != "reflectors"}}
+                for snap in read_map_history(est_dir)
+            ]
+    metrics = dataclasses.replace(metrics, extra=extra)
+    write_metrics(est_dir / "metrics.json", metrics)
     return metrics
 
 
-def _evaluate_map(run_dir: Path, est_dir: Path) -> dict | None:
-    """Map accuracy when the estimator wrote a map and the run has the truth to judge it."""
-    if not (est_dir / "map.json").is_file() or not (run_dir / "truth" / "surfaces.json").is_file():
-        return None
-    doc = read_map_json(est_dir / "map.json")
-    if not doc["cvts"] and not doc["surfaces"]:
+def _map_judge(run_dir: Path, est_dir: Path):
+    """A function map document -> map metrics, or None when the run lacks the truth to judge."""
+    if not (run_dir / "truth" / "surfaces.json").is_file():
         return None
     try:
         _, paths = read_truth(run_dir)
@@ -379,8 +422,9 @@ def _evaluate_map(run_dir: Path, est_dir: Path) -> dict | None:
         return None
     sel = (paths["kind"] != "los") & (paths["kind"] != "clutter") & (paths["detected"] == 1)
     vts = np.unique(np.round(np.c_[paths["vt_x"], paths["vt_y"], paths["vt_z"]][sel], 6), axis=0)
-    info = read_run_info(run_dir)
-    return map_metrics(doc, read_surfaces_json(run_dir), vts, np.asarray(info.base_station))
+    surfaces = read_surfaces_json(run_dir)
+    bs = np.asarray(read_run_info(run_dir).base_station)
+    return lambda doc: map_metrics(doc, surfaces, vts, bs)
 
 
 def run_scenario(

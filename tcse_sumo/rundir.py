@@ -58,6 +58,7 @@ __all__ = [
     "SURFACES_FILE",
     "ESTIMATES_STEM",
     "MAP_FILE",
+    "MAP_HISTORY_FILE",
     "TABLE_FORMATS",
     # configs
     "NoiseConfig",
@@ -99,6 +100,8 @@ __all__ = [
     "read_estimates",
     "write_map_json",
     "read_map_json",
+    "append_map_snapshot",
+    "read_map_history",
 ]
 
 # ---------------------------------------------------------------------------------------------
@@ -1329,6 +1332,15 @@ def write_map_json(
     Path of the written file
     """
     path = _map_path(path)
+    doc = _map_doc(cvts, surfaces, path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(doc, indent=1), encoding="utf-8")
+    return path
+
+
+def _map_doc(cvts: Sequence[Mapping[str, Any]], surfaces: Sequence[Mapping[str, Any]],
+             path: Path) -> dict[str, list]:
+    """The validated, JSON-ready ``{"cvts": [...], "surfaces": [...]}`` of a map."""
     doc = {"cvts": [], "surfaces": []}
     seen: set = set()
     for i, c in enumerate(cvts):
@@ -1339,9 +1351,7 @@ def write_map_json(
     seen = set()
     for i, s in enumerate(surfaces):
         doc["surfaces"].append(_surface_entry(s, i, path, seen, as_lists=True))
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(doc, indent=1), encoding="utf-8")
-    return path
+    return doc
 
 
 def _surface_entry(s: Mapping[str, Any], i: int, path: Path, seen: set,
@@ -1373,7 +1383,11 @@ def read_map_json(path: str | Path) -> dict[str, list[dict[str, Any]]]:
     "normal": (3,) float, "offset": float, "edge": (K, 3) float}]}``
     """
     path = _map_path(path)
-    data = _load_json(path)
+    return _parse_map_doc(_load_json(path), path)
+
+
+def _parse_map_doc(data: Any, path: Path | str) -> dict[str, list[dict[str, Any]]]:
+    """Validate one parsed map document (``map.json``, or one line of ``map_history.jsonl``)."""
     if not isinstance(data, Mapping) or not isinstance(data.get("cvts"), list) \
             or not isinstance(data.get("surfaces"), list):
         raise RunFormatError(f"{path}: must be an object with lists 'cvts' and 'surfaces'")
@@ -1388,3 +1402,50 @@ def read_map_json(path: str | Path) -> dict[str, list[dict[str, Any]]]:
     surfaces = [_surface_entry(s, i, path, seen, as_lists=False)
                 for i, s in enumerate(data["surfaces"])]
     return {"cvts": cvts, "surfaces": surfaces}
+
+
+MAP_HISTORY_FILE = "map_history.jsonl"
+
+
+def append_map_snapshot(out_dir: str | Path, step: int, time_s: float, vehicles_seen: int,
+                        cvts: Sequence[Mapping[str, Any]],
+                        surfaces: Sequence[Mapping[str, Any]]) -> Path:
+    """Append the map estimated so far to ``out_dir/map_history.jsonl`` (one JSON per line).
+
+    Parameters
+    ----------
+    step, time_s : when the snapshot was taken
+    vehicles_seen : distinct vehicles the estimator had seen by then (the paper's vehicle index)
+    cvts, surfaces : as :func:`write_map_json`
+    """
+    path = Path(out_dir) / MAP_HISTORY_FILE
+    doc = {"step": int(step), "time_s": float(time_s), "vehicles_seen": int(vehicles_seen),
+           **_map_doc(cvts, surfaces, path)}
+    with path.open("a", encoding="utf-8") as fh:
+        fh.write(json.dumps(doc) + "\n")
+    return path
+
+
+def read_map_history(out_dir: str | Path) -> list[dict[str, Any]]:
+    """Read ``out_dir/map_history.jsonl``: a list of ``{"step", "time_s", "vehicles_seen",
+    "cvts", "surfaces"}`` (maps as :func:`read_map_json`), in time order."""
+    path = Path(out_dir) / MAP_HISTORY_FILE
+    if not path.is_file():
+        raise InputFileError(f"{path}: no map history (the estimator wrote none)")
+    out = []
+    for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+        if not line.strip():
+            continue
+        try:
+            data = json.loads(line)
+        except json.JSONDecodeError as exc:
+            raise RunFormatError(f"{path}:{n}: malformed JSON ({exc.msg})") from None
+        where = f"{path}:{n}"
+        if not isinstance(data, Mapping):
+            raise RunFormatError(f"{where}: must be an object")
+        for key in ("step", "time_s", "vehicles_seen"):
+            if isinstance(data.get(key), bool) or not isinstance(data.get(key), (int, float)):
+                raise RunFormatError(f"{where}: {key!r} must be a number, got {data.get(key)!r}")
+        out.append({"step": int(data["step"]), "time_s": float(data["time_s"]),
+                    "vehicles_seen": int(data["vehicles_seen"]), **_parse_map_doc(data, where)})
+    return out

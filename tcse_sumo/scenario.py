@@ -114,14 +114,18 @@ class CosimConfig:
 
 @dataclass(frozen=True)
 class OutputConfig:
-    """``[output]``: table format of the run directory and rows buffered per write."""
+    """``[output]``: table format of the run directory, rows buffered per write, and the
+    interval of the estimator's map snapshots (``map_history.jsonl``) [s], 0 for none."""
 
     format: Literal["parquet", "csv"] = "parquet"
     flush_rows: int = 200_000
+    map_history_s: float = 10.0
 
     def __post_init__(self) -> None:
         if self.flush_rows < 1:
             raise ConfigError(f"flush_rows must be >= 1, got {self.flush_rows}")
+        if not (math.isfinite(self.map_history_s) and self.map_history_s >= 0):
+            raise ConfigError(f"map_history_s must be >= 0, got {self.map_history_s}")
 
 
 @dataclass(frozen=True)

@@ -93,6 +93,11 @@ class Estimator(ABC):
     def step(self, inp: StepInput) -> StepEstimate:
         """Consume one step of odometry and measurements; return the estimates of that step."""
 
+    def current_map(self) -> MapEstimate:
+        """The map estimated so far (a snapshot; the run goes on). Methods without a map return
+        an empty one."""
+        return MapEstimate()
+
     def finish(self) -> MapEstimate:
         """Called once after the last step; returns the estimated map."""
-        return MapEstimate()
+        return self.current_map()

@@ -874,7 +874,7 @@ class CoopSlam(Estimator):
         return StepEstimate(inp.step, inp.time_s, odo.vehicles, est[:, 0], est[:, 1], est[:, 2],
                             source)
 
-    def finish(self) -> MapEstimate:
+    def current_map(self) -> MapEstimate:
         """The CVT map: every mature CVT (``mature_observations`` associated measurements);
         tentative ones are left out."""
         mature = self.cvts.n_obs >= self.config.mature_observations

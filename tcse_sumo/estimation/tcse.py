@@ -447,8 +447,8 @@ class Tcse(CoopSlam):
         self.cvts.logw[rows] = normalize_log_weights(np.where(low, high_mean[:, None], lw))
         self.cvts.refresh(rows)
 
-    def finish(self):
-        out = super().finish()
+    def current_map(self):
+        out = super().current_map()
         surfaces = []
         for l, r in enumerate(self.reflectors):
             if r.count == 0:

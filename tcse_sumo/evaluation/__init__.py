@@ -1,6 +1,16 @@
 """Evaluation against SUMO ground truth."""
 
 from .map_metrics import gospa, map_metrics
-from .metrics import ErrorStats, Metrics, compute_metrics, match_estimates, write_metrics
+from .metrics import (
+    ERRORS,
+    ErrorStats,
+    Metrics,
+    compute_metrics,
+    match_estimates,
+    read_errors,
+    write_errors,
+    write_metrics,
+)
 
-__all__ = ["gospa", "map_metrics", "ErrorStats", "Metrics", "compute_metrics", "match_estimates", "write_metrics"]
+__all__ = ["gospa", "map_metrics", "ErrorStats", "Metrics", "compute_metrics", "match_estimates",
+           "write_metrics", "ERRORS", "write_errors", "read_errors"]

@@ -9,9 +9,11 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import RunFormatError
+from ..rundir import TableWriter, read_table, resolve_table
 
 __all__ = [
     "ErrorStats", "Metrics", "match_estimates", "compute_metrics", "wakeup_summary", "write_metrics",
+    "ERRORS", "write_errors", "read_errors",
 ]
 
 
@@ -169,15 +171,17 @@ def wakeup_summary(m: dict[str, np.ndarray], keep: np.ndarray) -> dict:
     }
 
 
-def compute_metrics(truth: dict, est: dict, skip_vehicles: int = 0) -> Metrics:
+def compute_metrics(truth: dict, est: dict, skip_vehicles: int = 0,
+                    matched: dict | None = None) -> Metrics:
     """Position and clock-bias error statistics of ``est`` against ``truth``.
 
     Parameters
     ----------
     truth, est : column dicts (see :func:`match_estimates`)
     skip_vehicles : exclude the first vehicles to enter (e.g. 300, the paper's convergence point)
+    matched : ``match_estimates(truth, est)`` when the caller already has it
     """
-    m = match_estimates(truth, est)
+    m = match_estimates(truth, est) if matched is None else matched
     keep = m["vehicle_index"] >= skip_vehicles
     err = m["error_m"][keep]
     bias = m["bias_error_m"][keep]
@@ -199,6 +203,29 @@ def compute_metrics(truth: dict, est: dict, skip_vehicles: int = 0) -> Metrics:
         skip_vehicles=int(skip_vehicles),
         vehicles=int(np.unique(m["vehicle"][keep]).size),
     )
+
+
+#: ``errors.*``: one row per truth row (vehicle-step); errors NaN where nothing was estimated
+ERRORS = {
+    "step": "int", "time_s": "float", "vehicle": "str", "vehicle_index": "int",
+    "error_m": "float_or_nan", "bias_error_m": "float_or_nan", "source": "str",
+}
+ERRORS_STEM = "errors"
+
+
+def write_errors(out_dir: str | Path, matched: dict, fmt: str = "parquet") -> Path:
+    """Write ``out_dir/errors.*`` from :func:`match_estimates` (rows without estimate get
+    source ``none``)."""
+    cols = {k: matched[k] for k in ERRORS}
+    cols["source"] = np.where(matched["source"] == "", "none", matched["source"])
+    with TableWriter(Path(out_dir) / ERRORS_STEM, ERRORS, fmt) as writer:
+        writer.append(cols)
+    return writer.path
+
+
+def read_errors(out_dir: str | Path) -> dict[str, np.ndarray]:
+    """Read ``out_dir/errors.*`` (written by ``evaluate``)."""
+    return read_table(resolve_table(Path(out_dir) / ERRORS_STEM), ERRORS)
 
 
 def write_metrics(path: Path, metrics: Metrics) -> None:

@@ -157,6 +157,8 @@ class SumoConfig:
     routes : tuple of Path, route / trip / flow files
     additional : tuple of Path, additional files (polygons, detectors, vTypes, ...)
     extra_args : tuple of str, further SUMO options appended to the command line
+    scale : float > 0, SUMO's ``--scale``: the traffic demand multiplied by this factor
+        (the vehicle-density knob of a sweep)
     """
 
     config: Path | None = None
@@ -164,8 +166,13 @@ class SumoConfig:
     routes: tuple[Path, ...] = ()
     additional: tuple[Path, ...] = ()
     extra_args: tuple[str, ...] = ()
+    scale: float = 1.0
 
     def __post_init__(self) -> None:
+        if isinstance(self.scale, bool) or not isinstance(self.scale, (int, float)) or not (
+                math.isfinite(self.scale) and self.scale > 0):
+            raise ConfigError(f"scale must be a number > 0, got {self.scale!r}")
+        object.__setattr__(self, "scale", float(self.scale))
         if self.config is not None:
             object.__setattr__(self, "config", _as_path(self.config, "config"))
         if self.net is not None:
@@ -236,6 +243,8 @@ class SumoConfig:
             args += ["--route-files", ",".join(str(p) for p in self.routes)]
         if self.additional:
             args += ["--additional-files", ",".join(str(p) for p in self.additional)]
+        if self.scale != 1.0:
+            args += ["--scale", repr(self.scale)]
         return args + list(self.extra_args) if include_extra else args
 
 
