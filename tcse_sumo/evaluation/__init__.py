@@ -8,9 +8,10 @@ from .metrics import (
     compute_metrics,
     match_estimates,
     read_errors,
+    summary_row,
     write_errors,
     write_metrics,
 )
 
 __all__ = ["gospa", "map_metrics", "ErrorStats", "Metrics", "compute_metrics", "match_estimates",
-           "write_metrics", "ERRORS", "write_errors", "read_errors"]
+           "write_metrics", "ERRORS", "write_errors", "read_errors", "summary_row"]

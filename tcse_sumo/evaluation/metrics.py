@@ -13,7 +13,7 @@ from ..rundir import TableWriter, read_table, resolve_table
 
 __all__ = [
     "ErrorStats", "Metrics", "match_estimates", "compute_metrics", "wakeup_summary", "write_metrics",
-    "ERRORS", "write_errors", "read_errors",
+    "ERRORS", "write_errors", "read_errors", "summary_row",
 ]
 
 
@@ -239,3 +239,62 @@ def write_metrics(path: Path, metrics: Metrics) -> None:
         return obj
 
     Path(path).write_text(json.dumps(clean(metrics.to_dict()), indent=2) + "\n")
+
+
+def summary_row(metrics: dict, simulation: dict | None = None) -> dict[str, float]:
+    """One flat row of scalars from a ``metrics.json`` (and ``simulation.json``) document.
+
+    This is the row of ``summary.parquet`` in a batch and of the report's tables. Missing
+    quantities are NaN, so rows of different methods share the columns.
+
+    Columns
+    -------
+    position_{median,mean,p90,rmse}_m, bias_{median,mean,p90,rmse}_m : error statistics
+    coverage, vehicles, skip_vehicles
+    wakeup_newcomers, wakeup_woken, wakeup_share_1s, wakeup_latency_s,
+    wakeup_position_median_m, wakeup_sync_median_m : wake-up of newcomers without GNSS
+    image_point_error_m, normal_error_deg, offset_error_m, edge_error_m, reflectors : the
+    reflector map at the end; cvt_gospa_m, cvt_gospa_c, cvt_gospa_p, cvt_missed, cvt_false
+    real_time_factor, wall_s, simulated_s, ms_per_step_<stage> : speed (when ``simulation``)
+    """
+    nan = float("nan")
+
+    def num(value) -> float:
+        return nan if value is None else float(value)
+
+    row: dict[str, float] = {}
+    for prefix, key in (("position", "position_error_m"), ("bias", "clock_bias_error_m")):
+        stats = metrics.get(key) or {}
+        for stat in ("median", "mean", "p90", "rmse"):
+            row[f"{prefix}_{stat}_m"] = num(stats.get(stat))
+    row["coverage"] = num(metrics.get("coverage"))
+    row["vehicles"] = num(metrics.get("vehicles"))
+    row["skip_vehicles"] = num(metrics.get("skip_vehicles"))
+    wake = metrics.get("wakeup") or {}
+    row["wakeup_newcomers"] = num(wake.get("newcomers_without_fix", 0))
+    row["wakeup_woken"] = num(wake.get("woken_up", 0))
+    row["wakeup_share_1s"] = num(wake.get("share_woken_within_1s"))
+    row["wakeup_latency_s"] = num(wake.get("latency_s_median"))
+    row["wakeup_position_median_m"] = num(
+        (metrics.get("position_error_by_source_m") or {}).get("wakeup", {}).get("median"))
+    row["wakeup_sync_median_m"] = num(
+        (metrics.get("clock_bias_error_by_source_m") or {}).get("wakeup", {}).get("median"))
+    mp = (metrics.get("extra") or {}).get("map") or {}
+    row["image_point_error_m"] = num(mp.get("image_point_error_m_mean"))
+    row["normal_error_deg"] = num(mp.get("normal_error_deg_mean"))
+    row["offset_error_m"] = num(mp.get("offset_error_m_mean"))
+    row["edge_error_m"] = num(mp.get("edge_error_m_mean"))
+    row["reflectors"] = float(len(mp.get("reflectors", []))) if mp else nan
+    gospa_doc = mp.get("cvt_gospa") or {}
+    row["cvt_gospa_m"] = num(gospa_doc.get("gospa"))
+    row["cvt_gospa_c"] = num(gospa_doc.get("c"))
+    row["cvt_gospa_p"] = num(gospa_doc.get("p"))
+    row["cvt_missed"] = num(gospa_doc.get("missed"))
+    row["cvt_false"] = num(gospa_doc.get("false"))
+    if simulation is not None:
+        row["real_time_factor"] = num(simulation.get("real_time_factor"))
+        row["wall_s"] = num(simulation.get("wall_s"))
+        row["simulated_s"] = num(simulation.get("simulated_s"))
+        for stage, ms in (simulation.get("ms_per_step") or {}).items():
+            row[f"ms_per_step_{stage}"] = num(ms)
+    return row
