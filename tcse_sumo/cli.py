@@ -24,6 +24,12 @@ def _point(text: str) -> tuple[float, float, float]:
     return values  # type: ignore[return-value]
 
 
+def _presets() -> list[str]:
+    from .batch.presets import PRESETS
+
+    return sorted(PRESETS)
+
+
 def _methods() -> list[str]:
     from .estimation import ESTIMATORS
 
@@ -73,6 +79,37 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("run_dir", type=Path)
     sp.add_argument("est_dir", type=Path)
     sp.add_argument("--skip-vehicles", type=int, default=0)
+
+    def add_exec_args(sp: argparse.ArgumentParser) -> None:
+        sp.add_argument("--workers", type=int, default=1,
+                        help="runs at a time (local pool, or the LocalCluster's workers)")
+        sp.add_argument("--scheduler", default=None,
+                        help="run on a Dask cluster: scheduler address tcp://HOST:PORT")
+        sp.add_argument("--cluster", choices=("local",), default=None,
+                        help="start a Dask LocalCluster for the batch")
+        sp.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+    sp = sub.add_parser("batch", help="run a sweep (product of parameters) into a directory")
+    sp.add_argument("sweep", type=Path, help="sweep TOML (see sweeps/)")
+    sp.add_argument("--out", type=Path, required=True, help="batch directory (resumable)")
+    add_exec_args(sp)
+    sp.add_argument("--retry-failed", action="store_true", help="run failed runs again")
+    sp.add_argument("--dry-run", action="store_true", help="list the planned runs and stop")
+
+    sp = sub.add_parser("report", help="figures (PNG, PDF) and index.html of a run or a batch")
+    sp.add_argument("source", type=Path, help="a run directory or a batch directory")
+    sp.add_argument("--out", type=Path, required=True, help="report directory")
+
+    sp = sub.add_parser("reproduce", help="run a shipped experiment preset and report it")
+    sp.add_argument("preset", help="preset name: " + ", ".join(_presets()))
+    size = sp.add_mutually_exclusive_group(required=True)
+    size.add_argument("--quick", action="store_const", const="quick", dest="size",
+                      help="short runs that show the trends (minutes)")
+    size.add_argument("--full", action="store_const", const="full", dest="size",
+                      help="the paper's protocol (50000 slots x 100 runs: days on 2 cores)")
+    sp.add_argument("--out", type=Path, default=None,
+                    help="batch directory (default runs/reproduce-<preset>-<size>)")
+    add_exec_args(sp)
 
     sp = sub.add_parser("paths", help="trace the paths between two points (geometry check)")
     sp.add_argument("--buildings", type=Path, action="append", default=[],
@@ -160,7 +197,49 @@ def _cmd(args: argparse.Namespace) -> int:
         return 0
     if args.command == "paths":
         return _cmd_paths(args)
+    if args.command in ("batch", "reproduce"):
+        return _cmd_batch(args)
+    if args.command == "report":
+        from .report import write_report
+
+        res = write_report(args.source, args.out)
+        print(f"report: {len(res.figures)} figures -> {res.index}")
+        return 0
     raise ConfigError(f"unknown command {args.command!r}")  # pragma: no cover
+
+
+def _print_batch(res) -> None:
+    print(f"{res.planned} runs planned: {res.complete} complete, {res.failed} failed, "
+          f"{res.planned - res.complete - res.failed} pending; {res.skipped} were already done, "
+          f"{res.executed} executed in {res.wall_s:.1f} s ({res.executor})")
+    print(f"summary: {res.summary}")
+    if res.failed:
+        print(f"failed runs: see {res.out_dir / 'failed'} (rerun with --retry-failed)")
+
+
+def _cmd_batch(args: argparse.Namespace) -> int:
+    from .batch import load_sweep, run_batch
+    from .batch.presets import preset_sweep, reproduce
+
+    progress = not args.no_progress and sys.stderr.isatty()
+    if args.command == "reproduce":
+        out = args.out or Path("runs") / f"reproduce-{args.preset}-{args.size}"
+        preset_sweep(args.preset, args.size)  # a bad name fails before anything runs
+        res = reproduce(args.preset, args.size, out, workers=args.workers,
+                        scheduler=args.scheduler, cluster=args.cluster, progress=progress)
+        _print_batch(res.batch)
+        print(f"report: {res.report_index}")
+        return 0 if res.batch.failed == 0 else 1
+    sweep = load_sweep(args.sweep)
+    if args.dry_run:
+        for spec in sweep.runs:
+            print(f"{spec.run_id:<48} {json.dumps(dict(spec.params))}")
+        print(f"{len(sweep.runs)} runs in {len(sweep.experiments)} experiment(s)")
+        return 0
+    res = run_batch(sweep, args.out, workers=args.workers, scheduler=args.scheduler,
+                    cluster=args.cluster, retry_failed=args.retry_failed, progress=progress)
+    _print_batch(res)
+    return 0 if res.failed == 0 else 1
 
 
 def _cmd_paths(args: argparse.Namespace) -> int:

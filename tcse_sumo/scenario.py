@@ -256,18 +256,27 @@ def load_scenario(name_or_path: str | Path) -> ScenarioConfig:
 
 
 def with_overrides(config: ScenarioConfig, overrides: dict[str, Any]) -> ScenarioConfig:
-    """A copy with dotted keys replaced, e.g. ``{"clutter.false_alarm_mean": 1.0}``.
+    """A copy with dotted keys replaced, e.g. ``{"clutter.false_alarm_mean": 1.0}``; estimator
+    options take three parts: ``{"estimator.tcse.n_cvt_particles": 200}``.
 
-    Values are validated exactly like the TOML file's (unknown keys are errors).
+    Values are validated exactly like the TOML file's (unknown keys are errors; estimator
+    options are checked when the estimator is built).
     """
     data = config.to_dict()
+    sections = {f.name for f in dataclasses.fields(ScenarioConfig)} - {"path"}
     for key, value in overrides.items():
-        section, _, name = key.partition(".")
-        if not name or section not in data and section not in {
-            f.name for f in dataclasses.fields(ScenarioConfig)
-        }:
-            raise ConfigError(f"override {key!r}: expected 'section.key'")
-        data.setdefault(section, {})[name] = value
+        section, _, name = str(key).partition(".")
+        if not name or section not in sections:
+            raise ConfigError(f"override {key!r}: expected 'section.key' with section one of "
+                              f"{', '.join(sorted(sections))}")
+        table = data.setdefault(section, {})
+        if section == "estimator":
+            method, _, option = name.partition(".")
+            if not option:
+                raise ConfigError(f"override {key!r}: expected 'estimator.<method>.<option>'")
+            table = table.setdefault(method, {})
+            name = option
+        table[name] = value
     base = config.path.parent if config.path else Path.cwd()
     new = ScenarioConfig.from_dict(data, base, where=f"{config.name} (overrides)")
     return dataclasses.replace(new, path=config.path)

@@ -1,0 +1,181 @@
+"""The batch directory: where complete and failed runs live, and how they get there atomically.
+
+Layout::
+
+    DIR/sweep.toml             the sweep as given (the latest command's)
+    DIR/runs/<run_id>/         complete runs only: run.json, config.toml, log.txt, the run
+                               directory (scenario.toml, truth/, simulation.json, ...) and
+                               estimate/ (estimates, map.json, map_history.jsonl, errors,
+                               metrics.json)
+    DIR/failed/<run_id>.json   runs that raised: error, traceback, log tail
+    DIR/.partial/              runs being written (renamed into runs/ when complete)
+    DIR/summary.parquet        one row per planned run
+    DIR/.batch.lock            held by the batch process (one batch per directory at a time)
+
+A run is written under ``.partial/<run_id>.<host>.<pid>.<nonce>/`` and renamed to
+``runs/<run_id>/`` only when everything is written: the rename is atomic on one file system,
+so a run is either complete or absent, whoever was killed when. If two processes finish the
+same run (a batch resumed while an orphaned worker of the killed one was still running), the
+second rename fails and its copy is discarded: never a duplicate.
+"""
+
+from __future__ import annotations
+
+import errno
+import json
+import logging
+import math
+import os
+import shutil
+import socket
+import tempfile
+import uuid
+from pathlib import Path
+from typing import Any
+
+from ..errors import InputFileError, TcseError
+
+__all__ = ["BatchBusyError", "BatchStore", "atomic_write_text", "clean_json"]
+
+log = logging.getLogger(__name__)
+
+
+class BatchBusyError(TcseError):
+    """Another batch process holds the directory."""
+
+
+def atomic_write_text(path: Path, text: str) -> None:
+    """Write a file so that readers see the old or the new content, never a torn one."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def clean_json(obj: Any) -> Any:
+    """NaN and infinities -> None, recursively (strict JSON, as the contract's files)."""
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: clean_json(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [clean_json(v) for v in obj]
+    return obj
+
+
+def _pid_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+class BatchStore:
+    """Paths and state of one batch directory (see the module docstring)."""
+
+    def __init__(self, root: str | Path) -> None:
+        self.root = Path(root)
+        self.runs_dir = self.root / "runs"
+        self.failed_dir = self.root / "failed"
+        self.partial_dir = self.root / ".partial"
+        self.summary_path = self.root / "summary.parquet"
+        self._lock_fh = None
+
+    # ----------------------------------------------------------------- the batch process
+    def lock(self) -> None:
+        """Take the directory's lock (released by the OS if the process dies)."""
+        import fcntl
+
+        self.root.mkdir(parents=True, exist_ok=True)
+        fh = open(self.root / ".batch.lock", "a+")
+        try:
+            fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            fh.close()
+            raise BatchBusyError(f"{self.root}: another batch process is running in this "
+                                 f"directory (wait for it, or stop it first)") from None
+        fh.seek(0)
+        fh.truncate()
+        fh.write(f"{socket.gethostname()} {os.getpid()}\n")
+        fh.flush()
+        self._lock_fh = fh
+
+    def unlock(self) -> None:
+        if self._lock_fh is not None:
+            self._lock_fh.close()
+            self._lock_fh = None
+
+    def clean_partial(self) -> int:
+        """Remove partial runs left by dead processes of this host; returns how many."""
+        if not self.partial_dir.is_dir():
+            return 0
+        host, removed = socket.gethostname(), 0
+        for entry in self.partial_dir.iterdir():
+            parts = entry.name.rsplit(".", 3)
+            if len(parts) == 4 and parts[1] == host and parts[2].isdigit() \
+                    and _pid_alive(int(parts[2])):
+                continue  # still being written (an orphaned worker of a killed batch)
+            shutil.rmtree(entry, ignore_errors=True)
+            removed += 1
+        return removed
+
+    def complete_ids(self) -> set[str]:
+        if not self.runs_dir.is_dir():
+            return set()
+        return {p.name for p in self.runs_dir.iterdir() if (p / "run.json").is_file()}
+
+    def failed_ids(self) -> set[str]:
+        if not self.failed_dir.is_dir():
+            return set()
+        return {p.stem for p in self.failed_dir.glob("*.json")}
+
+    def read_record(self, run_id: str) -> dict[str, Any]:
+        """``run.json`` of a complete run, or the failure record of a failed one."""
+        path = self.runs_dir / run_id / "run.json"
+        if not path.is_file():
+            path = self.failed_dir / f"{run_id}.json"
+        try:
+            return json.loads(path.read_text(encoding="utf-8"))
+        except FileNotFoundError:
+            raise InputFileError(f"{path}: no record of run {run_id}") from None
+        except (OSError, ValueError) as exc:
+            raise InputFileError(f"{path}: unreadable run record: {exc}") from None
+
+    # ----------------------------------------------------------------- the worker side
+    def new_partial(self, run_id: str) -> Path:
+        """A fresh private folder to write one run into."""
+        self.partial_dir.mkdir(parents=True, exist_ok=True)
+        path = self.partial_dir / f"{run_id}.{socket.gethostname()}.{os.getpid()}.{uuid.uuid4().hex[:8]}"
+        path.mkdir()
+        return path
+
+    def commit(self, partial: Path, run_id: str) -> bool:
+        """Rename a finished run into ``runs/``; False (and the copy removed) if it exists."""
+        self.runs_dir.mkdir(parents=True, exist_ok=True)
+        final = self.runs_dir / run_id
+        try:
+            os.rename(partial, final)
+        except OSError as exc:
+            if exc.errno not in (errno.EEXIST, errno.ENOTEMPTY):
+                raise
+            shutil.rmtree(partial, ignore_errors=True)
+            log.warning("run %s was completed by another process: discarding this copy", run_id)
+            return False
+        (self.failed_dir / f"{run_id}.json").unlink(missing_ok=True)
+        return True
+
+    def record_failure(self, run_id: str, record: dict[str, Any]) -> None:
+        """Write the failure record of a run (unless another process completed it)."""
+        if (self.runs_dir / run_id / "run.json").is_file():
+            return
+        atomic_write_text(self.failed_dir / f"{run_id}.json", json.dumps(clean_json(record), indent=1) + "\n")

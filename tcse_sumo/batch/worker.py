@@ -1,0 +1,185 @@
+"""One batch run, executed in its own process.
+
+libsumo holds one simulation per process, and a fresh process per run also gives every run
+the same single-threaded numerical environment whichever executor started it: that is why
+both executors (the local pool and Dask) call :func:`run_isolated`, which starts
+``python -m tcse_sumo.batch.worker`` for the run and returns its record. The child runs
+:func:`execute_run`: simulate + estimate in lockstep + evaluate into a private folder, then
+rename it into ``runs/`` (see :mod:`tcse_sumo.batch.store`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime as dt
+import json
+import logging
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import traceback
+from pathlib import Path
+from typing import Any
+
+from .. import __version__
+from .store import BatchStore, atomic_write_text, clean_json
+from .sweep import RunSpec
+
+__all__ = ["THREAD_ENV", "execute_run", "run_isolated", "failure_record"]
+
+log = logging.getLogger(__name__)
+
+#: environment of every run process: single-threaded BLAS / OpenMP (one run per core, and
+#: bit-identical results whichever machine or executor runs it)
+THREAD_ENV = {var: "1" for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
+                                    "NUMEXPR_NUM_THREADS", "VECLIB_MAXIMUM_THREADS")}
+
+#: tables dropped from a run folder when the sweep says ``keep_tables = false``
+_BULKY = ("measurements", "odometry", "truth/paths")
+
+
+def _now() -> str:
+    return dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds")
+
+
+def failure_record(spec: RunSpec, error: str, tb: str = "", log_tail: str = "",
+                   started: str | None = None, wall_s: float = float("nan")) -> dict[str, Any]:
+    """The ``failed/<run_id>.json`` document of a run."""
+    return {
+        "run_id": spec.run_id, "experiment": spec.experiment, "status": "failed",
+        "params": dict(spec.params), "method": spec.method, "seed": spec.seed,
+        "seconds": spec.seconds, "skip_vehicles": spec.skip_vehicles,
+        "scenario": spec.scenario_name, "error": error, "traceback": tb, "log_tail": log_tail,
+        "started_utc": started or _now(), "wall_s": wall_s, "host": socket.gethostname(),
+        "pid": os.getpid(), "tcse_sumo_version": __version__,
+    }
+
+
+def execute_run(spec: RunSpec, batch_dir: str | Path) -> dict[str, Any]:
+    """Execute one run in this process and commit it; never raises for a failing run.
+
+    Returns
+    -------
+    the run's record: ``run.json`` (status ``complete``) or the failure record (``failed``);
+    ``committed`` is False when another process had already completed the run
+    """
+    from ..evaluation import summary_row
+    from ..pipeline import run_scenario
+
+    store = BatchStore(batch_dir)
+    if (store.runs_dir / spec.run_id / "run.json").is_file():
+        return {**store.read_record(spec.run_id), "committed": False}
+    partial = store.new_partial(spec.run_id)
+    handler = logging.FileHandler(partial / "log.txt", encoding="utf-8")
+    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
+    root = logging.getLogger()
+    root.addHandler(handler)
+    old_level = root.level
+    root.setLevel(logging.INFO)
+    started, t0 = _now(), time.perf_counter()
+    try:
+        log.info("run %s: %s", spec.run_id, json.dumps(spec.to_json()))
+        config = spec.config()
+        result = run_scenario(config, partial, method=spec.method, seconds=spec.seconds,
+                              seed=spec.seed, skip_vehicles=spec.skip_vehicles)
+        import tomli_w
+
+        (partial / "config.toml").write_text(tomli_w.dumps(config.to_dict()), encoding="utf-8")
+        if not spec.keep_tables:
+            for stem in _BULKY:
+                for ext in ("parquet", "csv"):
+                    (partial / f"{stem}.{ext}").unlink(missing_ok=True)
+        simulation = result.simulation.to_dict()
+        simulation.pop("run_dir", None)
+        record = {
+            "run_id": spec.run_id, "experiment": spec.experiment, "status": "complete",
+            "params": dict(spec.params), "method": spec.method, "seed": spec.seed,
+            "seconds": spec.seconds, "skip_vehicles": spec.skip_vehicles,
+            "scenario": spec.scenario_name, "overrides": dict(spec.overrides),
+            "simulation": simulation,
+            "metrics": summary_row(result.metrics.to_dict(), simulation),
+            "started_utc": started, "wall_s": time.perf_counter() - t0,
+            "host": socket.gethostname(), "pid": os.getpid(), "tcse_sumo_version": __version__,
+        }
+        log.info("run %s complete in %.1f s", spec.run_id, record["wall_s"])
+        handler.flush()
+        atomic_write_text(partial / "run.json", json.dumps(clean_json(record), indent=1) + "\n")
+        root.removeHandler(handler)
+        handler.close()
+        committed = store.commit(partial, spec.run_id)
+        return {**record, "committed": committed}
+    except Exception as exc:  # noqa: BLE001 - a failing run is recorded, the batch goes on
+        tb = traceback.format_exc()
+        log.error("run %s failed: %s", spec.run_id, exc)
+        handler.flush()
+        try:
+            tail = "".join((partial / "log.txt").read_text(encoding="utf-8").splitlines(True)[-40:])
+        except OSError:
+            tail = ""
+        record = failure_record(spec, f"{type(exc).__name__}: {exc}", tb, tail, started,
+                                time.perf_counter() - t0)
+        store.record_failure(spec.run_id, record)
+        return record
+    finally:
+        root.removeHandler(handler)
+        handler.close()
+        root.setLevel(old_level)
+        if partial.exists():
+            shutil.rmtree(partial, ignore_errors=True)
+
+
+def run_isolated(spec_doc: dict[str, Any], batch_dir: str) -> dict[str, Any]:
+    """Execute one run in a fresh Python process and return its record.
+
+    Parameters
+    ----------
+    spec_doc : :meth:`RunSpec.to_json` of the run
+    batch_dir : the batch directory (on a cluster: a path every worker sees)
+
+    A child that dies without a record (crash, kill, timeout) is recorded as failed here.
+    """
+    spec = RunSpec.from_json(spec_doc)
+    store = BatchStore(batch_dir)
+    env = {**os.environ, **THREAD_ENV}
+    started, t0 = _now(), time.perf_counter()
+    with tempfile.TemporaryDirectory(prefix="tcse-run-") as tmp:
+        record_path = Path(tmp) / "record.json"
+        cmd = [sys.executable, "-m", "tcse_sumo.batch.worker", "--record", str(record_path)]
+        payload = json.dumps({"spec": spec_doc, "batch_dir": str(batch_dir)})
+        try:
+            proc = subprocess.run(cmd, input=payload, text=True, capture_output=True, env=env,
+                                  timeout=spec.timeout_s or None)
+        except subprocess.TimeoutExpired:
+            record = failure_record(spec, f"timed out after {spec.timeout_s:g} s "
+                                    "(run_timeout_s)", started=started,
+                                    wall_s=time.perf_counter() - t0)
+            store.record_failure(spec.run_id, record)
+            return record
+        if record_path.is_file():
+            return json.loads(record_path.read_text(encoding="utf-8"))
+        tail = "\n".join(((proc.stderr or "") + (proc.stdout or "")).splitlines()[-40:])
+        record = failure_record(spec, f"run process exited with code {proc.returncode} and no "
+                                "record", log_tail=tail, started=started,
+                                wall_s=time.perf_counter() - t0)
+        store.record_failure(spec.run_id, record)
+        return record
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry of the run process: reads ``{"spec", "batch_dir"}`` JSON from stdin."""
+    p = argparse.ArgumentParser(prog="python -m tcse_sumo.batch.worker")
+    p.add_argument("--record", type=Path, required=True, help="where to write the run's record")
+    args = p.parse_args(argv)
+    logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
+    doc = json.loads(sys.stdin.read())
+    record = execute_run(RunSpec.from_json(doc["spec"]), doc["batch_dir"])
+    atomic_write_text(args.record, json.dumps(clean_json(record)) + "\n")
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
