@@ -190,6 +190,7 @@ def run_batch(
             if own and executor is not None:
                 executor.close()
             write_summary(store.summary_path, summary_rows(sweep, records))
+            store.clean_partial()
     finally:
         store.unlock()
     statuses = [records.get(r.run_id, {}).get("status") for r in sweep.runs]

@@ -71,13 +71,18 @@ def clean_json(obj: Any) -> Any:
 
 
 def _pid_alive(pid: int) -> bool:
+    """Whether process ``pid`` runs (a zombie, dead but not reaped, does not)."""
     try:
         os.kill(pid, 0)
     except ProcessLookupError:
         return False
     except PermissionError:
         return True
-    return True
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return True  # no procfs: trust kill(0)
+    return stat.rsplit(")", 1)[-1].split()[0] != "Z"
 
 
 class BatchStore:
@@ -115,15 +120,24 @@ class BatchStore:
             self._lock_fh.close()
             self._lock_fh = None
 
+    def _writer_alive(self, entry: Path) -> bool:
+        parts = entry.name.rsplit(".", 3)
+        return (len(parts) == 4 and parts[1] == socket.gethostname() and parts[2].isdigit()
+                and _pid_alive(int(parts[2])))
+
+    def live_partials(self) -> list[Path]:
+        """Partial runs whose writing process (on this host) is still running."""
+        if not self.partial_dir.is_dir():
+            return []
+        return [e for e in self.partial_dir.iterdir() if self._writer_alive(e)]
+
     def clean_partial(self) -> int:
         """Remove partial runs left by dead processes of this host; returns how many."""
         if not self.partial_dir.is_dir():
             return 0
-        host, removed = socket.gethostname(), 0
+        removed = 0
         for entry in self.partial_dir.iterdir():
-            parts = entry.name.rsplit(".", 3)
-            if len(parts) == 4 and parts[1] == host and parts[2].isdigit() \
-                    and _pid_alive(int(parts[2])):
+            if self._writer_alive(entry):
                 continue  # still being written (an orphaned worker of a killed batch)
             shutil.rmtree(entry, ignore_errors=True)
             removed += 1
