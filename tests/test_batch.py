@@ -259,3 +259,20 @@ def test_batch_cli(tmp_path, capsys):
     assert "nope.toml: file not found" in capsys.readouterr().err
     assert main(["reproduce", "nature", "--quick", "--out", str(tmp_path / "r")]) == 2
     assert "unknown preset 'nature'" in capsys.readouterr().err
+
+
+def test_batch_on_an_existing_dask_scheduler(tmp_path, monkeypatch):
+    from dask.distributed import LocalCluster
+
+    from tcse_sumo.batch import executors
+
+    sweep = _sweep(tmp_path, TINY.replace('["coop-slam", "dead-reckoning"]', '["dead-reckoning"]'))
+    pool = run_batch(sweep, tmp_path / "pool", workers=2)
+    with LocalCluster(n_workers=1, threads_per_worker=1, dashboard_address=None) as cluster:
+        res = run_batch(sweep, tmp_path / "remote", scheduler=cluster.scheduler_address)
+    assert res.complete == 2 and res.executor.startswith("Dask scheduler tcp://")
+    assert [_result_columns(r) for r in _summary(res.summary)] == \
+        [_result_columns(r) for r in _summary(pool.summary)]
+    monkeypatch.setattr(executors, "CONNECT_TIMEOUT_S", 1.0)
+    with pytest.raises(ConfigError, match="cannot reach the Dask scheduler"):
+        run_batch(sweep, tmp_path / "nowhere", scheduler="tcp://127.0.0.1:1")

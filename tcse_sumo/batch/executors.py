@@ -19,6 +19,9 @@ __all__ = ["Executor", "LocalExecutor", "DaskExecutor", "make_executor"]
 
 log = logging.getLogger(__name__)
 
+#: how long to try reaching a Dask scheduler [s]
+CONNECT_TIMEOUT_S = 20.0
+
 
 class Executor:
     """Runs specs and yields their records as they finish (in completion order)."""
@@ -82,7 +85,7 @@ class DaskExecutor(Executor):
             self.description = f"Dask LocalCluster, {workers} worker(s)"
         else:
             try:
-                self._client = Client(scheduler, timeout="20s")
+                self._client = Client(scheduler, timeout=f"{CONNECT_TIMEOUT_S}s")
             except (OSError, TimeoutError) as exc:
                 raise ConfigError(f"cannot reach the Dask scheduler {scheduler!r}: {exc}") from None
             self.description = f"Dask scheduler {scheduler}"
