@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .configtools import to_mapping
 from .errors import ConfigError, InputFileError
 from .estimation import Estimator, make_estimator
 from .evaluation import Metrics, compute_metrics, match_estimates, write_errors, write_metrics
@@ -171,10 +172,15 @@ class _EstimatorSink:
     steps, a snapshot of its map (``map_history.jsonl``; 0: none)."""
 
     def __init__(self, estimator: Estimator, out_dir: Path, fmt: str, flush_rows: int,
-                 map_every_steps: int = 0) -> None:
+                 map_every_steps: int = 0, seed: int | None = None) -> None:
         self.estimator = estimator
         self.out_dir = Path(out_dir)
         self.out_dir.mkdir(parents=True, exist_ok=True)
+        options = getattr(estimator, "config", None)
+        (self.out_dir / "estimator.json").write_text(json.dumps({
+            "method": estimator.name, "seed": seed,
+            "options": to_mapping(options) if dataclasses.is_dataclass(options) else {},
+        }, indent=1) + "\n")
         self.writer = EstimatesWriter(self.out_dir, fmt, flush_rows=flush_rows)
         self.steps = 0
         has_map = type(estimator).current_map is not Estimator.current_map
@@ -263,7 +269,8 @@ def simulate(
     if method is not None:
         estimator = make_estimator(method, info, est_rng, config.estimator_options(method))
         sink = _EstimatorSink(estimator, Path(estimate_dir or out_dir / "estimate"), fmt, rows,
-                              _map_every_steps(config.output.map_history_s, config.time.slot_s))
+                              _map_every_steps(config.output.map_history_s, config.time.slot_s),
+                              seed)
 
     timer = StageTimer()
     per_position: Counter[int] = Counter()
@@ -362,7 +369,7 @@ def estimate(
     _, est_rng = seed_generators(seed)
     run = load_run(run_dir)
     sink = _EstimatorSink(make_estimator(method, run.info, est_rng, options), Path(out_dir), fmt,
-                          200_000, _map_every_steps(map_history_s, run.info.slot_s))
+                          200_000, _map_every_steps(map_history_s, run.info.slot_s), seed)
     steps = run.iter_steps()
     if progress:
         from tqdm import tqdm

@@ -1,6 +1,6 @@
 """Evaluation against SUMO ground truth."""
 
-from .map_metrics import gospa, map_metrics
+from .map_metrics import gospa, map_metrics, plane_of_polygon
 from .metrics import (
     ERRORS,
     ErrorStats,
@@ -13,5 +13,5 @@ from .metrics import (
     write_metrics,
 )
 
-__all__ = ["gospa", "map_metrics", "ErrorStats", "Metrics", "compute_metrics", "match_estimates",
+__all__ = ["gospa", "map_metrics", "plane_of_polygon", "ErrorStats", "Metrics", "compute_metrics", "match_estimates",
            "write_metrics", "ERRORS", "write_errors", "read_errors", "summary_row"]

@@ -1,0 +1,604 @@
+"""The report's figures (paper Figs. 5-9), one function per figure.
+
+Every function takes already reduced data (:mod:`tcse_sumo.report.digest`,
+:mod:`tcse_sumo.report.scene`) grouped in :class:`Series` - one curve per method (and swept
+parameters), each holding one item per run - so a single run and a batch go through the same
+code: with one run per curve the curves are plotted as they are, with several the mean over
+runs is plotted with its 95 % t confidence band. A figure with nothing to show raises
+:class:`NoData` whose message says why, in one line.
+
+Figures are :class:`matplotlib.figure.Figure` objects on the Agg canvas (no pyplot, no global
+state, headless); :func:`save_figure` writes PNG and PDF.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch, Rectangle
+from matplotlib.ticker import FuncFormatter, MaxNLocator
+
+from ..errors import TcseError
+from .digest import ErrorDigest, MapHistory
+from .scene import MapOverlay, MapScene
+from .stats import bin_edges, binned_mean, common_grid, interp_on_grid, mean_ci, weighted_quantiles
+
+__all__ = ["NoData", "Series", "GridCell", "STYLE", "method_color", "linestyle", "save_figure",
+           "fig_map", "fig_map_history", "fig_wakeup_cdf", "fig_error_vs_index",
+           "fig_position_cdf", "fig_clutter_grid"]
+
+log = logging.getLogger(__name__)
+
+#: matplotlib settings of every report figure (used as an rc_context)
+STYLE = {
+    "font.size": 10, "axes.titlesize": 11, "axes.labelsize": 10, "legend.fontsize": 8.5,
+    "figure.titlesize": 12, "axes.grid": True, "grid.alpha": 0.3, "grid.linewidth": 0.6,
+    "lines.linewidth": 1.6, "savefig.dpi": 150,
+}
+_METHOD_COLORS = {"tcse": "#d62728", "coop-slam": "#1f77b4", "channel-slam": "#2ca02c",
+                  "dead-reckoning": "#7f7f7f"}
+_OTHER_COLORS = ["#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf", "#bcbd22"]
+_LINESTYLES = ["-", "--", "-.", ":"]
+
+
+class NoData(TcseError):
+    """A figure has nothing to show; the message says why (one line, for the report)."""
+
+
+@dataclass(frozen=True)
+class Series:
+    """One curve of a figure: its legend label, style, and one data item per run.
+
+    Attributes
+    ----------
+    label : str
+    color : str, a matplotlib colour
+    linestyle : str
+    items : tuple of per-run data (:class:`ErrorDigest` or :class:`MapHistory`; None for a run
+        that has none)
+    """
+
+    label: str
+    color: str
+    linestyle: str
+    items: tuple[ErrorDigest | MapHistory | None, ...]
+
+
+@dataclass(frozen=True)
+class GridCell:
+    """One cell of the mu_FA x p_d grid (Fig. 9) for one panel.
+
+    Attributes
+    ----------
+    panel : str, the panel (method, and other parameters)
+    false_alarm_mean, detection_probability : float or None (None when not swept)
+    values : (R,) float [m], the median position error of each run (seed)
+    """
+
+    panel: str
+    false_alarm_mean: float | None
+    detection_probability: float | None
+    values: np.ndarray
+
+
+def method_color(method: str, others: Sequence[str] = ()) -> str:
+    """The colour of a method in every figure (known methods fixed, others in turn)."""
+    if method in _METHOD_COLORS:
+        return _METHOD_COLORS[method]
+    unknown = [m for m in dict.fromkeys(others) if m not in _METHOD_COLORS]
+    k = unknown.index(method) if method in unknown else 0
+    return _OTHER_COLORS[k % len(_OTHER_COLORS)]
+
+
+def linestyle(k: int) -> str:
+    """The k-th line style (curves of one method with different parameters)."""
+    return _LINESTYLES[k % len(_LINESTYLES)]
+
+
+def save_figure(fig: Figure, out_dir: str | Path, name: str) -> list[Path]:
+    """Write ``out_dir/name.png`` and ``out_dir/name.pdf``; returns both paths."""
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    paths = [out_dir / f"{name}.png", out_dir / f"{name}.pdf"]
+    for path in paths:
+        fig.savefig(path)
+    return paths
+
+
+def _figure(width: float, height: float) -> Figure:
+    fig = Figure(figsize=(width, height), layout="constrained")
+    FigureCanvasAgg(fig)
+    return fig
+
+
+def _plain_log_axis(axis) -> None:
+    """Log axis tick labels as plain numbers (0.05, 0.1, 1) rather than powers of ten; minor
+    ticks 2, 3 and 5 are labelled when the axis spans less than ~1.3 decades."""
+
+    def major(value: float, _pos: int) -> str:
+        return f"{value:g}"
+
+    def minor(value: float, _pos: int) -> str:
+        lo, hi = sorted(axis.get_view_interval())
+        if value <= 0 or lo <= 0 or math.log10(hi / lo) > 1.3:
+            return ""
+        lead = round(value / 10 ** math.floor(math.log10(value)))
+        return f"{value:g}" if lead in (2, 3, 5) else ""
+
+    axis.set_major_formatter(FuncFormatter(major))
+    axis.set_minor_formatter(FuncFormatter(minor))
+
+
+def _curve(ax, x: np.ndarray, rows: np.ndarray, series: Series, label: str) -> np.ndarray:
+    """Plot the mean of ``rows`` (R, B) over runs at ``x`` and its 95 % CI band (R >= 2).
+
+    Returns the plotted means (B,) (NaN where no run has a value), for :func:`_fit_ylim`.
+    """
+    mean, half, _ = mean_ci(rows)
+    ok = np.isfinite(mean)
+    if not ok.any():
+        return mean
+    ax.plot(x[ok], mean[ok], color=series.color, linestyle=series.linestyle, label=label,
+            marker="o" if ok.sum() <= 3 else None, markersize=4)
+    band = ok & np.isfinite(half)
+    if band.any():
+        lo = mean - half
+        if ax.get_yscale() == "log":  # a band reaching zero ends at the axis
+            lo = np.maximum(lo, np.nanmin(mean[ok]) * 1e-3)
+        ax.fill_between(x, lo, mean + half, where=band, color=series.color, alpha=0.15,
+                        linewidth=0)
+    return mean
+
+
+def _fit_ylim(ax, means: Sequence[np.ndarray]) -> None:
+    """Y limits from the plotted means (not the CI bands, clipped at the axes): a factor 2 of
+    margin on a log axis, 10 % on a linear one."""
+    vals = np.concatenate([np.asarray(m, dtype=float).ravel() for m in means]) if means \
+        else np.zeros(0)
+    vals = vals[np.isfinite(vals)]
+    if ax.get_yscale() == "log":
+        vals = vals[vals > 0]
+        if vals.size:
+            ax.set_ylim(vals.min() / 2.0, vals.max() * 2.0)
+    elif vals.size:
+        span = max(vals.max() - vals.min(), 1e-9)
+        ax.set_ylim(min(0.0, vals.min() - 0.1 * span), vals.max() + 0.1 * span)
+
+
+def _runs_note(series: Sequence[Series]) -> str:
+    counts = sorted({len(s.items) for s in series})
+    if counts == [1]:
+        return ""
+    text = "/".join(str(c) for c in counts)
+    return f" - mean over {text} runs, shaded: 95% CI"
+
+
+# ---------------------------------------------------------------------------------------------
+# Fig. 5 / 6(a): the map
+# ---------------------------------------------------------------------------------------------
+
+_C = {"road": "#dcdcdc", "lane": "#ffffff", "building": "#f1e6d2", "building_edge": "#9c8a6e",
+      "facade": "#8c2d04", "est": "#1a9850", "cvt": "#2166ac", "vt": "#d7301f",
+      "true_path": "#d7301f", "est_path": "#2166ac", "bs": "#000000"}
+
+
+def _draw_scene(ax, scene: MapScene, overlay: MapOverlay, handles: dict) -> None:
+    """Draw everything of the map on ``ax``; legend handles go to ``handles`` (label -> artist)."""
+    if scene.road is not None and not scene.road.is_empty:
+        polys = getattr(scene.road, "geoms", [scene.road])
+        for poly in polys:
+            ax.fill(*poly.exterior.xy, color=_C["road"], zorder=0, linewidth=0)
+        handles["road"] = Patch(color=_C["road"])
+    for lane in scene.lanes:
+        ax.plot(lane[:, 0], lane[:, 1], color=_C["lane"], linewidth=0.8, linestyle=(0, (6, 6)),
+                zorder=1)
+    for fp in scene.buildings:
+        ax.fill(fp[:, 0], fp[:, 1], facecolor=_C["building"], edgecolor=_C["building_edge"],
+                linewidth=0.7, zorder=1)
+    if scene.buildings:
+        handles["building"] = Patch(facecolor=_C["building"], edgecolor=_C["building_edge"])
+    for sid in sorted(scene.reflecting):
+        seg = scene.facades[sid]
+        (h,) = ax.plot(seg[:, 0], seg[:, 1], color=_C["facade"], linewidth=3.0, zorder=3,
+                       solid_capstyle="butt")
+        handles["true reflecting facade"] = h
+    for refl in overlay.reflectors:
+        n, d = np.asarray(refl["normal"]), float(refl["offset"])
+        u = np.cross([0.0, 0.0, 1.0], n)
+        if np.linalg.norm(u) < 1e-9:
+            continue  # a horizontal plane has no top view line
+        u /= np.linalg.norm(u)
+        edge = np.asarray(refl["edge"], dtype=float).reshape(-1, 3)
+        foot = scene.base_station - (n @ scene.base_station + d) * n
+        if len(edge):
+            s = (edge - foot) @ u
+            lo, hi = s.min(), s.max()
+        else:
+            lo, hi = -2.0, 2.0
+        ends = foot[:2] + np.outer([lo - 4.0, hi + 4.0], u[:2])
+        ax.plot(ends[:, 0], ends[:, 1], color=_C["est"], linewidth=0.9, linestyle="--",
+                zorder=4)
+        handles["estimated reflector plane"] = Line2D([], [], color=_C["est"], linewidth=0.9,
+                                                      linestyle="--")
+        if len(edge):
+            seg = foot[:2] + np.outer([lo, hi], u[:2])
+            (h,) = ax.plot(seg[:, 0], seg[:, 1], color=_C["est"], linewidth=5.0, alpha=0.55,
+                           zorder=4, solid_capstyle="butt")
+            handles["estimated reflector edge extent"] = h
+            ax.plot(edge[:, 0], edge[:, 1], "o", color=_C["est"], markersize=2.5, zorder=5)
+        image = scene.base_station - 2.0 * (n @ scene.base_station + d) * n
+        handles[r"estimated image point $R_l$"] = ax.scatter(
+            image[0], image[1], marker="D", s=90, facecolor="none", edgecolor=_C["est"],
+            linewidth=1.4, zorder=6)
+    if len(scene.true_vts):
+        handles["true virtual transmitter"] = ax.scatter(
+            scene.true_vts[:, 0], scene.true_vts[:, 1], marker="x", s=42, color=_C["vt"],
+            linewidth=1.4, zorder=8)
+    if len(overlay.cvts):
+        handles["CVT (estimated)"] = ax.scatter(
+            overlay.cvts[:, 0], overlay.cvts[:, 1], marker="o", s=48, facecolor="none",
+            edgecolor=_C["cvt"], linewidth=1.3, zorder=7)
+    colors = ["#4d4d4d", "#984ea3", "#ff7f00", "#a65628", "#377eb8", "#4daf4a"]
+    for k, tr in enumerate(overlay.trajectories):
+        c = colors[k % len(colors)]
+        ax.plot(tr.true_xy[:, 0], tr.true_xy[:, 1], color=c, linewidth=1.2, zorder=5)
+        if len(tr.est_xy):
+            ax.plot(tr.est_xy[:, 0], tr.est_xy[:, 1], color=c, linewidth=1.0, linestyle=":",
+                    zorder=5)
+    if overlay.trajectories:
+        handles["true trajectory"] = Line2D([], [], color="#4d4d4d", linewidth=1.2)
+        handles["estimated trajectory"] = Line2D([], [], color="#4d4d4d", linewidth=1.0,
+                                                 linestyle=":")
+    for w in overlay.wakeups:
+        for p in w.true_paths:
+            ax.plot(p[:, 0], p[:, 1], color=_C["true_path"], linewidth=0.9, zorder=6)
+        for p in w.est_paths:
+            ax.plot(p[:, 0], p[:, 1], color=_C["est_path"], linewidth=0.9, linestyle="--",
+                    zorder=6)
+        ax.scatter(*w.true_pos[:2], marker="x", s=70, color=_C["vt"], linewidth=2.0, zorder=9)
+        ax.scatter(*w.est_pos[:2], marker="s", s=40, facecolor=_C["est"], edgecolor="k",
+                   linewidth=0.6, zorder=9)
+    if overlay.wakeups:
+        if any(w.true_paths for w in overlay.wakeups):
+            handles["true radio paths (newcomer)"] = Line2D([], [], color=_C["true_path"],
+                                                            linewidth=0.9)
+        handles["reconstructed radio paths"] = Line2D([], [], color=_C["est_path"],
+                                                      linewidth=0.9, linestyle="--")
+        handles["newcomer: true position"] = Line2D([], [], marker="x", color=_C["vt"],
+                                                    linestyle="none", markersize=8, mew=2)
+        handles["newcomer: wake-up estimate"] = Line2D(
+            [], [], marker="s", markerfacecolor=_C["est"], markeredgecolor="k",
+            linestyle="none", markersize=6)
+    handles["base station"] = ax.scatter(*scene.base_station[:2], marker="^", s=110,
+                                         color=_C["bs"], zorder=10)
+
+
+def _extent(scene: MapScene, overlay: MapOverlay) -> tuple[float, float, float, float]:
+    pts = [scene.base_station[None, :2]]
+    pts += [lane for lane in scene.lanes] + [fp for fp in scene.buildings]
+    pts += [scene.true_vts[:, :2], overlay.cvts[:, :2]]
+    pts += [t.true_xy for t in overlay.trajectories]
+    allp = np.concatenate([np.asarray(p, dtype=float).reshape(-1, 2) for p in pts])
+    allp = allp[np.all(np.isfinite(allp), axis=1)]
+    lo, hi = allp.min(axis=0) - 4.0, allp.max(axis=0) + 4.0
+    return lo[0], hi[0], lo[1], hi[1]
+
+
+def fig_map(scene: MapScene, overlay: MapOverlay, title: str) -> Figure:
+    """Top view of the scenario with one estimator's map (paper Figs. 5 and 6a).
+
+    Draws roads (SUMO lanes), building footprints, the facades that reflected detected paths,
+    the base station, the true virtual transmitters vs the estimated CVTs, the estimated
+    reflectors (plane, edge extent, edge points, image point), a few true and estimated
+    trajectories and, for up to two woken-up newcomers, their true and reconstructed radio
+    paths with a zoomed panel each (the wake-up error is sub-metre).
+    """
+    zooms = overlay.wakeups[:2]
+    if zooms:
+        fig = _figure(14.0, 8.6)
+        grid = fig.add_gridspec(2, 2, width_ratios=[2.6, 1.0])
+        ax = fig.add_subplot(grid[:, 0])
+        zoom_axes = [fig.add_subplot(grid[k, 1]) for k in range(len(zooms))]
+    else:
+        fig = _figure(10.5, 8.6)
+        ax, zoom_axes = fig.add_subplot(), []
+    handles: dict[str, Any] = {}
+    _draw_scene(ax, scene, overlay, handles)
+    x0, x1, y0, y1 = _extent(scene, overlay)
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (east) [m]")
+    ax.set_ylabel("y (north) [m]")
+    ax.set_title(title)
+    for zax, w in zip(zoom_axes, zooms):
+        _draw_scene(zax, scene, overlay, {})
+        centre = (w.true_pos[:2] + w.est_pos[:2]) / 2.0
+        half = max(3.0, 1.5 * float(np.linalg.norm(w.true_pos[:2] - w.est_pos[:2])))
+        zax.set_xlim(centre[0] - half, centre[0] + half)
+        zax.set_ylim(centre[1] - half, centre[1] + half)
+        zax.set_aspect("equal")
+        err = float(np.linalg.norm(w.true_pos[:2] - w.est_pos[:2]))
+        zax.set_title(f"newcomer {w.vehicle} at wake-up\n(step {w.step}, error {err:.2f} m)",
+                      fontsize=9)
+        zax.set_xlabel("x [m]")
+        zax.set_ylabel("y [m]")
+        ax.add_patch(Rectangle(centre - half, 2 * half, 2 * half, fill=False, edgecolor="k",
+                               linewidth=0.8, zorder=11))
+    fig.legend(list(handles.values()), list(handles.keys()), loc="outside lower center",
+               ncol=4, frameon=False)
+    return fig
+
+
+# ---------------------------------------------------------------------------------------------
+# Fig. 6(b): map quality vs vehicles
+# ---------------------------------------------------------------------------------------------
+
+
+def fig_map_history(series: Sequence[Series]) -> Figure:
+    """Image-point error of the mapped reflectors and GOSPA of the CVT map vs vehicles seen
+    (paper Fig. 6b); ``series`` items are :class:`MapHistory` (None items are ignored).
+
+    Raises
+    ------
+    NoData
+        no series has a map history
+    """
+    series = [Series(s.label, s.color, s.linestyle, tuple(i for i in s.items if i is not None))
+              for s in series]
+    series = [s for s in series if s.items]
+    if not series:
+        raise NoData("no estimator wrote a map history (map_history.jsonl)")
+    panels = []
+    if any(np.isfinite(h.image_point_error_m).any() for s in series for h in s.items):
+        panels.append(("image_point_error_m", "mean image-point error of mapped reflectors [m]",
+                       r"reflector image points $R_l$"))
+    cs = {h.gospa_c for s in series for h in s.items if math.isfinite(h.gospa_c)}
+    ps = {h.gospa_p for s in series for h in s.items if math.isfinite(h.gospa_p)}
+    cp = f" (c = {cs.pop():g} m, p = {ps.pop():g})" if len(cs) == 1 and len(ps) == 1 else ""
+    if any(np.isfinite(h.gospa_m).any() for s in series for h in s.items):
+        panels.append(("gospa_m", f"GOSPA of the CVT map{cp} [m]", "CVT map"))
+    if not panels:
+        raise NoData("the map histories hold no finite image-point error or GOSPA")
+    fig = _figure(5.2 * len(panels) + 0.6, 4.4)
+    axes = fig.subplots(1, len(panels), squeeze=False)[0]
+    for ax, (attr, ylabel, title) in zip(axes, panels):
+        ax.set_yscale("log")
+        means = []
+        for s in series:
+            grid = common_grid([h.vehicles_seen for h in s.items])
+            rows = np.array([interp_on_grid(h.vehicles_seen, getattr(h, attr), grid)
+                             for h in s.items])
+            means.append(_curve(ax, grid, rows, s, s.label))
+        _fit_ylim(ax, means)
+        _plain_log_axis(ax.yaxis)
+        ax.set_xlabel(r"vehicles seen (vehicle index $f_V$)")
+        ax.set_ylabel(ylabel)
+        ax.set_title(title)
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(loc="upper right")
+    fig.suptitle("Map accuracy vs number of vehicles" + _runs_note(series))
+    return fig
+
+
+# ---------------------------------------------------------------------------------------------
+# Fig. 7: wake-up errors
+# ---------------------------------------------------------------------------------------------
+
+
+def _cdf_line(ax, samples: list[np.ndarray], weights: list[float], series: Series,
+              label: str) -> float:
+    """Plot a pooled empirical CDF; returns its median (NaN when empty)."""
+    values, probs = weighted_quantiles(samples, weights)
+    if values.size == 0:
+        return math.nan
+    if len(set(weights)) == 1:  # equal weights: the usual median, as in metrics.json
+        pooled = np.concatenate([np.asarray(x, dtype=float) for x in samples])
+        median = float(np.median(pooled[np.isfinite(pooled)]))
+    else:
+        median = float(values[np.searchsorted(probs, 0.5)])
+    ax.plot(np.r_[values[0], values], np.r_[0.0, probs], drawstyle="steps-post",
+            color=series.color, linestyle=series.linestyle,
+            label=f"{label} (median {median:.3g} m)")
+    return median
+
+
+def fig_wakeup_cdf(series: Sequence[Series]) -> Figure:
+    """CDFs of the wake-up position error and the wake-up synchronisation error (paper Fig. 7),
+    seeds pooled; ``series`` items are :class:`ErrorDigest` (None ignored).
+
+    Raises
+    ------
+    NoData
+        no run has a wake-up row (no newcomer without GNSS was woken up)
+    """
+    have = [s for s in series
+            if sum(d.wakeup_position_m.size for d in s.items if d is not None) > 0]
+    if not have:
+        raise NoData("no newcomer without GNSS was woken up (no 'wakeup' rows in errors)")
+    fig = _figure(11.0, 4.4)
+    axes = fig.subplots(1, 2)
+    for ax, attr, what in ((axes[0], "wakeup_position_m", "wake-up 2-D position error [m]"),
+                           (axes[1], "wakeup_sync_m",
+                            r"wake-up synchronisation error $|b - \hat{b}|$ [m]")):
+        for s in have:
+            digests = [d for d in s.items if d is not None]
+            samples = [getattr(d, attr) for d in digests]
+            n = sum(x.size for x in samples)
+            _cdf_line(ax, samples, [1.0] * len(samples), s, f"{s.label}, n = {n}")
+        ax.axhline(0.5, color="k", linewidth=0.6, linestyle=":")
+        ax.set_ylim(0.0, 1.0)
+        ax.set_xlim(left=0.0)
+        ax.set_xlabel(what)
+        ax.set_ylabel("CDF")
+        ax.legend(loc="lower right")
+    axes[0].set_title("(a) wake-up positioning")
+    axes[1].set_title("(b) wake-up synchronisation (times c)")
+    fig.suptitle("Wake-up of newcomers without GNSS" +
+                 (" - seeds pooled" if any(len(s.items) > 1 for s in have) else ""))
+    return fig
+
+
+# ---------------------------------------------------------------------------------------------
+# Fig. 8: positioning and synchronisation
+# ---------------------------------------------------------------------------------------------
+
+_QUANTITY = {
+    "position": ("position_mean_m", "mean 2-D position error [m]",
+                 "(a) Vehicle positioning error vs vehicle index"),
+    "sync": ("bias_mean_m", r"mean synchronisation error $|b - \hat{b}|$ [m]",
+             "(b) Vehicle synchronisation (clock-bias) error vs vehicle index"),
+}
+
+
+def fig_error_vs_index(series: Sequence[Series], quantity: str, skip_vehicles: int = 0,
+                       n_bins: int = 40) -> Figure:
+    """Per-vehicle mean error, binned over the vehicle index (paper Fig. 8a/b).
+
+    Each vehicle's error is averaged over its steps, vehicles are binned by order of entry and
+    averaged per bin; with several runs per series the bins are averaged over runs with a 95 %
+    CI band. The first ``skip_vehicles`` vehicles (out of the metrics) are shaded.
+
+    Parameters
+    ----------
+    series : items are :class:`ErrorDigest` (None ignored)
+    quantity : ``"position"`` or ``"sync"``
+    """
+    attr, ylabel, title = _QUANTITY[quantity]
+    series = [Series(s.label, s.color, s.linestyle, tuple(d for d in s.items if d is not None))
+              for s in series]
+    series = [s for s in series
+              if any(np.isfinite(getattr(d, attr)).any() for d in s.items)]
+    if not series:
+        raise NoData("no estimated vehicle in any errors table")
+    top = max(int(d.vehicle_index.max()) for s in series for d in s.items if d.vehicle_index.size)
+    edges = bin_edges(top, n_bins)
+    centres = (edges[:-1] + edges[1:] - 1) / 2.0 + 1.0  # 1-based vehicle index f_V
+    fig = _figure(8.0, 4.6)
+    ax = fig.add_subplot()
+    ax.set_yscale("log")
+    means = [_curve(ax, centres, np.array([binned_mean(d.vehicle_index, getattr(d, attr),
+                                                     edges) for d in s.items]), s, s.label)
+             for s in series]
+    _fit_ylim(ax, means)
+    ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+    if skip_vehicles > 0:
+        ax.axvspan(0.5, skip_vehicles + 0.5, color="k", alpha=0.07, linewidth=0,
+                   label=f"first {skip_vehicles} vehicles (not in the metrics)")
+    _plain_log_axis(ax.yaxis)
+    ax.set_xlim(0.5, edges[-1] + 0.5)
+    width = int(edges[1] - edges[0])
+    ax.set_xlabel(f"vehicle index $f_V$ (order of entry; bins of {width} vehicle"
+                  f"{'s' if width > 1 else ''})")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title + _runs_note(series), fontsize=10)
+    ax.legend(loc="upper right")
+    return fig
+
+
+def fig_position_cdf(series: Sequence[Series]) -> Figure:
+    """Empirical CDF of the 2-D position error of every method (paper Fig. 8c), seeds pooled,
+    vehicles ``>= skip_vehicles`` only; ``series`` items are :class:`ErrorDigest`."""
+    series = [Series(s.label, s.color, s.linestyle, tuple(d for d in s.items if d is not None))
+              for s in series]
+    series = [s for s in series if sum(d.cdf_position_m.size for d in s.items) > 0]
+    if not series:
+        raise NoData("no estimated row (after skip_vehicles) in any errors table")
+    fig = _figure(8.0, 4.6)
+    ax = fig.add_subplot()
+    ax.set_xscale("log")
+    lows, highs = [], []
+    for s in series:
+        samples = [d.cdf_position_m for d in s.items]
+        _cdf_line(ax, samples, [d.cdf_weight for d in s.items], s, s.label)
+        pooled = np.concatenate(samples)
+        pooled = pooled[pooled > 0]
+        if pooled.size:
+            lows.append(np.quantile(pooled, 0.001))
+            highs.append(pooled.max())
+    if lows:
+        ax.set_xlim(max(min(lows) / 1.5, 1e-4), max(highs) * 1.5)
+    _plain_log_axis(ax.xaxis)
+    ax.axhline(0.5, color="k", linewidth=0.6, linestyle=":")
+    ax.set_ylim(0.0, 1.0)
+    ax.set_xlabel("2-D position error [m]")
+    ax.set_ylabel("CDF")
+    pooled_note = " - seeds pooled" if any(len(s.items) > 1 for s in series) else ""
+    ax.set_title("(c) CDF of the vehicle positioning error" + pooled_note, fontsize=10)
+    ax.legend(loc="upper left")
+    return fig
+
+
+# ---------------------------------------------------------------------------------------------
+# Fig. 9: robustness to false alarms and missed detections
+# ---------------------------------------------------------------------------------------------
+
+
+def fig_clutter_grid(cells: Sequence[GridCell], title: str) -> Figure:
+    """Median position error over the mu_FA x p_d grid, one panel per method (paper Fig. 9).
+
+    The x axis is mu_FA (lines: p_d) when mu_FA is swept, else p_d; points are the mean over
+    runs (seeds) with 95 % t confidence intervals as error bars.
+
+    Raises
+    ------
+    NoData
+        no cell has a finite value
+    """
+    cells = [c for c in cells if np.isfinite(np.asarray(c.values, dtype=float)).any()]
+    if not cells:
+        raise NoData("no run of the grid has a finite median position error")
+    panels = list(dict.fromkeys(c.panel for c in cells))
+    fa_swept = len({c.false_alarm_mean for c in cells}) > 1 or all(
+        c.detection_probability is None for c in cells)
+    x_of = (lambda c: c.false_alarm_mean) if fa_swept else (lambda c: c.detection_probability)
+    line_of = (lambda c: c.detection_probability) if fa_swept else (lambda c: None)
+    xlabel = (r"false alarms per vehicle and step $\mu_\mathrm{FA}$" if fa_swept
+              else r"detection probability $p_d$")
+    ncol = min(len(panels), 3)
+    nrow = int(math.ceil(len(panels) / ncol))
+    fig = _figure(4.6 * ncol + 0.4, 3.9 * nrow + 0.3)
+    axes = fig.subplots(nrow, ncol, squeeze=False)
+    lines = sorted({line_of(c) for c in cells}, key=lambda v: (v is None, -(v or 0.0)))
+    markers = ["o", "s", "^", "D", "v", "P"]
+    for k, panel in enumerate(panels):
+        ax = axes[k // ncol][k % ncol]
+        for j, lv in enumerate(lines):
+            sel = [c for c in cells if c.panel == panel and line_of(c) == lv]
+            sel.sort(key=lambda c: x_of(c))
+            if not sel:
+                continue
+            xs = sorted({x_of(c) for c in cells})
+            dodge = 0.012 * (xs[-1] - xs[0] if len(xs) > 1 else 1.0) * (j - (len(lines) - 1) / 2)
+            x = np.array([x_of(c) for c in sel], dtype=float) + dodge  # bars side by side
+            stats = [mean_ci(np.asarray(c.values, dtype=float)) for c in sel]
+            mean = np.array([float(m) for m, _, _ in stats])
+            half = np.array([float(h) for _, h, _ in stats])
+            half = np.where(np.isfinite(half), half, 0.0)
+            ax.errorbar(x, mean, yerr=[np.minimum(half, mean), half],  # errors are >= 0
+                        marker=markers[j % len(markers)], capsize=3, markersize=5,
+                        label=f"$p_d$ = {lv:g}" if lv is not None else "median",
+                        color=f"C{j}")
+        ax.set_title(panel)
+        ax.set_xlabel(xlabel)
+        ax.set_xticks(sorted({x_of(c) for c in cells}))
+        ax.set_ylim(bottom=0.0)
+        ax.set_ylabel("median 2-D position error [m]")
+        if lines != [None]:
+            ax.legend(loc="best")
+    for k in range(len(panels), nrow * ncol):
+        axes[k // ncol][k % ncol].set_visible(False)
+    n_runs = sorted({int(np.isfinite(np.asarray(c.values, dtype=float)).sum()) for c in cells})
+    if n_runs != [1]:
+        title += f" - mean over {'/'.join(map(str, n_runs))} seeds, bars: 95% CI"
+    fig.suptitle(title)
+    return fig
