@@ -138,8 +138,13 @@ def _plain_log_axis(axis) -> None:
     axis.set_minor_formatter(FuncFormatter(minor))
 
 
+#: runs needed before a curve gets its CI band (with 2, t = 12.7 makes the band meaningless)
+MIN_RUNS_FOR_BAND = 3
+
+
 def _curve(ax, x: np.ndarray, rows: np.ndarray, series: Series, label: str) -> np.ndarray:
-    """Plot the mean of ``rows`` (R, B) over runs at ``x`` and its 95 % CI band (R >= 2).
+    """Plot the mean of ``rows`` (R, B) over runs at ``x`` and its 95 % CI band
+    (R >= :data:`MIN_RUNS_FOR_BAND`).
 
     Returns the plotted means (B,) (NaN where no run has a value), for :func:`_fit_ylim`.
     """
@@ -150,7 +155,7 @@ def _curve(ax, x: np.ndarray, rows: np.ndarray, series: Series, label: str) -> n
     ax.plot(x[ok], mean[ok], color=series.color, linestyle=series.linestyle, label=label,
             marker="o" if ok.sum() <= 3 else None, markersize=4)
     band = ok & np.isfinite(half)
-    if band.any():
+    if band.any() and np.asarray(rows).shape[0] >= MIN_RUNS_FOR_BAND:
         lo = mean - half
         if ax.get_yscale() == "log":  # a band reaching zero ends at the axis
             lo = np.maximum(lo, np.nanmin(mean[ok]) * 1e-3)
@@ -179,7 +184,8 @@ def _runs_note(series: Sequence[Series]) -> str:
     if counts == [1]:
         return ""
     text = "/".join(str(c) for c in counts)
-    return f" - mean over {text} runs, shaded: 95% CI"
+    band = ", shaded: 95% CI" if max(counts) >= MIN_RUNS_FOR_BAND else ""
+    return f" - mean over {text} runs{band}"
 
 
 # ---------------------------------------------------------------------------------------------
