@@ -81,7 +81,7 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--skip-vehicles", type=int, default=0)
 
     def add_exec_args(sp: argparse.ArgumentParser) -> None:
-        sp.add_argument("--workers", type=int, default=1,
+        sp.add_argument("--workers", type=_positive_int, default=1,
                         help="runs at a time (local pool, or the LocalCluster's workers)")
         sp.add_argument("--scheduler", default=None,
                         help="run on a Dask cluster: scheduler address tcp://HOST:PORT")
@@ -210,8 +210,9 @@ def _cmd(args: argparse.Namespace) -> int:
 
 def _print_batch(res) -> None:
     print(f"{res.planned} runs planned: {res.complete} complete, {res.failed} failed, "
-          f"{res.planned - res.complete - res.failed} pending; {res.skipped} were already done, "
-          f"{res.executed} executed in {res.wall_s:.1f} s ({res.executor})")
+          f"{res.planned - res.complete - res.failed} pending; {res.skipped} were already done "
+          f"or failed before (--retry-failed reruns those), {res.executed} executed in "
+          f"{res.wall_s:.1f} s ({res.executor})")
     print(f"summary: {res.summary}")
     if res.failed:
         print(f"failed runs: see {res.out_dir / 'failed'} (rerun with --retry-failed)")
@@ -265,18 +266,51 @@ def _cmd_paths(args: argparse.Namespace) -> int:
     return 0
 
 
+def _interrupt_on_sigterm():
+    """``kill PID`` stops a command like Ctrl-C does (a batch then stops its runs cleanly).
+
+    Returns the previous handler (to restore), or None when not on the main thread.
+    """
+    import signal
+    import threading
+
+    def handler(signum, frame):
+        raise KeyboardInterrupt
+
+    if threading.current_thread() is not threading.main_thread():
+        return None
+    return signal.signal(signal.SIGTERM, handler)
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 1, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 1, got {value}")
+    return value
+
+
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     level = [logging.WARNING, logging.INFO, logging.DEBUG][min(args.verbose, 2)]
     logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s")
+    previous = _interrupt_on_sigterm()
     try:
         return _cmd(args)
     except TcseError as exc:
         print(f"tcse-sumo: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print("tcse-sumo: interrupted", file=sys.stderr)
+        print("tcse-sumo: interrupted (for a batch: rerun the same command to resume)",
+              file=sys.stderr)
         return 130
+    finally:
+        if previous is not None:
+            import signal
+
+            signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -7,6 +7,7 @@ import dataclasses
 import json
 import os
 import signal
+import socket
 import subprocess
 import sys
 import time
@@ -22,12 +23,12 @@ from tcse_sumo.batch import (
     LocalExecutor,
     Sweep,
     load_sweep,
-    parse_sweep,
+    plan,
     run_batch,
 )
 from tcse_sumo.batch.presets import PRESETS, preset_sweep
 from tcse_sumo.cli import main
-from tcse_sumo.errors import ConfigError
+from tcse_sumo.errors import ConfigError, TcseError
 
 TINY = """
 [sweep]
@@ -96,6 +97,15 @@ seed = { start = 3, count = 2 }
     assert run.seconds == 30.0
     # ids are stable: the same sweep expands to the same ids (resume relies on it)
     assert [r.run_id for r in _sweep(tmp_path, text).runs] == [r.run_id for r in runs]
+    # a shipped scenario travels by name (a cluster worker has its own checkout), a file by
+    # absolute path; neither is part of the id
+    assert {r.scenario for r in runs} == {"paper_road"}
+    from tcse_sumo.scenario import load_scenario
+    (tmp_path / "sub").mkdir()
+    copy = tmp_path / "sub" / "road.toml"
+    copy.write_text(load_scenario("paper_road").path.read_text())
+    by_file = _sweep(tmp_path, text.replace('name = "grid"', 'name = "grid"\nscenario = "sub/road.toml"'))
+    assert {r.scenario for r in by_file.runs} == {str(copy.resolve())}
 
 
 def test_experiments_share_top_level_axes(tmp_path):
@@ -146,10 +156,10 @@ method = ["tcse"]
 ])
 def test_bad_sweeps_are_clear_errors(tmp_path, body, message):
     path = _write(tmp_path, body)
-    with pytest.raises(Exception) as info:
+    with pytest.raises(TcseError) as info:  # the CLI prints these and exits 2
         load_sweep(path)
     assert message in str(info.value)
-    assert str(path) in str(info.value) or "atlantis" in str(info.value)
+    assert str(path) in str(info.value)
 
 
 def test_presets_name_shipped_sweeps():
@@ -203,10 +213,14 @@ def test_one_batch_per_directory(tmp_path):
     store = BatchStore(tmp_path / "b")
     store.lock()
     try:
-        with pytest.raises(BatchBusyError, match="another batch process"):
+        with pytest.raises(BatchBusyError, match="another batch process") as info:
             run_batch(_sweep(tmp_path), tmp_path / "b")
+        assert f"{os.getpid()}" in str(info.value)  # the lock file says who holds it
     finally:
         store.unlock()
+    (tmp_path / "file").write_text("")
+    with pytest.raises(TcseError, match="file: cannot be used as a batch directory"):
+        run_batch(_sweep(tmp_path), tmp_path / "file")
 
 
 def test_identical_metrics_whichever_executor(tmp_path):
@@ -254,7 +268,7 @@ def test_batch_cli(tmp_path, capsys):
     out = capsys.readouterr().out
     assert "2 runs planned: 2 complete, 0 failed" in out
     assert main(["batch", str(sweep_path), "--out", str(tmp_path / "b"), "--no-progress"]) == 0
-    assert "2 were already done, 0 executed" in capsys.readouterr().out
+    assert "2 were already done or failed before (--retry-failed reruns those), 0 executed" in capsys.readouterr().out
     assert main(["batch", str(tmp_path / "nope.toml"), "--out", str(tmp_path / "c")]) == 2
     assert "nope.toml: file not found" in capsys.readouterr().err
     assert main(["reproduce", "nature", "--quick", "--out", str(tmp_path / "r")]) == 2
@@ -276,3 +290,211 @@ def test_batch_on_an_existing_dask_scheduler(tmp_path, monkeypatch):
     monkeypatch.setattr(executors, "CONNECT_TIMEOUT_S", 1.0)
     with pytest.raises(ConfigError, match="cannot reach the Dask scheduler"):
         run_batch(sweep, tmp_path / "nowhere", scheduler="tcp://127.0.0.1:1")
+
+
+# ------------------------------------------------------------------- records and races (no runs)
+def _spec(tmp_path, run_id="tiny-x"):
+    return dataclasses.replace(_sweep(tmp_path).runs[0], run_id=run_id)
+
+
+def test_run_settings_swept_in_one_experiment_only(tmp_path):
+    """skip_vehicles varied in one experiment and fixed in the other: one typed column."""
+    from tcse_sumo.batch import summary_rows, write_summary
+
+    sweep = _sweep(tmp_path, """
+[sweep]
+name = "two"
+seconds = 20
+[[experiment]]
+name = "a"
+[experiment.vary]
+method = ["dead-reckoning"]
+skip_vehicles = [1, 2]
+seconds = [10, 15]
+[[experiment]]
+name = "b"
+[experiment.vary]
+method = ["dead-reckoning"]
+""")
+    rows = summary_rows(sweep, {})
+    assert [r["skip_vehicles"] for r in rows] == [1, 1, 2, 2, 0]
+    assert [r["seconds"] for r in rows] == [10.0, 15.0, 10.0, 15.0, 20.0]
+    table = _summary(write_summary(tmp_path / "s.parquet", rows))
+    assert [r["skip_vehicles"] for r in table] == [1, 1, 2, 2, 0]
+    assert [r["status"] for r in table] == ["pending"] * 5
+
+
+def test_a_failure_never_overrides_a_complete_run(tmp_path):
+    store = BatchStore(tmp_path / "b")
+    spec = _spec(tmp_path)
+    failure = {"run_id": spec.run_id, "status": "failed", "error": "boom"}
+    assert store.record_failure(spec.run_id, failure) == failure
+    assert store.failed_ids() == {spec.run_id}
+    # the run completes later (e.g. an orphaned run process of a killed batch) ...
+    (store.runs_dir / spec.run_id).mkdir(parents=True)
+    (store.runs_dir / spec.run_id / "run.json").write_text(
+        json.dumps({"run_id": spec.run_id, "status": "complete"}))
+    assert store.failed_ids() == set()  # ... its stale failure record does not count
+    assert store.clean_stale_failures() == 1 and not list(store.failed_dir.iterdir())
+    # a failure (a timeout just after the commit, a second copy) reports the complete run
+    record = store.record_failure(spec.run_id, failure)
+    assert record["status"] == "complete" and record["committed"] is False
+    assert not list(store.failed_dir.iterdir())
+
+
+def test_interrupted_run_process_is_not_a_failure(tmp_path, monkeypatch):
+    from tcse_sumo.batch import worker
+
+    spec, out = _spec(tmp_path), tmp_path / "b"
+    for code in (-signal.SIGINT, -signal.SIGTERM):  # Ctrl-C reaches every run process
+        monkeypatch.setattr(worker, "_run_process", lambda *a, code=code: (code, "", ""))
+        record = worker.run_isolated(spec.to_json(), str(out))
+        assert record["status"] == "interrupted"
+        assert not (out / "failed").exists()
+    monkeypatch.setattr(worker, "_run_process", lambda *a: (-9, "", "oom"))
+    record = worker.run_isolated(spec.to_json(), str(out))
+    assert record["status"] == "failed" and "code -9" in record["error"]
+    assert BatchStore(out).failed_ids() == {spec.run_id}
+
+
+def test_batch_keeps_interrupted_runs_pending(tmp_path):
+    from tcse_sumo.batch import Executor
+
+    class Interrupted(Executor):
+        def run(self, specs, batch_dir):
+            for s in specs:
+                yield {"run_id": s.run_id, "status": "interrupted"}
+
+    sweep = _sweep(tmp_path)
+    res = run_batch(sweep, tmp_path / "b", executor=Interrupted())
+    assert (res.executed, res.complete, res.failed) == (0, 0, 0)
+    assert {r["status"] for r in _summary(res.summary)} == {"pending"}
+    assert not (tmp_path / "b" / "failed").exists()
+
+
+def test_a_raising_task_is_recorded_as_failed(tmp_path, monkeypatch):
+    from tcse_sumo.batch import executors
+
+    def boom(spec_doc, batch_dir):
+        raise OSError("cannot start the run process")
+
+    monkeypatch.setattr(executors, "run_isolated", boom)
+    sweep = _sweep(tmp_path)
+    res = run_batch(sweep, tmp_path / "b", executor=LocalExecutor(2))
+    assert (res.executed, res.failed) == (4, 4)
+    failure = json.loads((tmp_path / "b" / "failed" / f"{sweep.runs[0].run_id}.json").read_text())
+    assert "OSError: cannot start the run process" in failure["error"]
+
+
+def test_dask_tasks_are_unique_per_batch_and_isolated(tmp_path, monkeypatch):
+    """Two batches of one sweep on one scheduler must not share task keys (Dask would hand
+    the second the first's result and directory); a task that raises is a failed run."""
+    import dask.distributed
+
+    from tcse_sumo.batch import DaskExecutor
+
+    class Fut:
+        def __init__(self, value):
+            self.value = value
+
+        def result(self):
+            if isinstance(self.value, Exception):
+                raise self.value
+            return self.value
+
+        def cancel(self):
+            pass
+
+    class Client:
+        keys: list[str] = []
+
+        def submit(self, fn, spec_doc, batch_dir, pure, key):
+            self.keys.append(key)
+            if spec_doc["seed"] == 2:
+                return Fut(RuntimeError("KilledWorker: worker lost"))
+            return Fut({"run_id": spec_doc["run_id"], "status": "complete"})
+
+    monkeypatch.setattr(dask.distributed, "as_completed", lambda fs: iter(fs))
+    ex = DaskExecutor.__new__(DaskExecutor)
+    ex._client, ex._cluster = Client(), None
+    specs = _sweep(tmp_path).runs
+    first = list(ex.run(specs, str(tmp_path / "b1")))
+    list(ex.run(specs, str(tmp_path / "b2")))
+    assert len(set(Client.keys)) == 2 * len(specs)
+    assert sorted(r["status"] for r in first) == ["complete", "complete", "failed", "failed"]
+    assert len(BatchStore(tmp_path / "b1").failed_ids()) == 2
+
+    class Closing:
+        closed = False
+
+        def close(self):
+            Closing.closed = True
+
+    class Broken:
+        def close(self):
+            raise OSError("connection lost")
+
+    ex._client, ex._cluster = Broken(), Closing()
+    with pytest.raises(OSError):
+        ex.close()
+    assert Closing.closed  # the LocalCluster's processes do not outlive a failing client
+
+
+def test_bad_worker_counts_are_clear_errors(tmp_path):
+    from tcse_sumo.batch import make_executor
+
+    for kwargs in ({"workers": 0}, {"workers": 0, "cluster": "local"}, {"workers": 1.5}):
+        with pytest.raises(ConfigError, match=r"--workers .* got"):
+            make_executor(**kwargs)  # a LocalCluster of 0 workers would hang the batch
+    with pytest.raises(ConfigError, match="--workers"):
+        run_batch(_sweep(tmp_path), tmp_path / "b", workers=0)
+    assert not (tmp_path / "b").exists()
+
+
+def test_interrupted_batch_stops_its_runs_and_keeps_them_pending(tmp_path):
+    """SIGINT to the batch process alone (``kill -INT``; a terminal's Ctrl-C signals the run
+    processes too): the running runs are stopped, not awaited, and stay pending."""
+    sweep_path = _write(tmp_path, TINY)
+    out = tmp_path / "batch"
+    cmd = [sys.executable, "-m", "tcse_sumo.cli", "batch", str(sweep_path), "--out", str(out),
+           "--workers", "2", "--no-progress"]
+    proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    partial = out / ".partial"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and not (partial.is_dir() and any(partial.iterdir())):
+        time.sleep(0.02)
+    running = {p.name.split(".")[0] for p in partial.iterdir()}
+    proc.send_signal(signal.SIGINT)
+    assert proc.wait(timeout=60) == 130
+    store = BatchStore(out)
+    assert not (running & store.complete_ids())  # stopped, not run to the end
+    assert store.failed_ids() == set() and not list(partial.iterdir())
+    rows = {r["run_id"]: r["status"] for r in _summary(store.summary_path)}
+    assert all(rows[run_id] == "pending" for run_id in running)
+    todo = {r.run_id for r in plan(load_sweep(sweep_path), store)}
+    assert running <= todo  # the next batch runs them
+
+
+def test_batch_end_leaves_partials_of_other_hosts(tmp_path):
+    """A Dask task on another host can outlive an interrupted batch: its partial run must
+    survive the batch's final clean-up (the next batch's start removes it, if dead)."""
+    from tcse_sumo.batch import Executor
+
+    out = tmp_path / "b"
+    remote = out / ".partial" / "tiny-x.other-host.123.abcd1234"
+    local_dead = out / ".partial" / f"tiny-y.{socket.gethostname()}.999999999.abcd"
+
+    class Remote(Executor):
+        def run(self, specs, batch_dir):
+            remote.mkdir(parents=True)
+            local_dead.mkdir()
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        run_batch(_sweep(tmp_path), out, executor=Remote())
+    assert remote.is_dir() and not local_dead.exists()
+    store = BatchStore(out)
+    store.lock()  # the interrupted batch released the directory
+    store.unlock()
+    assert store.clean_partial() == 1 and not remote.exists()

@@ -21,6 +21,7 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
+from tcse_sumo.batch import write_summary
 from tcse_sumo.errors import InputFileError, TcseError
 from tcse_sumo.evaluation import summary_row
 from tcse_sumo.pipeline import estimate, evaluate, run_scenario
@@ -143,16 +144,7 @@ def batch_dir(tmp_path_factory, paper_config) -> Path:
                  "scenario": "paper_road", "method": "tcse", "seed": 4,
                  "seconds": BATCH_SECONDS, "skip_vehicles": SKIP, FA_KEY: 0.0, PD_KEY: 1.0,
                  "error": ""})
-    keys = list(dict.fromkeys(k for r in rows for k in r))
-    columns = {}
-    for k in keys:
-        values = [r.get(k) for r in rows]
-        if all(isinstance(v, (int, float)) or v is None for v in values):
-            columns[k] = pa.array([math.nan if v is None else float(v) for v in values]) \
-                if k != "seed" else pa.array([int(v) for v in values])
-        else:
-            columns[k] = pa.array(["" if v is None else str(v) for v in values])
-    pq.write_table(pa.table(columns), root / "summary.parquet")
+    write_summary(root / "summary.parquet", rows)  # the batch stage's own writer
     return root
 
 
@@ -219,8 +211,9 @@ def test_single_run_tables(single_report, single_run):
 
 def test_batch_figures_and_grid(batch_report):
     stems = _stems(batch_report)
-    for stem in ("fig5_map_tcse", "fig6b_map_vs_vehicles", "fig8a_position_vs_vehicle_index",
-                 "fig8b_sync_vs_vehicle_index", "fig8c_position_cdf", "fig9_clutter_grid"):
+    for stem in ("fig5_map_tcse", "fig6b_map_vs_vehicles", "fig7_wakeup_cdf",
+                 "fig8a_position_vs_vehicle_index", "fig8b_sync_vs_vehicle_index",
+                 "fig8c_position_cdf", "fig9_clutter_grid"):
         assert stem in stems, stem
     links = links_of(batch_report.index)
     assert {p.resolve() for p in batch_report.figures} <= links
@@ -387,6 +380,9 @@ def test_batch_without_complete_runs(tmp_path):
     assert [r["status"] for r in res.tables["not_run"]] == ["failed", "pending"]
     assert res.tables["not_run"][0]["error"] == "SumoError: no SUMO"
     assert "the batch has no complete run" in res.index.read_text()
+    (tmp_path / "taken").write_text("")
+    with pytest.raises(InputFileError, match="taken: cannot be used as the report directory"):
+        write_report(root, tmp_path / "taken")
 
 
 def test_report_of_a_real_batch(tmp_path):
@@ -403,6 +399,13 @@ def test_report_of_a_real_batch(tmp_path):
     rows = res.tables["position"]
     assert [(r[PD_KEY], r["n_runs"]) for r in rows] == [(0.9, 2), (1.0, 2)]
     assert links_of(res.index) >= {p.resolve() for p in res.figures}
+    # a batch killed (-9) before its last summary rewrite: runs/ is the truth, not the summary
+    summary = pq.read_table(tmp_path / "batch" / "summary.parquet")
+    stale = summary.set_column(summary.column_names.index("status"), "status",
+                               pa.array(["pending"] * summary.num_rows))
+    pq.write_table(stale, tmp_path / "batch" / "summary.parquet")
+    source = load_source(tmp_path / "batch")
+    assert len({r.run_id for r in source.runs}) == 4 and source.not_run == ()
 
 
 def test_report_cli(single_run, tmp_path, capsys):

@@ -8,9 +8,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from .executors import Executor, make_executor
+from .executors import Executor, check_workers, make_executor
 from .store import BatchStore, atomic_write_text
 from .sweep import RunSpec, Sweep, load_sweep
+from .worker import INTERRUPTED
 
 __all__ = ["BatchResult", "run_batch", "summary_rows", "write_summary", "plan"]
 
@@ -29,8 +30,10 @@ class BatchResult:
     out_dir : the batch directory
     planned : runs in the sweep
     complete, failed : runs in each state at the end
-    skipped : runs already complete when the command started (resumed)
-    executed : runs this command executed
+    skipped : runs not executed because they were already done when the command started:
+        complete, or failed (unless ``retry_failed``)
+    executed : runs this command executed (an interrupted run is not counted: it stays
+        pending)
     summary : path of ``summary.parquet``
     wall_s : wall-clock time [s]
     executor : description of the executor used
@@ -79,8 +82,11 @@ def summary_rows(sweep: Sweep, records: dict[str, dict[str, Any]]) -> list[dict[
             "method": spec.method, "seed": spec.seed, "seconds": spec.seconds,
             "skip_vehicles": spec.skip_vehicles,
         }
+        overrides = dict(spec.overrides)
         for key in params:
-            row[key] = _param_value(spec.params.get(key, dict(spec.overrides).get(key)))
+            if key in row:  # a run setting swept like a parameter (seconds, skip_vehicles):
+                continue    # its column holds the run's value whether or not it was swept
+            row[key] = _param_value(spec.params.get(key, overrides.get(key)))
         metrics = rec.get("metrics") or {}
         for key in (k for k in metric_keys if k not in row):
             value = metrics.get(key)
@@ -142,6 +148,8 @@ def run_batch(
     """
     if not isinstance(sweep, Sweep):
         sweep = load_sweep(sweep)
+    if executor is None and scheduler is None:
+        check_workers(workers)  # also when nothing is left to run: a bad value is an error
     store = BatchStore(out_dir)
     t0 = time.perf_counter()
     store.lock()
@@ -149,6 +157,9 @@ def run_batch(
         removed = store.clean_partial()
         if removed:
             log.info("removed %d partial run(s) left by a killed batch", removed)
+        stale = store.clean_stale_failures()
+        if stale:
+            log.info("removed %d failure record(s) of runs completed since", stale)
         if sweep.text:
             atomic_write_text(store.root / "sweep.toml", sweep.text)
         todo = plan(sweep, store, retry_failed)
@@ -170,15 +181,20 @@ def run_batch(
             bar = tqdm(total=len(sweep.runs), initial=skipped, unit="run", desc=sweep.name,
                        dynamic_ncols=True)
         executed, last_write = 0, time.monotonic()
+        waiting = {r.run_id for r in todo}  # a retried run's old failure is not counted
         try:
             if todo:
                 for record in executor.run(todo, str(store.root)):
+                    if record.get("status") == INTERRUPTED:
+                        continue  # stays as it was (pending, or failed when retried)
                     records[record["run_id"]] = record
+                    waiting.discard(record["run_id"])
                     executed += 1
                     if record.get("status") == "failed":
                         log.warning("run %s failed: %s", record["run_id"], record.get("error"))
                     if bar is not None:
-                        n_failed = sum(r.get("status") == "failed" for r in records.values())
+                        n_failed = sum(r.get("status") == "failed"
+                                       for rid, r in records.items() if rid not in waiting)
                         bar.set_postfix(failed=n_failed, refresh=False)
                         bar.update(1)
                     if time.monotonic() - last_write > SUMMARY_EVERY_S:
@@ -190,7 +206,8 @@ def run_batch(
             if own and executor is not None:
                 executor.close()
             write_summary(store.summary_path, summary_rows(sweep, records))
-            store.clean_partial()
+            # runs on other hosts may still be writing (Dask tasks outlive an interrupt)
+            store.clean_partial(other_hosts=False)
     finally:
         store.unlock()
     statuses = [records.get(r.run_id, {}).get("status") for r in sweep.runs]

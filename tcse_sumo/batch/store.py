@@ -101,14 +101,22 @@ class BatchStore:
         """Take the directory's lock (released by the OS if the process dies)."""
         import fcntl
 
-        self.root.mkdir(parents=True, exist_ok=True)
-        fh = open(self.root / ".batch.lock", "a+")
+        path = self.root / ".batch.lock"
+        try:
+            self.root.mkdir(parents=True, exist_ok=True)
+            fh = open(path, "a+")
+        except OSError as exc:  # a file of that name, no permission, read-only, ...
+            raise InputFileError(f"{self.root}: cannot be used as a batch directory: "
+                                 f"{exc.strerror or exc}") from None
         try:
             fcntl.flock(fh, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except OSError:
+            fh.seek(0)
+            holder = fh.read().strip() or "unknown"
             fh.close()
-            raise BatchBusyError(f"{self.root}: another batch process is running in this "
-                                 f"directory (wait for it, or stop it first)") from None
+            raise BatchBusyError(f"{path}: another batch process is running in this "
+                                 f"directory (host and pid: {holder}; wait for it, or stop "
+                                 f"it first)") from None
         fh.seek(0)
         fh.truncate()
         fh.write(f"{socket.gethostname()} {os.getpid()}\n")
@@ -131,13 +139,27 @@ class BatchStore:
             return []
         return [e for e in self.partial_dir.iterdir() if self._writer_alive(e)]
 
-    def clean_partial(self) -> int:
-        """Remove partial runs left by dead processes of this host; returns how many."""
+    def _local(self, entry: Path) -> bool:
+        parts = entry.name.rsplit(".", 3)
+        return len(parts) == 4 and parts[1] == socket.gethostname()
+
+    def clean_partial(self, other_hosts: bool = True) -> int:
+        """Remove partial runs whose writer is not alive on this host; returns how many.
+
+        Parameters
+        ----------
+        other_hosts : also remove the partials written on other hosts (whose writers cannot
+            be checked). True at the start of a batch (nothing of this batch runs yet; an
+            orphaned run process of a killed batch whose partial is removed fails, and that
+            failure record is dropped when the run completes, see :meth:`commit`); False at
+            its end, when run processes on cluster workers may outlive an interrupted batch
+            and must be left to finish.
+        """
         if not self.partial_dir.is_dir():
             return 0
         removed = 0
         for entry in self.partial_dir.iterdir():
-            if self._writer_alive(entry):
+            if self._writer_alive(entry) or not (other_hosts or self._local(entry)):
                 continue  # still being written (an orphaned worker of a killed batch)
             shutil.rmtree(entry, ignore_errors=True)
             removed += 1
@@ -149,9 +171,21 @@ class BatchStore:
         return {p.name for p in self.runs_dir.iterdir() if (p / "run.json").is_file()}
 
     def failed_ids(self) -> set[str]:
+        """Runs with a failure record and no complete folder (a stale record of a run that
+        completed later, left by a process killed between the two, does not count)."""
         if not self.failed_dir.is_dir():
             return set()
-        return {p.stem for p in self.failed_dir.glob("*.json")}
+        return {p.stem for p in self.failed_dir.glob("*.json")} - self.complete_ids()
+
+    def clean_stale_failures(self) -> int:
+        """Remove failure records of runs that are complete; returns how many."""
+        if not self.failed_dir.is_dir():
+            return 0
+        done = self.complete_ids()
+        stale = [p for p in self.failed_dir.glob("*.json") if p.stem in done]
+        for p in stale:
+            p.unlink(missing_ok=True)
+        return len(stale)
 
     def read_record(self, run_id: str) -> dict[str, Any]:
         """``run.json`` of a complete run, or the failure record of a failed one."""
@@ -188,8 +222,20 @@ class BatchStore:
         (self.failed_dir / f"{run_id}.json").unlink(missing_ok=True)
         return True
 
-    def record_failure(self, run_id: str, record: dict[str, Any]) -> None:
-        """Write the failure record of a run (unless another process completed it)."""
-        if (self.runs_dir / run_id / "run.json").is_file():
-            return
-        atomic_write_text(self.failed_dir / f"{run_id}.json", json.dumps(clean_json(record), indent=1) + "\n")
+    def record_failure(self, run_id: str, record: dict[str, Any]) -> dict[str, Any]:
+        """Write the failure record of a run, unless the run is complete (another process,
+        or this run's own process just before it was killed, committed it).
+
+        Returns
+        -------
+        the run's record as it stands: ``record`` (status ``failed``), or the ``run.json`` of
+        the complete run with ``committed`` False
+        """
+        if not (self.runs_dir / run_id / "run.json").is_file():
+            atomic_write_text(self.failed_dir / f"{run_id}.json",
+                              json.dumps(clean_json(record), indent=1) + "\n")
+            if not (self.runs_dir / run_id / "run.json").is_file():
+                return record
+        # completed meanwhile: the failure is not the run's state
+        (self.failed_dir / f"{run_id}.json").unlink(missing_ok=True)
+        return {**self.read_record(run_id), "committed": False}

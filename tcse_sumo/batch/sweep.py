@@ -70,7 +70,8 @@ class RunSpec:
     ----------
     run_id : stable id, ``<experiment>-<method>-s<seed>-<hash>``; the hash covers every setting
     experiment : experiment name
-    scenario : absolute path of the scenario TOML
+    scenario : what the run process loads: the name of a shipped scenario (resolved on the
+        machine that executes the run), or the absolute path of a scenario TOML
     scenario_name : the scenario's name (part of the id, not its path)
     method : estimator name
     seed : master seed (SUMO, measurements, estimator)
@@ -232,7 +233,14 @@ def parse_sweep(data: Mapping[str, Any], base_dir: Path, where: str = "sweep", t
     if not isinstance(scenario_ref, str):
         raise ConfigError(f"{where}: [sweep].scenario must be a string, got {scenario_ref!r}")
     candidate = base_dir / scenario_ref
-    scenario = load_scenario(candidate if candidate.is_file() else scenario_ref)
+    try:
+        scenario = load_scenario(candidate if candidate.is_file() else scenario_ref)
+    except TcseError as exc:
+        raise ConfigError(f"{where}: [sweep].scenario = {scenario_ref!r}: {exc}") from None
+    # what a run process loads: a shipped scenario by name (so that a cluster worker resolves
+    # it in its own installation, wherever that is), a scenario file by absolute path
+    shipped = not candidate.is_file() and not Path(scenario_ref).is_file()
+    scenario_arg = scenario_ref if shipped else str(scenario.path)
     keep_tables = meta.get("keep_tables", True)
     if not isinstance(keep_tables, bool):
         raise ConfigError(f"{where}: [sweep].keep_tables must be true or false, got {keep_tables!r}")
@@ -295,7 +303,7 @@ def parse_sweep(data: Mapping[str, Any], base_dir: Path, where: str = "sweep", t
                                   f"experiment {seen_ids[run_id]!r})")
             seen_ids[run_id] = ename
             runs.append(RunSpec(
-                run_id=run_id, experiment=ename, scenario=str(scenario.path),
+                run_id=run_id, experiment=ename, scenario=scenario_arg,
                 scenario_name=scenario.name, method=method, seed=seed, seconds=seconds,
                 skip_vehicles=skip, overrides=tuple(overrides.items()),
                 params={"method": method, "seed": seed, **params}, keep_tables=keep_tables,

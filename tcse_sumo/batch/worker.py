@@ -16,10 +16,12 @@ import json
 import logging
 import os
 import shutil
+import signal
 import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import traceback
 from pathlib import Path
@@ -29,7 +31,8 @@ from .. import __version__
 from .store import BatchStore, atomic_write_text, clean_json
 from .sweep import RunSpec
 
-__all__ = ["THREAD_ENV", "execute_run", "run_isolated", "failure_record"]
+__all__ = ["THREAD_ENV", "INTERRUPTED", "execute_run", "run_isolated", "interrupt_runs",
+           "failure_record"]
 
 log = logging.getLogger(__name__)
 
@@ -37,6 +40,11 @@ log = logging.getLogger(__name__)
 #: bit-identical results whichever machine or executor runs it)
 THREAD_ENV = {var: "1" for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
                                     "NUMEXPR_NUM_THREADS", "VECLIB_MAXIMUM_THREADS")}
+
+#: status of a record whose run process was interrupted (SIGINT/SIGTERM): not a failure, no
+#: failure record written, the run stays pending
+INTERRUPTED = "interrupted"
+_INTERRUPTED = (-signal.SIGINT, -signal.SIGTERM)
 
 #: tables dropped from a run folder when the sweep says ``keep_tables = false``
 _BULKY = ("measurements", "odometry", "truth/paths")
@@ -46,17 +54,27 @@ def _now() -> str:
     return dt.datetime.now(dt.timezone.utc).isoformat(timespec="seconds")
 
 
-def failure_record(spec: RunSpec, error: str, tb: str = "", log_tail: str = "",
-                   started: str | None = None, wall_s: float = float("nan")) -> dict[str, Any]:
-    """The ``failed/<run_id>.json`` document of a run."""
+def _identity(spec: RunSpec, status: str) -> dict[str, Any]:
+    """The fields a run's record (``run.json`` or ``failed/<run_id>.json``) starts with."""
     return {
-        "run_id": spec.run_id, "experiment": spec.experiment, "status": "failed",
+        "run_id": spec.run_id, "experiment": spec.experiment, "status": status,
         "params": dict(spec.params), "method": spec.method, "seed": spec.seed,
         "seconds": spec.seconds, "skip_vehicles": spec.skip_vehicles,
-        "scenario": spec.scenario_name, "error": error, "traceback": tb, "log_tail": log_tail,
-        "started_utc": started or _now(), "wall_s": wall_s, "host": socket.gethostname(),
-        "pid": os.getpid(), "tcse_sumo_version": __version__,
+        "scenario": spec.scenario_name,
     }
+
+
+def _provenance(started: str, wall_s: float) -> dict[str, Any]:
+    """Where and when a record was made (``wall_s`` in s)."""
+    return {"started_utc": started, "wall_s": wall_s, "host": socket.gethostname(),
+            "pid": os.getpid(), "tcse_sumo_version": __version__}
+
+
+def failure_record(spec: RunSpec, error: str, tb: str = "", log_tail: str = "",
+                   started: str | None = None, wall_s: float = float("nan")) -> dict[str, Any]:
+    """The ``failed/<run_id>.json`` document of a run (``wall_s``: time until it failed [s])."""
+    return {**_identity(spec, "failed"), "error": error, "traceback": tb, "log_tail": log_tail,
+            **_provenance(started or _now(), wall_s)}
 
 
 def execute_run(spec: RunSpec, batch_dir: str | Path) -> dict[str, Any]:
@@ -96,14 +114,10 @@ def execute_run(spec: RunSpec, batch_dir: str | Path) -> dict[str, Any]:
         simulation = result.simulation.to_dict()
         simulation.pop("run_dir", None)
         record = {
-            "run_id": spec.run_id, "experiment": spec.experiment, "status": "complete",
-            "params": dict(spec.params), "method": spec.method, "seed": spec.seed,
-            "seconds": spec.seconds, "skip_vehicles": spec.skip_vehicles,
-            "scenario": spec.scenario_name, "overrides": dict(spec.overrides),
+            **_identity(spec, "complete"), "overrides": dict(spec.overrides),
             "simulation": simulation,
             "metrics": summary_row(result.metrics.to_dict(), simulation),
-            "started_utc": started, "wall_s": time.perf_counter() - t0,
-            "host": socket.gethostname(), "pid": os.getpid(), "tcse_sumo_version": __version__,
+            **_provenance(started, time.perf_counter() - t0),
         }
         log.info("run %s complete in %.1f s", spec.run_id, record["wall_s"])
         handler.flush()
@@ -122,14 +136,58 @@ def execute_run(spec: RunSpec, batch_dir: str | Path) -> dict[str, Any]:
             tail = ""
         record = failure_record(spec, f"{type(exc).__name__}: {exc}", tb, tail, started,
                                 time.perf_counter() - t0)
-        store.record_failure(spec.run_id, record)
-        return record
+        return store.record_failure(spec.run_id, record)
     finally:
         root.removeHandler(handler)
         handler.close()
         root.setLevel(old_level)
         if partial.exists():
             shutil.rmtree(partial, ignore_errors=True)
+
+
+#: run processes started by this process and still running: Popen -> batch directory
+_LIVE: dict[subprocess.Popen, str] = {}
+_LIVE_LOCK = threading.Lock()
+
+
+def _run_process(cmd: list[str], payload: str, env: dict[str, str],
+                 timeout: float | None, batch_dir: str) -> tuple[int, str, str]:
+    """Run one run process to its end; returns (exit code, stdout, stderr).
+
+    The process is registered for :func:`interrupt_runs` while it runs; on a timeout it is
+    killed and :class:`subprocess.TimeoutExpired` raised (as :func:`subprocess.run` does).
+    """
+    proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env=env)
+    with _LIVE_LOCK:
+        _LIVE[proc] = str(batch_dir)
+    try:
+        try:
+            out, err = proc.communicate(payload, timeout=timeout)
+        except BaseException:  # the timeout, or this thread's process being interrupted
+            proc.kill()
+            proc.communicate()
+            raise
+        return proc.returncode, out or "", err or ""
+    finally:
+        with _LIVE_LOCK:
+            _LIVE.pop(proc, None)
+
+
+def interrupt_runs(batch_dir: str, sig: int = signal.SIGINT) -> int:
+    """Send ``sig`` to the run processes this process started for ``batch_dir`` and that still
+    run (they exit without a record: status ``interrupted``); returns how many."""
+    with _LIVE_LOCK:
+        procs = [p for p, d in _LIVE.items() if d == str(batch_dir)]
+    sent = 0
+    for proc in procs:
+        if proc.poll() is None:
+            try:
+                proc.send_signal(sig)
+                sent += 1
+            except ProcessLookupError:
+                pass
+    return sent
 
 
 def run_isolated(spec_doc: dict[str, Any], batch_dir: str) -> dict[str, Any]:
@@ -140,7 +198,9 @@ def run_isolated(spec_doc: dict[str, Any], batch_dir: str) -> dict[str, Any]:
     spec_doc : :meth:`RunSpec.to_json` of the run
     batch_dir : the batch directory (on a cluster: a path every worker sees)
 
-    A child that dies without a record (crash, kill, timeout) is recorded as failed here.
+    A child that dies without a record (crash, kill, timeout) is recorded as failed here,
+    unless it was interrupted (exit by SIGINT or SIGTERM: status ``interrupted``, nothing
+    recorded) or the run is complete on disk anyway (its ``run.json`` is returned).
     """
     spec = RunSpec.from_json(spec_doc)
     store = BatchStore(batch_dir)
@@ -151,22 +211,28 @@ def run_isolated(spec_doc: dict[str, Any], batch_dir: str) -> dict[str, Any]:
         cmd = [sys.executable, "-m", "tcse_sumo.batch.worker", "--record", str(record_path)]
         payload = json.dumps({"spec": spec_doc, "batch_dir": str(batch_dir)})
         try:
-            proc = subprocess.run(cmd, input=payload, text=True, capture_output=True, env=env,
-                                  timeout=spec.timeout_s or None)
+            returncode, stdout, stderr = _run_process(cmd, payload, env, spec.timeout_s or None,
+                                                      str(batch_dir))
         except subprocess.TimeoutExpired:
             record = failure_record(spec, f"timed out after {spec.timeout_s:g} s "
                                     "(run_timeout_s)", started=started,
                                     wall_s=time.perf_counter() - t0)
-            store.record_failure(spec.run_id, record)
-            return record
+            return store.record_failure(spec.run_id, record)
         if record_path.is_file():
             return json.loads(record_path.read_text(encoding="utf-8"))
-        tail = "\n".join(((proc.stderr or "") + (proc.stdout or "")).splitlines()[-40:])
-        record = failure_record(spec, f"run process exited with code {proc.returncode} and no "
+        if returncode in _INTERRUPTED:
+            # Ctrl-C (the terminal signals the whole process group) or a polite stop: not the
+            # run's fault, so no failure record; the run stays pending for the next batch
+            log.warning("run %s interrupted (exit code %d)", spec.run_id, returncode)
+            if (store.runs_dir / spec.run_id / "run.json").is_file():
+                return {**store.read_record(spec.run_id), "committed": False}
+            return {"run_id": spec.run_id, "experiment": spec.experiment,
+                    "status": INTERRUPTED, "returncode": returncode}
+        tail = "\n".join((stderr + stdout).splitlines()[-40:])
+        record = failure_record(spec, f"run process exited with code {returncode} and no "
                                 "record", log_tail=tail, started=started,
                                 wall_s=time.perf_counter() - t0)
-        store.record_failure(spec.run_id, record)
-        return record
+        return store.record_failure(spec.run_id, record)
 
 
 def main(argv: list[str] | None = None) -> int:

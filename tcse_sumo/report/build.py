@@ -19,7 +19,7 @@ from typing import Any
 import matplotlib
 import numpy as np
 
-from ..errors import TcseError
+from ..errors import InputFileError, TcseError
 from ..rundir import MAP_FILE, read_map_json
 from .digest import ErrorDigest, digest_errors, map_history
 from .figures import (
@@ -296,12 +296,17 @@ def write_report(source_dir: str | Path, out_dir: str | Path, max_points: int = 
     Raises
     ------
     InputFileError
-        ``source_dir`` is neither a run nor a batch directory, or a file in it is unreadable
+        ``source_dir`` is neither a run nor a batch directory, or a file in it is unreadable,
+        or ``out_dir`` cannot be created
     """
     source = load_source(source_dir)
     out_dir = Path(out_dir)
     fig_dir = out_dir / "figures"
-    out_dir.mkdir(parents=True, exist_ok=True)
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:  # a file of that name, no permission, ...
+        raise InputFileError(f"{out_dir}: cannot be used as the report directory: "
+                             f"{exc.strerror or exc}") from None
     per_run = min(max_points, max(10_000, max_points // max(1, len(source.runs))))
     digests = {r.est_dir: digest_errors(r.est_dir, r.skip_vehicles, per_run)
                for r in source.runs}

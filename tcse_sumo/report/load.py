@@ -326,6 +326,12 @@ def _load_batch(path: Path) -> ReportSource:
         common = dict(run_id=run_id, experiment=experiment, method=str(row["method"]),
                       seed=seed, params=params)
         run_dir = path / "runs" / run_id
+        if status != "complete" and (run_dir / RUN_JSON).is_file():
+            # summary.parquet is rewritten every few seconds while a batch runs and not at all
+            # after a kill: a folder under runs/ is complete whatever the summary says
+            log.info("%s: run %s is %r in %s but complete in %s", path, run_id, status,
+                     SUMMARY_FILE, run_dir)
+            status = "complete"
         if status != "complete":
             error = _failure_message(path, run_id, row) if status == "failed" else ""
             not_run.append(NotRun(**common, status=status or "unknown", error=error))
