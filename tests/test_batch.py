@@ -236,13 +236,18 @@ def test_identical_metrics_whichever_executor(tmp_path):
         assert pq.read_table(tmp_path / "pool" / est).equals(pq.read_table(tmp_path / "dask" / est))
 
 
+def _start_cli_batch(sweep_path: Path, out: Path, workers: int) -> subprocess.Popen:
+    """``tcse-sumo batch`` in its own process group (so a test can kill it and its runs)."""
+    cmd = [sys.executable, "-m", "tcse_sumo.cli", "batch", str(sweep_path), "--out", str(out),
+           "--workers", str(workers), "--no-progress"]
+    return subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+
+
 def test_killed_batch_resumes_with_every_run_exactly_once(tmp_path):
     sweep_path = _write(tmp_path, TINY)
     out = tmp_path / "batch"
-    cmd = [sys.executable, "-m", "tcse_sumo.cli", "batch", str(sweep_path), "--out", str(out),
-           "--workers", "1", "--no-progress"]
-    proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
+    proc = _start_cli_batch(sweep_path, out, workers=1)
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and len(BatchStore(out).complete_ids()) < 1:
         time.sleep(0.05)
@@ -456,10 +461,7 @@ def test_interrupted_batch_stops_its_runs_and_keeps_them_pending(tmp_path):
     processes too): the running runs are stopped, not awaited, and stay pending."""
     sweep_path = _write(tmp_path, TINY)
     out = tmp_path / "batch"
-    cmd = [sys.executable, "-m", "tcse_sumo.cli", "batch", str(sweep_path), "--out", str(out),
-           "--workers", "2", "--no-progress"]
-    proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
+    proc = _start_cli_batch(sweep_path, out, workers=2)
     partial = out / ".partial"
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and not (partial.is_dir() and any(partial.iterdir())):
