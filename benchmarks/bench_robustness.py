@@ -1,7 +1,7 @@
 """Median position error over the false-alarm x detection grid (paper Fig. 9) — prints JSON.
 
     python benchmarks/bench_robustness.py [--methods coop-slam,tcse] [--seconds 600]
-        [--skip-vehicles 300] [--fa 0,0.5,1] [--pd 1,0.95,0.9]
+        [--skip-vehicles 300] [--fa 0,0.5,1] [--pd 1,0.95,0.9] [--option KEY=VALUE]
 
 Every cell simulates paper_road with the same seed and runs every method on it.
 """
@@ -28,7 +28,15 @@ def main() -> None:
     ap.add_argument("--pd", default="1,0.95,0.9")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--option", action="append", default=[], metavar="KEY=VALUE",
+                    help="an estimator option, given to every method that has it")
     args = ap.parse_args()
+    from bench_estimators import accepts, parse_value
+
+    options = {}
+    for item in args.option:
+        key, _, value = item.partition("=")
+        options[key] = parse_value(value)
     if args.quick:
         args.seconds, args.skip_vehicles, args.fa, args.pd = 40.0, 0, "0,1", "1,0.9"
     cells = []
@@ -41,7 +49,8 @@ def main() -> None:
                 pipeline.simulate(config, f"{tmp}/run", seconds=args.seconds, seed=args.seed)
                 for method in args.methods.split(","):
                     pipeline.estimate(f"{tmp}/run", f"{tmp}/{method}", method=method,
-                                      seed=args.seed)
+                                      seed=args.seed,
+                                      options=options if accepts(method, options) else None)
                     m = pipeline.evaluate(f"{tmp}/run", f"{tmp}/{method}",
                                           skip_vehicles=args.skip_vehicles)
                     cell["methods"][method] = {
@@ -53,7 +62,8 @@ def main() -> None:
                           file=sys.stderr)
             cells.append(cell)
     print(json.dumps({"scenario": "paper_road", "seconds": args.seconds, "seed": args.seed,
-                      "skip_vehicles": args.skip_vehicles, "cells": cells}, indent=2))
+                      "skip_vehicles": args.skip_vehicles, "options": options, "cells": cells},
+                     indent=2))
 
 
 if __name__ == "__main__":

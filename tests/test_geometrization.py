@@ -118,3 +118,79 @@ def test_tcse_wakes_up_newcomers_in_a_csv_run_where_gnss_stops(paper_config, tmp
     pipeline.estimate(run, tmp_path / "cs", method="coop-slam")
     assert "wakeup" not in set(read_estimates(tmp_path / "cs")["source"])
     assert pipeline.evaluate(run, tmp_path / "cs").coverage < metrics.coverage
+
+
+def _viterbi_brute_force(z, points, sigma, grid):
+    """Best log-probability of eqs. (37)-(41) by enumerating every assignment of distinct points."""
+    import itertools
+
+    order = np.argsort(z[:, 0], kind="stable")
+    zs = z[order]
+    u = np.c_[np.cos(zs[:, 1]) * np.sin(zs[:, 2]), np.sin(zs[:, 1]) * np.sin(zs[:, 2]),
+              np.cos(zs[:, 2])]
+    best = -np.inf
+    for b in grid:
+        o = (zs[:, 0] - b)[:, None] * u
+        for assign in itertools.permutations(range(len(points)), len(z)):
+            q = points[list(assign)]
+            lp = 0.0
+            for d in range(len(z) - 2):
+                a, c, e = d, d + 1, d + 2
+                qr = np.stack([q[a] - q[c], q[c] - q[e], q[e] - q[a]])
+                orl = np.stack([o[a] - o[c], o[c] - o[e], o[e] - o[a]])
+                lp += -0.5 * np.sum((qr - orl) ** 2) / sigma**2
+            best = max(best, lp)
+    return best
+
+
+def test_viterbi_equals_exhaustive_search():
+    """The top-2 transition (max over i != l) finds the same optimum as enumeration."""
+    rng = np.random.default_rng(11)
+    grid = np.arange(-4.0, 4.0 + 1e-9, 1.0)
+    for _ in range(6):
+        n, p = int(rng.integers(4, 6)), int(rng.integers(3, 5))
+        pts = rng.normal(0, 15, (n, 3))
+        z = np.c_[rng.uniform(20, 60, p), rng.uniform(-3, 3, p), rng.uniform(1, 2, p)]
+        res = viterbi_decode(z, pts, 2.0, grid)
+        assert res.log_prob == pytest.approx(_viterbi_brute_force(z, pts, 2.0, grid), rel=1e-9)
+        assert len(set(res.assignment.tolist())) == p
+
+
+def test_relock_check_rescues_newcomers_with_a_bad_gnss_fix(paper_config, tmp_path):
+    """Newcomers after 30 s get a GNSS fix 15 m off (3 sigma_G) towards the southern facades.
+
+    Without the check a third of them lock onto a wrong self-consistent solution for the rest
+    of their trip; the radio-geometrization check puts them back.
+    """
+    import csv
+
+    run = tmp_path / "run"
+    pipeline.simulate(paper_config, run, seconds=60.0, seed=2, fmt="csv")
+    rows = list(csv.reader(open(run / "odometry.csv")))
+    col = {name: i for i, name in enumerate(rows[0])}
+    bad = set()
+    for r in rows[1:]:
+        if r[col["gnss_y"]] not in ("", "nan", "NaN") and float(r[col["time_s"]]) > 30.0:
+            r[col["gnss_y"]] = repr(float(r[col["gnss_y"]]) - 15.0)
+            bad.add(r[col["vehicle"]])
+    with open(run / "odometry.csv", "w", newline="") as fh:
+        csv.writer(fh).writerows(rows)
+    assert len(bad) > 10
+
+    def wrong_vehicles(relock: bool) -> int:
+        out = tmp_path / f"tcse_{relock}"
+        pipeline.estimate(run, out, method="tcse",
+                          options={"wakeup_min_observations": 50, "relock_check": relock})
+        pipeline.evaluate(run, out)
+        from tcse_sumo.evaluation.metrics import read_errors
+
+        e = read_errors(out)
+        count = 0
+        for v in bad:
+            err = e["error_m"][e["vehicle"] == v][30:]  # after their first 3 s
+            if err.size and np.nanmedian(err) > 2.0:
+                count += 1
+        return count
+
+    assert wrong_vehicles(False) >= 4
+    assert wrong_vehicles(True) <= 1

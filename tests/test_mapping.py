@@ -171,3 +171,47 @@ def test_hull_edges_follow_the_region():
     p = reflective_probabilities([refl], ant, BS)[:, 0]
     f_d = refl.density_factor()
     assert p[0] == pytest.approx(f_d + 0.5 * (1 - f_d)) and p[1] == pytest.approx(0.5 * (1 - f_d))
+
+
+@pytest.mark.parametrize("l_alpha_offset, recovers", [(None, True), (1.98e-3, False)])
+def test_ftrl_offset_rate_in_normalised_units(l_alpha_offset, recovers):
+    """Table I's l_alpha in the units where eq. (29) is balanced (d / sigma_d, angles /
+    sigma_theta), i.e. l_alpha x sigma_d / sigma_theta for d, moves a plane started 0.6 m off
+    onto the facade; the same l_alpha applied to d in metres does not (AdaGrad moves a
+    coordinate by ~ l_alpha sqrt(T) in its own units, whatever the gradient scale)."""
+    rng = np.random.default_rng(3)
+    true_n = plane_normal(np.deg2rad(-90.0), np.deg2rad(90.0))
+    true_d = -float(true_n @ np.array([50.0, 15.0, 5.0]))
+    cfg = MappingConfig(l_alpha_offset=l_alpha_offset)
+    refl = Reflector(w=np.array([np.deg2rad(-90.0), np.deg2rad(90.0), true_d + 0.6]), config=cfg,
+                     lambda_ref=20.0 * (0.2 / np.deg2rad(1.0)) ** 2)
+    for _ in range(3000):
+        pts = np.c_[rng.uniform(40, 60, 20), np.full(20, 15.0), rng.uniform(0, 10, 20)]
+        pts += rng.normal(0, 0.2, pts.shape)
+        th = np.deg2rad(-90.0) + rng.normal(0, np.deg2rad(1.0), 20)
+        ph = np.deg2rad(90.0) + rng.normal(0, np.deg2rad(1.0), 20)
+        refl.learn(pts, th, ph)
+    assert (abs(refl.offset - true_d) < 0.1) == recovers
+
+
+def test_soft_edge_reflective_probability_decays_across_the_edge():
+    """edge_softness_m > 0: p_R falls smoothly from the inside value to the outside value
+    around the learned edge instead of the 0/1 jump of eq. (33); far from the edge both agree."""
+    rng = np.random.default_rng(3)
+    pts = np.c_[rng.uniform(40, 60, 4000), np.full(4000, 15.0), rng.uniform(0, 8, 4000)]
+    hard, soft = (Reflector(w=np.array([-np.pi / 2, np.pi / 2, OFFSET]),
+                            config=MappingConfig(edge_softness_m=s), lambda_ref=1.0)
+                  for s in (0.0, 0.3))
+    for r in (hard, soft):
+        r.points, r.count = pts, 4000
+        r.estimate_edge()
+    ant = np.c_[np.linspace(50.0, 120.0, 141), np.full(141, -1.6), np.full(141, 1.5)]
+    ph = reflective_probabilities([hard], ant, BS)[:, 0]
+    ps = reflective_probabilities([soft], ant, BS)[:, 0]
+    f_d = hard.density_factor()
+    hi, lo = f_d + 0.5 * (1 - f_d), 0.5 * (1 - f_d)
+    assert set(np.round(ph, 12)) == {round(hi, 12), round(lo, 12)}  # hard: two values
+    assert np.all(np.diff(ps) <= 1e-12)  # soft: monotone across the edge
+    assert ps[0] == pytest.approx(hi, abs=1e-3) and ps[-1] == pytest.approx(lo, abs=1e-3)
+    jump = np.flatnonzero(np.diff(ph) < 0)[0]
+    assert lo + 0.1 * (hi - lo) < ps[jump] < hi - 0.1 * (hi - lo)  # in between at the edge

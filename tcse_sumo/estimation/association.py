@@ -121,6 +121,11 @@ def most_probable_association(prob: np.ndarray) -> np.ndarray:
     if p == 0 or prob.shape[-1] == 1:
         return out.reshape(lead + (p,))
     rows = np.arange(flat.shape[0])[:, None]
+    best = np.argmax(flat, axis=-1)
+    claimed = best > 0
+    keys = (rows * flat.shape[-1] + best)[claimed]
+    if keys.size == 0 or np.bincount(keys).max() <= 1:
+        return best.reshape(lead + (p,))  # no two measurements of a vehicle claim one CVT
     for _ in range(prob.shape[-1]):
         best = np.argmax(flat, axis=-1)  # (B, P)
         conf = np.take_along_axis(flat, best[..., None], axis=-1)[..., 0]

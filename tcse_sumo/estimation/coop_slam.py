@@ -55,19 +55,22 @@ from .affinity import affinity_propagation
 from .association import bp_association, most_probable_association
 from .base import Estimator, MapEstimate, StepEstimate
 from .gaussian import (
-    chol3, inv3, log_gaussian, predict_measurement, vehicle_jacobian, wrap_residual,
+    chol3, inv3, predict_measurement, quad_form_sym, vehicle_jacobian, wrap_residual,
+    wrap_small,
 )
 from .likelihood import NoiseModel, log_likelihood, recast_vt
 from .particles import (
     logsumexp,
-    effective_sample_size,
     normalize_log_weights,
     regularized_resample,
     systematic_resample,
+    weighted_mean,
     weighted_mean_cov,
 )
 
 __all__ = ["CoopSlamConfig", "CoopSlam", "ChannelSlam"]
+
+_LOG_2PI = float(np.log(2.0 * np.pi))
 
 
 @dataclass(frozen=True)
@@ -296,6 +299,12 @@ class CoopSlam(Estimator):
     def _initialise_without_fix(self, inp: StepInput) -> None:
         """Hook for vehicles with no GNSS fix (coop-slam leaves them unknown; tcse wakes them)."""
 
+    def _row_mask(self, rows: np.ndarray) -> np.ndarray:
+        """(M,) bool over the vehicle rows, True at ``rows`` (np.isin without the sorting)."""
+        mask = np.zeros(len(self.vid), dtype=bool)
+        mask[rows] = True
+        return mask
+
     def _predict(self, rows: np.ndarray, speed: np.ndarray, heading: np.ndarray) -> None:
         """Eq. (26): r_k = r_{k-1} + (v + n_v) t_slot (cos, sin)(alpha + n_alpha) per particle."""
         m, nv = len(rows), self.config.n_vehicle_particles
@@ -369,7 +378,10 @@ class CoopSlam(Estimator):
         s_cov = (self.R + hv @ cov[:, None] @ np.swapaxes(hv, -1, -2)
                  + jac @ tcov[None] @ np.swapaxes(jac, -1, -2))  # (V, N, 3, 3)
         resid = wrap_residual(zp[:, None, :, :] - hz[:, :, None, :])  # (V, N, K, 3)
-        log_f = log_gaussian(resid, s_cov[:, :, None])  # (V, N, K)
+        s_inv, s_det = inv3(s_cov)  # (V, N, 3, 3)
+        log_f = -0.5 * (quad_form_sym(resid[..., 0], resid[..., 1], resid[..., 2],
+                                      s_inv[:, :, None])
+                        + np.log(s_det)[..., None] + 3 * _LOG_2PI)  # (V, N, K)
         p_vis = np.full(targets.shape[0], cfg.p_visible_unseen)[None].repeat(len(rows), 0)
         p_vis[:, 0] = cfg.p_visible_seen  # the base station: LoS expected
         if len(self.cvts):
@@ -473,8 +485,9 @@ class CoopSlam(Estimator):
         # linearisation point serves all particles of a state
         if particle_loglik is None:
             h, _, _ = lin(x, jacobian=False)  # (B, N, K, 3)
-            r = wrap_residual(z[:, None] - h)
-            ll = -0.5 * np.sum((r[..., None, :] @ s_inv[:, None])[..., 0, :] * r, axis=-1)
+            zz = z[:, None]
+            ll = -0.5 * quad_form_sym(zz[..., 0] - h[..., 0], wrap_small(zz[..., 1] - h[..., 1]),
+                                      zz[..., 2] - h[..., 2], s_inv[:, None])
         else:
             ll = evidence_weight * particle_loglik(x)
         ll = np.sum(np.where(mask[:, None, :], ll, 0.0), axis=-1)
@@ -526,12 +539,20 @@ class CoopSlam(Estimator):
     def _pad(groups: np.ndarray, values: list[np.ndarray]):
         """Group rows by key: unique keys (B,), padded arrays (B, K, ...), mask (B, K), and
         the (inverse, slot) position of every input row in the padded arrays."""
-        keys, inverse, counts = np.unique(groups, return_inverse=True, return_counts=True)
-        k = int(counts.max())
-        slot = np.zeros(len(groups), dtype=np.int64)
-        order = np.argsort(inverse, kind="stable")
-        starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
-        slot[order] = np.arange(len(groups)) - np.repeat(starts, counts)
+        n = len(groups)
+        order = np.argsort(groups, kind="stable")
+        g = groups[order]
+        first = np.empty(n, dtype=bool)
+        first[:1] = True
+        np.not_equal(g[1:], g[:-1], out=first[1:])
+        keys = g[first]  # as np.unique(groups)
+        group = np.cumsum(first) - 1  # group of each sorted row
+        starts = np.flatnonzero(first)
+        k = int(np.max(np.diff(np.append(starts, n))))
+        inverse = np.empty(n, dtype=np.int64)
+        inverse[order] = group
+        slot = np.empty(n, dtype=np.int64)
+        slot[order] = np.arange(n) - starts[group]  # rank within the group, input order
         mask = np.zeros((len(keys), k), dtype=bool)
         mask[inverse, slot] = True
         out = []
@@ -611,7 +632,7 @@ class CoopSlam(Estimator):
         self.vx[rows], self.vlogw[rows] = x, lw
         # eq. (27): CVTs
         # CVTs learn only from vehicles anchored by their LoS at this step
-        cv = (assoc_target >= 0) & np.isin(assoc_row, assoc_row[is_bs])
+        cv = (assoc_target >= 0) & self._row_mask(assoc_row[is_bs])[assoc_row]
         if cv.any():
             extra = [v_parts[cv], v_logw[cv]] if batch else []
             keys, padded, mask, _, _ = self._pad(assoc_target[cv], [assoc_z[cv], v_mean[cv],
@@ -631,16 +652,18 @@ class CoopSlam(Estimator):
 
     def _resample(self, rows: np.ndarray, cvt_rows: np.ndarray) -> None:
         cfg = self.config
-        self.vlogw[rows] = normalize_log_weights(self.vlogw[rows])
-        ess = effective_sample_size(self.vlogw[rows])
+        lw = normalize_log_weights(self.vlogw[rows])
+        self.vlogw[rows] = lw
+        ess = 1.0 / np.sum(np.exp(2.0 * lw), axis=-1)  # 1 / sum w^2
         jitter = np.array([cfg.vehicle_jitter_m, cfg.vehicle_jitter_m, cfg.vehicle_jitter_m])
         for r in rows[ess < cfg.resample_ess * cfg.n_vehicle_particles]:
             self.vx[r] = regularized_resample(self.vx[r], self.vlogw[r], self.rng,
                                               cfg.vehicle_bandwidth, jitter)
             self.vlogw[r] = -np.log(cfg.n_vehicle_particles)
         if len(cvt_rows):
-            self.cvts.logw[cvt_rows] = normalize_log_weights(self.cvts.logw[cvt_rows])
-            ess = effective_sample_size(self.cvts.logw[cvt_rows])
+            lw = normalize_log_weights(self.cvts.logw[cvt_rows])
+            self.cvts.logw[cvt_rows] = lw
+            ess = 1.0 / np.sum(np.exp(2.0 * lw), axis=-1)
             for c in cvt_rows[ess < cfg.resample_ess * cfg.n_cvt_particles]:
                 self.cvts.x[c] = regularized_resample(self.cvts.x[c], self.cvts.logw[c],
                                                       self.rng, cfg.cvt_bandwidth, cfg.cvt_jitter_m)
@@ -667,7 +690,7 @@ class CoopSlam(Estimator):
         mean, cov, _, _ = self._gauss_newton(self.vmean[rows], self.vcov[rows], zp, mask, lin)
         saved = self.vmean[rows].copy(), self.vcov[rows].copy()
         self.vmean[rows], self.vcov[rows] = mean, cov + 1e-6 * np.eye(3)
-        redo = np.isin(m_row, rows)
+        redo = self._row_mask(rows)[m_row]
         t2, p2 = self._associate(m_row[redo], z[redo])
         self.vmean[rows], self.vcov[rows] = saved
         target, possible = target.copy(), possible.copy()
@@ -681,7 +704,7 @@ class CoopSlam(Estimator):
         lost = rows[self.vlost[rows] >= cfg.lost_after_steps]
         if lost.size == 0:
             return
-        mean, _ = weighted_mean_cov(self.vx[lost], self.vlogw[lost])
+        mean = weighted_mean(self.vx[lost], self.vlogw[lost])
         nv = cfg.n_vehicle_particles
         spread = np.array([cfg.recover_std_m, cfg.recover_std_m, cfg.recover_std_m])
         self.vx[lost] = mean[:, None, :] + self.rng.standard_normal((len(lost), nv, 3)) * spread
@@ -830,7 +853,7 @@ class CoopSlam(Estimator):
                 self.stats["false_alarm"] += int(fa.sum())
                 # only vehicles anchored by their LoS at this step recast VTs for new CVTs:
                 # a vehicle that lost its LoS may hold a wrong state and would spawn ghosts
-                anchored = np.isin(m_row, los_rows)
+                anchored = self._row_mask(los_rows)[m_row]
                 cand = ~ok & ~fa & anchored
                 if cand.any():
                     mean = self.vmean[m_row[cand]]
@@ -864,8 +887,7 @@ class CoopSlam(Estimator):
         n = len(odo.vehicles)
         est = np.full((n, 3), np.nan)
         if len(rows):
-            mean, _ = weighted_mean_cov(self.vx[rows], self.vlogw[rows])
-            est[tracked] = mean
+            est[tracked] = weighted_mean(self.vx[rows], self.vlogw[rows])
         source = np.where(tracked, "slam", "unknown").astype(object)
         for i, v in enumerate(odo.vehicles.tolist()):
             if v in self._woken:

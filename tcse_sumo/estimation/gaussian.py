@@ -9,10 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..geometry import wrap_angle
-
 __all__ = ["predict_measurement", "vehicle_jacobian", "log_gaussian", "wrap_residual", "inv3", "chol3",
-           "information_update", "sample_gaussian"]
+           "information_update", "sample_gaussian", "wrap_small", "quad_form_sym"]
 
 _LOG_2PI = np.log(2.0 * np.pi)
 
@@ -34,7 +32,8 @@ def predict_measurement(d: np.ndarray, jacobian: bool = True) -> tuple[np.ndarra
     rho_h = np.sqrt(rho_h2)
     rho2 = rho_h2 + dz * dz
     rho = np.sqrt(rho2)
-    h = np.stack([rho, np.arctan2(dy, dx), np.arctan2(rho_h, dz)], axis=-1)
+    h = np.empty(d.shape)
+    h[..., 0], h[..., 1], h[..., 2] = rho, np.arctan2(dy, dx), np.arctan2(rho_h, dz)
     if not jacobian:
         return h, None
     jac = np.empty(d.shape[:-1] + (3, 3))
@@ -59,11 +58,34 @@ def vehicle_jacobian(jac_d: np.ndarray) -> np.ndarray:
     return hv
 
 
+_TWO_PI = 2.0 * np.pi
+_INV_TWO_PI = 1.0 / _TWO_PI
+
+
+def wrap_small(a: np.ndarray) -> np.ndarray:
+    """Angles wrapped to [-pi, pi] by subtracting the nearest multiple of 2 pi.
+
+    Same as :func:`~tcse_sumo.geometry.wrap_angle` except that +pi may stay +pi; ~10x faster
+    than its floating-point modulo on the per-particle residual arrays of the filters.
+    """
+    return a - _TWO_PI * np.round(a * _INV_TWO_PI)
+
+
 def wrap_residual(r: np.ndarray) -> np.ndarray:
-    """Residual (..., 3) with the azimuth component wrapped to [-pi, pi)."""
+    """Residual (..., 3) with the azimuth component wrapped to [-pi, pi]."""
     out = r.copy()
-    out[..., 1] = wrap_angle(out[..., 1])
+    out[..., 1] = wrap_small(out[..., 1])
     return out
+
+
+def quad_form_sym(r0: np.ndarray, r1: np.ndarray, r2: np.ndarray, a: np.ndarray) -> np.ndarray:
+    """r^T A r for residual components r0, r1, r2 (...,) and symmetric A (..., 3, 3) (broadcast).
+
+    Written out over the six distinct entries of A: a batched ``r @ A @ r`` on 3-vectors costs
+    ~5x more in numpy's matmul loops.
+    """
+    return (a[..., 0, 0] * r0 * r0 + a[..., 1, 1] * r1 * r1 + a[..., 2, 2] * r2 * r2
+            + 2.0 * (a[..., 0, 1] * r0 * r1 + a[..., 0, 2] * r0 * r2 + a[..., 1, 2] * r1 * r2))
 
 
 def inv3(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -113,22 +113,37 @@ def viterbi_decode(
     n_layers = p - 2
     # log emissions b_u(V^(d)) per bias: (G, D, U)
     log_b = np.empty((len(bias), n_layers, len(triples)))
+    q_flat = q_rel.reshape(len(triples), 9)
+    qq = np.sum(q_flat * q_flat, axis=1)  # (U,)
     for d in range(n_layers):
         o = offsets[:, d:d + 3]  # (G, 3, 3)
         o_rel = np.stack([o[:, 0] - o[:, 1], o[:, 1] - o[:, 2], o[:, 2] - o[:, 0]], axis=1)
-        varpi2 = np.sum((q_rel[None] - o_rel[:, None]) ** 2, axis=(-1, -2))  # (G, U)
+        o_flat = o_rel.reshape(len(bias), 9)
+        # |Q - O|^2 = |Q|^2 - 2 Q.O + |O|^2 over the (G, U) pairs in one product
+        varpi2 = np.maximum(qq[None] - 2.0 * (o_flat @ q_flat.T)
+                            + np.sum(o_flat * o_flat, axis=1)[:, None], 0.0)  # (G, U)
         log_b[:, d] = -0.5 * varpi2 / sigma_m**2  # eq. (37), Gaussian in varpi
     # Viterbi over layers on the dense (i, j, k) cube; -inf marks invalid (repeated) states
     neg = -np.inf
     cube = np.full((len(bias), n, n, n), neg)
     cube[:, triples[:, 0], triples[:, 1], triples[:, 2]] = log_b[:, 0]  # eq. (40) uniform prior
     back = []
-    not_same = ~np.eye(n, dtype=bool)  # transition (eq. 39): shared pair, and i != l
+    gi = np.arange(len(bias))[:, None, None]
+    ji, ki = np.arange(n)[None, :, None], np.arange(n)[None, None, :]
+    l_idx = np.arange(n)[None, None, None, :]
     for d in range(1, n_layers):
-        # delta^(d+1)(j, k, l) = max_i delta^(d)(i, j, k) a + log b(V^(d+1)) (eq. 42)
-        cand = cube[:, :, :, :, None] + np.where(not_same[:, None, None, :], 0.0, neg)
-        best_i = np.argmax(cand, axis=1)  # (G, j, k, l), eq. (43)
-        best = np.take_along_axis(cand, best_i[:, None], axis=1)[:, 0]
+        # delta^(d+1)(j, k, l) = max_{i != l} delta^(d)(i, j, k) + log b(V^(d+1)) (eqs. 39, 42):
+        # the transition only forbids i = l, so the best i is the best over all i unless that
+        # is l, in which case it is the second best (the same argmax as over the masked cube)
+        i1 = np.argmax(cube, axis=1)  # (G, j, k), first maximiser
+        v1 = cube[gi, i1, ji, ki]
+        masked = cube.copy()
+        masked[gi, i1, ji, ki] = neg
+        i2 = np.argmax(masked, axis=1)
+        v2 = masked[gi, i2, ji, ki]
+        clash = i1[..., None] == l_idx  # (G, j, k, l)
+        best_i = np.where(clash, i2[..., None], i1[..., None])  # eq. (43)
+        best = np.where(clash, v2[..., None], v1[..., None])
         emis = np.full((len(bias), n, n, n), neg)
         emis[:, triples[:, 0], triples[:, 1], triples[:, 2]] = log_b[:, d]
         cube = best + emis

@@ -16,9 +16,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..geometry import reflect_points, wrap_angle
+from .gaussian import wrap_small
 
 __all__ = ["MappingConfig", "reflecting_elements", "plane_normal", "Reflector",
-           "point_in_polygon_2d", "reflective_probabilities", "learn_many"]
+           "point_in_polygon_2d", "reflective_probabilities", "learn_many", "image_points"]
 
 
 @dataclass(frozen=True)
@@ -31,13 +32,21 @@ class MappingConfig:
         the angles theta and phi
     l_alpha_offset : l_alpha of the plane offset d [m]: with Table I's 1.98e-3 the
         AdaGrad-style step budget (~ l_alpha sqrt(T)) moves d by ~0.1 m in 3000 updates, so a
-        plane started 0.6 m off stays off (measured in ``test_ftrl_recovers_a_known_plane``)
+        plane started 0.6 m off stays off (measured in ``test_ftrl_recovers_a_known_plane``).
+        None: Table I's l_alpha times ``offset_scale``, i.e. FTRL run in the normalised
+        coordinates (theta / sigma_theta, phi / sigma_theta, d / sigma_d) in which eq. (29)'s
+        lambda_ref = 20 (sigma_d / sigma_theta)^2 already makes the terms commensurate
+    offset_scale : sigma_d / sigma_theta [m/rad] (Table I: 0.2 m / 1 deg = 11.5)
     lambda_ref_factor : lambda_ref = factor x (sigma_d / sigma_theta)^2 (Table I: 20)
     f0 : activation reflective probability of an unreliable reflector (eq. 34)
     h_scale : H_scale of the reflector density factor
     edge_directions : number of edge directions V (eq. 32)
     element_gate_m : reflecting elements farther than this from the current plane are ignored
     edge_margin_m : the ray-crossing test of eq. (33) uses the edge polygon grown by this [m]
+    edge_softness_m : > 0: the inside test of eq. (33) becomes the logistic of the signed
+        distance of the potential reflecting point to the edge polygon with this scale [m]
+        (0.5 at the edge), so reflections just outside a learned edge are not ruled out
+    reflective_floor : lower bound on p_R (0: none)
     edge_method : "directions" (the paper's V edge points) or "hull" (a concave hull of the
         elements, shapely.concave_hull with ``hull_ratio``)
     edge_every_steps : the edges (and the density factor) are re-estimated this often
@@ -48,7 +57,8 @@ class MappingConfig:
     """
 
     l_alpha: float = 1.98e-3
-    l_alpha_offset: float = 0.05
+    l_alpha_offset: float | None = 0.05
+    offset_scale: float = 0.2 / float(np.deg2rad(1.0))
     l_beta: float = 0.99
     lambda_ref_factor: float = 20.0
     f0: float = 0.5
@@ -59,8 +69,18 @@ class MappingConfig:
     edge_method: str = "directions"
     hull_ratio: float = 0.3
     edge_margin_m: float = 0.0
+    edge_softness_m: float = 0.0
+    reflective_floor: float = 0.0
     element_gate_m: float = 1.0
     max_elements: int = 4000
+
+
+def _sorted_quantile(sorted_values: np.ndarray, q: float) -> float:
+    """np.quantile(values, q) (linear interpolation) of values already sorted ascending."""
+    pos = q * (sorted_values.size - 1)
+    lo = int(np.floor(pos))
+    hi = min(lo + 1, sorted_values.size - 1)
+    return float(sorted_values[lo] + (sorted_values[hi] - sorted_values[lo]) * (pos - lo))
 
 
 def plane_normal(theta: np.ndarray, phi: np.ndarray) -> np.ndarray:
@@ -116,6 +136,15 @@ def point_in_polygon_2d(pt: np.ndarray, poly: np.ndarray) -> np.ndarray:
     return crossings % 2 == 1
 
 
+def image_points(reflectors: list, bs: np.ndarray) -> np.ndarray:
+    """(L, 3): the image points R_l of eq. (4) of several reflectors at once (the base station
+    mirrored about each plane); same values as :meth:`Reflector.image_point`, one pass."""
+    if not reflectors:
+        return np.zeros((0, 3))
+    w = np.array([r.w for r in reflectors])
+    return reflect_points(bs, plane_normal(w[:, 0], w[:, 1]), w[:, 2])
+
+
 def reflective_probabilities(reflectors: list, antenna: np.ndarray, bs: np.ndarray) -> np.ndarray:
     """p_R(1 | x_m; R_l) of eq. (34) for Q antennas and L reflectors at once: (Q, L).
 
@@ -156,8 +185,26 @@ def reflective_probabilities(reflectors: list, antenna: np.ndarray, bs: np.ndarr
         c2 = e2.mean(axis=1, keepdims=True)
         rad = np.linalg.norm(e2 - c2, axis=-1, keepdims=True)
         e2 = c2 + (e2 - c2) * (1.0 + margin / np.maximum(rad, 1e-6))
-    inside = point_in_polygon_2d(p2, e2[None]) & (t > 0) & (t < 1)
-    out[:, live] = inside * f_d[live] + f0[live] * (1.0 - f_d[live])
+    in_poly = point_in_polygon_2d(p2, e2[None])
+    inside = (in_poly & (t > 0) & (t < 1)).astype(float)
+    soft = np.array([r.config.edge_softness_m for r in refl])
+    if np.any(soft > 0):
+        # a soft edge: the logistic of the signed distance of P_ml to the edge polygon
+        # (positive inside) with scale edge_softness_m, instead of the 0/1 of eq. (33)
+        a = e2[None]  # (1, L', V, 2)
+        ab = np.roll(e2, -1, axis=-2)[None] - a
+        ap = p2[:, :, None, :] - a  # (Q, L', V, 2)
+        along = np.clip(np.sum(ap * ab, axis=-1) / np.maximum(np.sum(ab * ab, axis=-1), 1e-12),
+                        0.0, 1.0)
+        gap = ap - along[..., None] * ab
+        dist = np.sqrt(np.min(np.sum(gap * gap, axis=-1), axis=-1))  # (Q, L')
+        signed = np.where(in_poly, dist, -dist)
+        with np.errstate(over="ignore", invalid="ignore"):
+            logistic = 1.0 / (1.0 + np.exp(-signed / np.where(soft > 0, soft, 1.0)))
+        ok = (t > 0) & (t < 1) & np.isfinite(logistic)
+        inside = np.where(soft > 0, np.where(ok, logistic, 0.0), inside)
+    floor = np.array([r.config.reflective_floor for r in refl])
+    out[:, live] = np.maximum(inside * f_d[live] + f0[live] * (1.0 - f_d[live]), floor)
     return out
 
 
@@ -178,13 +225,36 @@ class Reflector:
     lambda_ref: float
     z_ftrl: np.ndarray = field(default=None)
     n_ftrl: np.ndarray = field(default_factory=lambda: np.zeros(3))
-    points: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    _points: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     count: int = 0
     edge: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
     _basis_cache: tuple | None = None
     _image_cache: tuple | None = None
     _normal_cache: tuple | None = None
     _density: float = 0.0
+    _pending: list = field(default_factory=list)
+    _n_pending: int = 0
+
+    @property
+    def points(self) -> np.ndarray:
+        """(H, 3) the most recent ``max_elements`` reflecting points."""
+        if self._pending:
+            self._points = np.concatenate([self._points] + self._pending)[
+                -self.config.max_elements:]
+            self._pending, self._n_pending = [], 0
+        return self._points
+
+    @points.setter
+    def points(self, value: np.ndarray) -> None:
+        self._points = np.asarray(value, dtype=float).reshape(-1, 3)
+        self._pending, self._n_pending = [], 0
+
+    def add_points(self, points: np.ndarray) -> None:
+        """Append reflecting points (kept in chunks, joined when :attr:`points` is read)."""
+        self._pending.append(points)
+        self._n_pending += len(points)
+        if self._n_pending > self.config.max_elements:
+            _ = self.points  # bound the memory
 
     def __post_init__(self) -> None:
         eta0 = self._alpha / self.config.l_beta
@@ -194,7 +264,9 @@ class Reflector:
     @property
     def _alpha(self) -> np.ndarray:
         """Per-coordinate l_alpha for (theta, phi, d)."""
-        return np.array([self.config.l_alpha, self.config.l_alpha, self.config.l_alpha_offset])
+        cfg = self.config
+        a_d = cfg.l_alpha * cfg.offset_scale if cfg.l_alpha_offset is None else cfg.l_alpha_offset
+        return np.array([cfg.l_alpha, cfg.l_alpha, a_d])
 
     @classmethod
     def from_cvt(cls, cvt: np.ndarray, bs: np.ndarray, config: MappingConfig,
@@ -265,19 +337,22 @@ class Reflector:
                 self._density = 0.0 if self.count <= cfg.h_scale or area <= 0 else float(
                     1.0 - np.exp(-self.count / (cfg.h_scale * area)))
                 return
-        edges = []
         width = 2 * np.pi / cfg.edge_directions
+        th = -np.pi + (np.arange(cfg.edge_directions) + 0.5) * width
+        order = np.argsort(rad, kind="stable")
+        rad_sorted = rad[order]
+        off = np.abs(wrap_small(ang[order][None, :] - th[:, None]))  # (V, H)
+        narrow = off <= width / 4
+        radii = np.zeros(cfg.edge_directions)
         for k in range(cfg.edge_directions):
-            th = -np.pi + (k + 0.5) * width
-            off = np.abs(wrap_angle(ang - th))
             # the elements of a narrow cone around the direction (half the sector) keep the
             # corners of the sector from pushing the edge outwards; the edge is where their
             # radial density runs out (a high quantile of their distances from the centre)
-            sel = off <= width / 4
-            if sel.sum() < 3:
-                sel = off <= width / 2
-            r = float(np.quantile(rad[sel], cfg.edge_quantile)) if sel.any() else 0.0
-            edges.append(centre + r * (np.cos(th) * u + np.sin(th) * v))
+            sel = narrow[k] if np.count_nonzero(narrow[k]) >= 3 else off[k] <= width / 2
+            vals = rad_sorted[sel]  # ascending
+            if vals.size:
+                radii[k] = _sorted_quantile(vals, cfg.edge_quantile)
+        edges = centre + radii[:, None] * (np.cos(th)[:, None] * u + np.sin(th)[:, None] * v)
         self.edge = np.asarray(edges)
         area = self.area()
         self._density = 0.0 if self.count <= cfg.h_scale or area <= 0 else float(
@@ -320,35 +395,40 @@ def learn_many(reflectors: list, which: np.ndarray, points: np.ndarray, theta_ba
     pos = np.searchsorted(ks, which)
     w = np.array([r.w for r in refl])  # (K, 3)
     th, ph, d = w[:, 0], w[:, 1], w[:, 2]
-    n = plane_normal(th, ph)  # (K, 3)
-    dn_dth = np.stack([-np.sin(ph) * np.sin(th), np.sin(ph) * np.cos(th), np.zeros_like(th)], -1)
-    dn_dph = np.stack([np.cos(ph) * np.cos(th), np.cos(ph) * np.sin(th), -np.sin(ph)], -1)
+    st, ct, sp, cp = np.sin(th), np.cos(th), np.sin(ph), np.cos(ph)
+    n = np.stack([sp * ct, sp * st, cp], -1)  # (K, 3), plane_normal
+    dn_dth = np.stack([-sp * st, sp * ct, np.zeros_like(th)], -1)
+    dn_dph = np.stack([cp * ct, cp * st, -sp], -1)
     r = np.einsum("ad,ad->a", points, n[pos]) + d[pos]  # point-to-plane residuals
     gate = np.array([x.config.element_gate_m for x in refl])[pos]
     ok = np.all(np.isfinite(points), axis=1) & (np.abs(r) < gate)
-    k_count = np.bincount(pos[ok], minlength=len(ks)).astype(float)
-    h = np.maximum(k_count, 1.0)
     lam = np.array([x.lambda_ref for x in refl])
-
-    def per(values):
-        return np.bincount(pos[ok], weights=values[ok], minlength=len(ks))
-
+    # per-reflector sums over its elements in one product: sum r p (3), sum r, and the sums of
+    # the angle residuals; d r / d theta = p . dn/dtheta, so sum r (p . dn) = (sum r p) . dn
+    feats = np.concatenate([r[:, None] * points, r[:, None], wrap_angle(th[pos] - theta_bar)[:, None],
+                            (ph[pos] - phi_bar)[:, None]], axis=1)  # (A, 6)
+    feats = np.where(ok[:, None], feats, 0.0)
+    onehot = (pos[None, :] == np.arange(len(ks))[:, None]) & ok[None, :]  # (K, A)
+    sums = onehot @ feats  # (K, 6)
+    k_count = np.count_nonzero(onehot, axis=1).astype(float)
+    h = np.maximum(k_count, 1.0)
     g = np.stack([
-        per(r * np.einsum("ad,ad->a", points, dn_dth[pos])) / h
-        + 2 * lam * per(wrap_angle(th[pos] - theta_bar)) / h,
-        per(r * np.einsum("ad,ad->a", points, dn_dph[pos])) / h
-        + 2 * lam * per(ph[pos] - phi_bar) / h,
-        per(r) / h,
+        (np.sum(sums[:, :3] * dn_dth, axis=1) + 2 * lam * sums[:, 4]) / h,
+        (np.sum(sums[:, :3] * dn_dph, axis=1) + 2 * lam * sums[:, 5]) / h,
+        sums[:, 3] / h,
     ], axis=1)  # (K, 3): dJ/dw of eq. (29)
-    for i, x in enumerate(refl):
-        if k_count[i] == 0:
-            continue
-        alpha, cfg = x._alpha, x.config
-        sigma = (np.sqrt(x.n_ftrl + g[i] ** 2) - np.sqrt(x.n_ftrl)) / alpha
-        x.z_ftrl = x.z_ftrl + g[i] - sigma * x.w
-        x.n_ftrl = x.n_ftrl + g[i] ** 2
-        x.w = -alpha / (cfg.l_beta + np.sqrt(x.n_ftrl)) * x.z_ftrl  # w = -eta z (eq. 30)
-        mine = ok & (pos == i)
+    # FTRL-Proximal step of eq. (30), per coordinate, for all K reflectors at once
+    alpha = np.array([x._alpha for x in refl])  # (K, 3)
+    l_beta = np.array([x.config.l_beta for x in refl])[:, None]
+    n_old = np.array([x.n_ftrl for x in refl])
+    z_old = np.array([x.z_ftrl for x in refl])
+    sigma = (np.sqrt(n_old + g**2) - np.sqrt(n_old)) / alpha
+    z_new = z_old + g - sigma * w
+    n_new = n_old + g**2
+    w_new = -alpha / (l_beta + np.sqrt(n_new)) * z_new  # w = -eta z (eq. 30)
+    sel, pts_ok = pos[ok], points[ok]
+    for i in np.flatnonzero(k_count > 0):
+        x = refl[i]
+        x.z_ftrl, x.n_ftrl, x.w = z_new[i], n_new[i], w_new[i]
         x.count += int(k_count[i])
-        x.points = np.concatenate([x.points, points[mine]])[-cfg.max_elements:]
-
+        x.add_points(pts_ok[sel == i])

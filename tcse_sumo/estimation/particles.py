@@ -9,6 +9,7 @@ __all__ = [
     "normalize_log_weights",
     "effective_sample_size",
     "weighted_mean_cov",
+    "weighted_mean",
     "systematic_resample",
     "regularized_resample",
 ]
@@ -37,6 +38,18 @@ def effective_sample_size(logw: np.ndarray) -> np.ndarray:
     return np.exp(-logsumexp(2.0 * lw, axis=-1))
 
 
+def _weights(logw: np.ndarray) -> np.ndarray:
+    """Normalised linear weights of log-weights (last axis), max-shifted."""
+    m = np.max(logw, axis=-1, keepdims=True)
+    w = np.exp(logw - np.where(np.isfinite(m), m, 0.0))
+    return w / np.sum(w, axis=-1, keepdims=True)
+
+
+def weighted_mean(x: np.ndarray, logw: np.ndarray) -> np.ndarray:
+    """Weighted mean (..., D) of particles x (..., N, D) with log-weights (..., N)."""
+    return (_weights(logw)[..., None, :] @ x)[..., 0, :]
+
+
 def weighted_mean_cov(x: np.ndarray, logw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Weighted mean and covariance of particles.
 
@@ -49,10 +62,10 @@ def weighted_mean_cov(x: np.ndarray, logw: np.ndarray) -> tuple[np.ndarray, np.n
     -------
     mean : (..., D), cov : (..., D, D)
     """
-    w = np.exp(normalize_log_weights(logw))
-    mean = np.einsum("...n,...nd->...d", w, x)
+    w = _weights(logw)
+    mean = (w[..., None, :] @ x)[..., 0, :]
     dev = x - mean[..., None, :]
-    cov = np.einsum("...n,...nd,...ne->...de", w, dev, dev)
+    cov = np.swapaxes(dev * w[..., None], -1, -2) @ dev
     return mean, cov
 
 

@@ -14,6 +14,12 @@ edges and the reflective probability (eqs. 31-34) replace coop-slam's visibility
 the association; reliable reflectors steer their CVTs' particles (eqs. 23-24). The wake-up
 decodes against the mapped CVT positions (with their reflectors' image points they coincide
 once the map has converged).
+
+Newcomers that do have a GNSS fix are checked by the same radio geometrization during their
+first seconds (``relock_check``): a fix 2-3 sigma_G off can make the first association take a
+reflection for the LoS and lock the filter onto a self-consistent wrong solution 20-30 m away;
+when the map-based solution disagrees with the filter by more than ``relock_gate_m`` the
+particles restart around it.
 """
 
 from __future__ import annotations
@@ -31,9 +37,10 @@ from .coop_slam import CoopSlam, CoopSlamConfig
 from .association import bp_association, most_probable_association
 from .gaussian import predict_measurement, wrap_residual
 from .mapping import (
-    MappingConfig, Reflector, learn_many, reflecting_elements, reflective_probabilities,
+    MappingConfig, Reflector, image_points, learn_many, reflecting_elements,
+    reflective_probabilities,
 )
-from .particles import normalize_log_weights, weighted_mean_cov
+from .particles import normalize_log_weights, weighted_mean, weighted_mean_cov
 from .geometrization import WakeupResult, cwls_position, viterbi_decode
 
 __all__ = ["TcseConfig", "Tcse"]
@@ -75,6 +82,18 @@ class TcseConfig(CoopSlamConfig):
         over the 5 m prior that the LoS-conditioned association already collapses
     wakeup_snapshots : decoded snapshots (steps with enough paths) combined, through the
         odometry, before waking a vehicle up: 1 is the paper's single-shot wake-up
+    relock_check : newcomers that do have a GNSS fix are also positioned by radio
+        geometrization (``wakeup_snapshots`` snapshots) during their first
+        ``relock_window_steps``; if the filter's estimate is farther than ``relock_gate_m``
+        (and 3 of its own std) from that map-based solution, the filter locked onto a wrong
+        solution from a bad fix and its particles restart around the radio solution
+    relock_gate_m, relock_window_steps : see relock_check
+    relock_lost : also check a vehicle again when it is declared lost (its LoS unassociated
+        for ``lost_after_steps``)
+    edge_softness_m, reflective_floor : soft edges and a floor for p_R (``MappingConfig``;
+        only with reflective_feedback)
+    ftrl_offset_alpha : FTRL l_alpha of the plane offset d (``MappingConfig.l_alpha_offset``);
+        None: Table I's l_alpha scaled by sigma_d / sigma_theta (per-coordinate units)
     """
 
     wakeup_min_paths: int = 4
@@ -97,15 +116,24 @@ class TcseConfig(CoopSlamConfig):
     reflector_sigma_m: float = 0.3
     crossover_alpha: float = 0.95
     mutation_probability: float = 0.05
+    ftrl_offset_alpha: float | None = 0.05
+    edge_softness_m: float = 0.0
+    reflective_floor: float = 0.0
+    relock_check: bool = True
+    relock_gate_m: float = 3.0
+    relock_window_steps: int = 30
+    relock_lost: bool = False
 
     def __post_init__(self) -> None:
         super().__post_init__()
         if self.wakeup_snapshots < 1:
             raise ConfigError(f"wakeup_snapshots must be >= 1, got {self.wakeup_snapshots}")
+        if self.relock_window_steps < 0:
+            raise ConfigError(f"relock_window_steps must be >= 0, got {self.relock_window_steps}")
         if self.wakeup_min_paths < 3 or self.wakeup_min_points < 3:
             raise ConfigError("wakeup_min_paths and wakeup_min_points must be >= 3")
         check_positive(self, "wakeup_sigma_m", "wakeup_bias_step_m", "wakeup_max_rms",
-                       "wakeup_std_m")
+                       "wakeup_std_m", "relock_gate_m")
 
 
 class Tcse(CoopSlam):
@@ -121,12 +149,22 @@ class Tcse(CoopSlam):
         self._bias_grid = np.arange(-4 * sigma, 4 * sigma + 1e-9, self.config.wakeup_bias_step_m)
         self.stats.update({"wakeup_attempts": 0, "wakeups": 0})
         self._pending: dict[str, list] = {}  # decoded snapshots of vehicles waiting to wake
-        self.mapping_config = MappingConfig()
         ratio = info.noise.sigma_toa_m / max(np.deg2rad(info.noise.sigma_aoa_deg), 1e-6)
+        self.mapping_config = MappingConfig(l_alpha_offset=self.config.ftrl_offset_alpha,
+                                            offset_scale=ratio,
+                                            edge_softness_m=self.config.edge_softness_m,
+                                            reflective_floor=self.config.reflective_floor)
         self.lambda_ref = self.mapping_config.lambda_ref_factor * ratio**2  # Table I
         self.reflectors: list[Reflector] = []
         self.rho: dict[int, int] = {}  # CVT id -> reflector index (the rho_n of eq. 22)
         self._sampled: set[int] = set()  # CVT ids observed since the last sampling step
+        self._cache: dict = {}  # per-step views of the map (:meth:`_reliable`)
+        self._rho_version = 0  # bumped whenever rho changes
+        self._checks: dict[str, list] = {}  # radio snapshots of GNSS newcomers (relock_check)
+        self._checked: set[str] = set()  # vehicles whose check is done (or not needed)
+        self._check_from: dict[str, int] = {}  # age at which a vehicle's check (re)started
+        self.stats.update({"relock_checks": 0, "relocks": 0})
+        self._rho_rows = None  # (key, reflector index per CVT row)
         self.stats.update({"reflectors": 0, "elements": 0})
 
     def mapped_points(self) -> np.ndarray:
@@ -134,8 +172,12 @@ class Tcse(CoopSlam):
         mature = self.cvts.n_obs >= self.config.wakeup_min_observations
         return np.concatenate([self.bs[None], self.cvts.mean[mature]])
 
-    def decode(self, z: np.ndarray):
+    def decode(self, z: np.ndarray, cwls: bool = True):
         """Viterbi decoding and CWLS for one snapshot of a newcomer (P, 3) (world azimuth).
+
+        With ``cwls=False`` the position is the mean of the paths recast (eq. 2) from their
+        decoded points with the decoded grid bias, a start for :meth:`refine` only (no CWLS,
+        no residual test: the caller tests the refined solution, :meth:`residual_rms`).
 
         Returns
         -------
@@ -147,14 +189,20 @@ class Tcse(CoopSlam):
         decoded = viterbi_decode(z, points, cfg.wakeup_sigma_m, self._bias_grid)
         if len(set(decoded.assignment.tolist())) < len(z):
             return None  # two paths decoded to one point: not a consistent geometry
-        order = np.argsort(z[:, 0], kind="stable")  # the shortest path is the reference
-        try:
-            sol = cwls_position(z[order], points[decoded.assignment[order]], self.noise,
-                                antenna_height_m=self.h)
-        except GeometryError:
-            return None
-        if not np.isfinite(sol.residual_rms) or sol.residual_rms > cfg.wakeup_max_rms:
-            return None
+        if cwls:
+            order = np.argsort(z[:, 0], kind="stable")  # the shortest path is the reference
+            try:
+                sol = cwls_position(z[order], points[decoded.assignment[order]], self.noise,
+                                    antenna_height_m=self.h)
+            except GeometryError:
+                return None
+            if not np.isfinite(sol.residual_rms) or sol.residual_rms > cfg.wakeup_max_rms:
+                return None
+        else:  # r = VT_p - kappa(d_p - b, theta_p, phi_p) for each path (eq. 2 inverted)
+            u = np.stack([np.cos(z[:, 1]) * np.sin(z[:, 2]), np.sin(z[:, 1]) * np.sin(z[:, 2]),
+                          np.cos(z[:, 2])], axis=1)
+            pos = np.mean(points[decoded.assignment] - (z[:, :1] - decoded.bias_m) * u, axis=0)
+            sol = WakeupResult(np.array([pos[0], pos[1], self.h]), decoded.bias_m, 0.0, 0, 0.0)
         idx = decoded.assignment
         tcov = np.zeros((len(idx), 3, 3))
         mapped = np.flatnonzero(self.cvts.n_obs >= cfg.wakeup_min_observations)
@@ -205,6 +253,16 @@ class Tcse(CoopSlam):
         mean, _, _, _ = self._gauss_newton(start[None], np.eye(3)[None] * 100.0**2, z,
                                            np.ones(z.shape[:2], dtype=bool), lin, iterations=5)
         return mean[0]
+
+    def residual_rms(self, est: np.ndarray, snapshots: list) -> float:
+        """RMS of the snapshots' measurement residuals at (x, y, b) ``est``, in units of the
+        measurement std (ToA, azimuth, polar; eq. 8)."""
+        z = np.concatenate([snap[0] for snap in snapshots])[None]
+        pts = np.concatenate([snap[1] + np.r_[snap[3], 0.0] for snap in snapshots])[None]
+        cov = np.zeros(pts.shape + (3,))
+        h, _, _ = self._vehicle_lin(pts, cov)(est[None, None], jacobian=False)
+        r = wrap_residual(z - h[:, 0]) / np.sqrt(np.diag(self.R))
+        return float(np.sqrt(np.mean(r * r)))
 
     def _sync_vehicles(self, inp: StepInput) -> None:
         """As coop-slam; with ``wakeup_with_gnss``, a newcomer that has a GNSS fix is also
@@ -293,9 +351,128 @@ class Tcse(CoopSlam):
             parts[0, :, 2] = est[2] + self.rng.standard_normal(nv) * cfg.wakeup_std_m
             self._add_vehicles([vid], parts)
             self._woken.add(vid)
+            self._checked.add(vid)  # radio-positioned already: no relock check
             self.stats["wakeups"] += 1
 
     # -- reflective sensing and mapping (Sec. IV) and its feedback (Sec. VI) -----------------
+
+    def step(self, inp: StepInput):
+        self._cache = {}  # per-step views of the map (:meth:`_reliable`), cleared on change
+        out = super().step(inp)
+        if self.config.relock_check:
+            self._check_newcomers(inp)
+        return out
+
+    def _recover_lost(self, rows: np.ndarray) -> None:
+        """As coop-slam (a 3 m re-spread); with ``relock_lost`` a lost vehicle is also checked
+        again by radio geometrization, as a newcomer (:meth:`_check_newcomers`)."""
+        cfg = self.config
+        if cfg.relock_check and cfg.relock_lost:
+            for r in rows[self.vlost[rows] >= cfg.lost_after_steps]:
+                vid = self.vid[r]
+                if vid in self._checked and vid not in self._checks:
+                    self._checked.discard(vid)
+                    self._check_from[vid] = int(self.vage[r])
+        super()._recover_lost(rows)
+
+    def _check_newcomers(self, inp: StepInput) -> None:
+        """Radio-geometrization check of newcomers that started from a GNSS fix.
+
+        A fix 2-3 sigma_G off can make the first association pick a reflection as the LoS; the
+        filter then locks onto a self-consistent wrong solution 20-30 m away that the
+        lost-LoS recovery (a 3 m re-spread around it) cannot leave. During a newcomer's first
+        ``relock_window_steps`` the wake-up pipeline (Viterbi decoding against the map,
+        eqs. 35-43, CWLS, eqs. 44-51, ML refinement over ``wakeup_snapshots`` snapshots) runs
+        alongside the filter; when it disagrees with the filter's estimate by more than
+        ``relock_gate_m`` and 3 of the filter's own std, the particles restart around the
+        radio solution, as for a wake-up. Otherwise the filter is left alone.
+        """
+        cfg = self.config
+        odo, meas = inp.odometry, inp.measurements
+        present = set(odo.vehicles.tolist())
+        self._checks = {v: s for v, s in self._checks.items() if v in present}
+        self._checked &= present
+        self._check_from = {v: a for v, a in self._check_from.items() if v in present}
+        if self._checks:  # move the stored snapshots with the odometry (as _initialise_without_fix)
+            odo_i = {v: i for i, v in enumerate(odo.vehicles.tolist())}
+            for v, snaps in self._checks.items():
+                i = odo_i[v]
+                move = self.info.slot_s * odo.speed_mps[i] * np.array(
+                    [np.cos(odo.heading_rad[i]), np.sin(odo.heading_rad[i])])
+                for snap in snaps:
+                    snap[3] += move
+        if len(meas) == 0 or len(self.mapped_points()) < cfg.wakeup_min_points:
+            return
+        todo = [(r, v) for r, v in enumerate(self.vid) if v not in self._checked]
+        if not todo:
+            return
+        heading = dict(zip(odo.vehicles.tolist(), odo.heading_rad.tolist()))
+        vehicles = np.asarray(meas.vehicles)
+        for r, vid in todo:
+            if self.vage[r] - self._check_from.get(vid, 0) > cfg.relock_window_steps:
+                self._checked.add(vid)
+                self._checks.pop(vid, None)
+                continue
+            mine = np.flatnonzero(vehicles == vid)
+            if len(mine) < cfg.wakeup_min_paths:
+                continue
+            z = np.stack([meas.toa_m[mine], wrap_angle(meas.azimuth_rad[mine] + heading[vid]),
+                          meas.polar_rad[mine]], axis=1)
+            snaps = self._checks.setdefault(vid, [])
+            if snaps:
+                out = self.follow(z, snaps[0][4] + np.r_[snaps[0][3], 0.0])
+            else:  # Viterbi only; the ML refinement below replaces CWLS
+                out = self.decode(z, cwls=False)
+            if out is None:
+                continue
+            sol, points, tcov = out
+            snaps.append([z, points, tcov, np.zeros(2),
+                          np.array([sol.position[0], sol.position[1], sol.bias_m])])
+            if len(snaps) < cfg.wakeup_snapshots:
+                continue
+            start = snaps[0][4] + np.r_[snaps[0][3], 0.0]
+            est = self.refine(start, snaps)
+            del self._checks[vid]
+            self._checked.add(vid)
+            self.stats["relock_checks"] += 1
+            if self.residual_rms(est, snaps) > cfg.wakeup_max_rms:
+                continue  # the radio solution does not explain its own paths: no verdict
+            mean, cov = weighted_mean_cov(self.vx[r], self.vlogw[r])
+            std = np.sqrt(max(np.linalg.eigvalsh(cov[:2, :2])[-1], 0.0))
+            if np.hypot(*(est[:2] - mean[:2])) <= max(cfg.relock_gate_m, 3.0 * std):
+                continue
+            nv = cfg.n_vehicle_particles
+            self.vx[r, :, :2] = est[:2] + self.rng.standard_normal((nv, 2)) * cfg.wakeup_std_m
+            self.vx[r, :, 2] = est[2] + self.rng.standard_normal(nv) * cfg.wakeup_std_m
+            self.vlogw[r] = -np.log(nv)
+            self.vlost[r] = 0
+            self.stats["relocks"] += 1
+
+    def _reliable(self):
+        """The map as the vehicles see it, per CVT row: its reflector index (-1: none), whether
+        that reflector is reliable (f_D >= 0.5) and its image point R_l (eq. 4) where it is.
+
+        Cached until the map changes (the cache is cleared at each step, and by the mapping
+        steps of :meth:`_after_update`).
+        """
+        out = self._cache.get("reliable")
+        if out is not None:
+            return out
+        key = (self.cvts.ids.tobytes(), self._rho_version)
+        if self._rho_rows is None or self._rho_rows[0] != key:  # rho or the CVT rows changed
+            self._rho_rows = (key, np.array([self.rho.get(c, -1) for c in self.cvts.ids.tolist()],
+                                            dtype=np.int64))
+        refl = self._rho_rows[1]
+        reliable = np.zeros(len(refl), dtype=bool)
+        images = np.zeros((len(refl), 3))
+        has = refl >= 0
+        if self.reflectors and has.any():
+            dens = np.array([r.density_factor() for r in self.reflectors])
+            pts = image_points(self.reflectors, self.bs)
+            reliable[has] = dens[refl[has]] >= 0.5
+            images[reliable] = pts[refl[reliable]]
+        out = self._cache["reliable"] = (refl, reliable, images)
+        return out
 
     def _vt_moments(self) -> tuple[np.ndarray, np.ndarray]:
         """Vehicles use a reliable reflector's image point R_l (eq. 4) for its CVT (Sec. VI):
@@ -304,44 +481,46 @@ class Tcse(CoopSlam):
         mean, cov = self.cvts.mean, self.cvts.cov
         if not (self.config.mapping and self.config.use_image_points) or not self.rho:
             return mean, cov
-        mean, cov = mean.copy(), cov.copy()
-        var = self.config.image_point_std_m**2 * np.eye(3)
-        for j, cid in enumerate(self.cvts.ids.tolist()):
-            l = self.rho.get(int(cid))
-            if l is not None and self.reflectors[l].density_factor() >= 0.5:
-                mean[j] = self.reflectors[l].image_point(self.bs)
-                cov[j] = var
+        out = self._cache.get("vt_moments")
+        if out is not None:
+            return out
+        _, reliable, images = self._reliable()
+        if reliable.any():
+            mean, cov = mean.copy(), cov.copy()
+            mean[reliable] = images[reliable]
+            cov[reliable] = self.config.image_point_std_m**2 * np.eye(3)
+        self._cache["vt_moments"] = (mean, cov)
         return mean, cov
 
     def _reflective_probability(self, antenna: np.ndarray, p_vis: np.ndarray) -> None:
         """p_R of eq. (34) from the mapped reflector of each CVT (eqs. 9-13, 20)."""
         if not (self.config.mapping and self.config.reflective_feedback) or not self.rho:
             return
-        cols = [(j, self.rho[int(c)]) for j, c in enumerate(self.cvts.ids.tolist())
-                if int(c) in self.rho]
-        if not cols:
+        refl = self._reliable()[0]
+        j = np.flatnonzero(refl >= 0)
+        if j.size == 0:
             return
-        j, l = map(np.asarray, zip(*cols))
+        l = refl[j]
         p_r = reflective_probabilities([self.reflectors[i] for i in l], antenna, self.bs)
         live = np.array([self.reflectors[i].density_factor() > 0 for i in l])
         p_vis[:, 1 + j[live]] = p_r[:, live]
 
     def _after_update(self, assoc_row: np.ndarray, assoc_target: np.ndarray) -> None:
         cfg = self.config
+        self._cache = {}  # the CVTs were updated
         if not cfg.mapping or len(self.cvts) == 0:
             return
         step = self._step
         if step % cfg.cluster_every_steps == 0:
             self._associate_reflectors()
+            self._cache = {}
         # reflecting elements of this step's paths (Sec. IV-A), per reflector
         cv = assoc_target >= 0
         if cv.any():
-            ids = self.cvts.ids[assoc_target[cv]]
-            refl = np.array([self.rho.get(int(c), -1) for c in ids])
+            refl = self._reliable()[0][assoc_target[cv]]
             use = refl >= 0
             if use.any():
-                mean, _ = weighted_mean_cov(self.vx[assoc_row[cv][use]],
-                                            self.vlogw[assoc_row[cv][use]])
+                mean = weighted_mean(self.vx[assoc_row[cv][use]], self.vlogw[assoc_row[cv][use]])
                 ant = self._antenna(mean)
                 pts, th, ph = reflecting_elements(self.cvts.mean[assoc_target[cv][use]], ant,
                                                   self.bs)
@@ -350,12 +529,17 @@ class Tcse(CoopSlam):
         if step % self.mapping_config.edge_every_steps == 0:
             for r in self.reflectors:
                 r.estimate_edge()  # eqs. (31)-(32)
+        self._cache = {}  # planes and edges moved
         if cfg.sampling_strategy:
-            self._sampled.update(self.cvts.ids[assoc_target[cv]].tolist())  # ids survive merges
-            if step % cfg.sampling_every_steps == 0:
-                rows = np.flatnonzero(np.isin(self.cvts.ids, list(self._sampled)))
-                self._sampling_strategy(rows)
-                self._sampled = set()
+            if cfg.sampling_every_steps == 1:
+                self._sampling_strategy(np.unique(assoc_target[cv]))
+            else:
+                self._sampled.update(self.cvts.ids[assoc_target[cv]].tolist())  # ids survive merges
+                if step % cfg.sampling_every_steps == 0:
+                    rows = np.flatnonzero(np.isin(self.cvts.ids, list(self._sampled)))
+                    self._sampling_strategy(rows)
+                    self._sampled = set()
+        self._cache = {}
 
     def _associate_reflectors(self) -> None:
         """Reflector-CVT association by BP (Sec. III-B, eqs. 17-22); new reflectors."""
@@ -364,8 +548,9 @@ class Tcse(CoopSlam):
                                 & (self.cvts.mean[:, 2] > 0.0))  # below ground: ground-type, rho=0
         if mature.size == 0:
             return
+        self._rho_version += 1
         if self.reflectors:
-            images = np.array([r.image_point(self.bs) for r in self.reflectors])  # R_l (eq. 4)
+            images = image_points(self.reflectors, self.bs)  # R_l (eq. 4)
             d2 = np.sum((self.cvts.mean[mature][:, None] - images[None]) ** 2, axis=-1)
             var = cfg.reflector_sigma_m**2 + np.trace(
                 self.cvts.cov[mature], axis1=1, axis2=2)[:, None] / 3
@@ -379,7 +564,7 @@ class Tcse(CoopSlam):
                 if n > 0:
                     self.rho[int(self.cvts.ids[mature[n - 1]])] = l
         self._merge_reflectors()
-        images = np.array([r.image_point(self.bs) for r in self.reflectors]).reshape(-1, 3)
+        images = image_points(self.reflectors, self.bs)
         for n in mature:
             cid = int(self.cvts.ids[n])
             if cid in self.rho:
@@ -417,27 +602,25 @@ class Tcse(CoopSlam):
         """Weight update (eq. 23) and crossover / mutation (eq. 24) of mapped CVTs' particles."""
         cfg = self.config
         nc = cfg.n_cvt_particles
-        rows, images = [], []
-        for c in cvt_rows:
-            l = self.rho.get(int(self.cvts.ids[c]))
-            if l is not None and self.reflectors[l].density_factor() >= 0.5:
-                rows.append(c)
-                images.append(self.reflectors[l].image_point(self.bs))
-        if not rows:
+        _, reliable, images = self._reliable()
+        rows = cvt_rows[reliable[cvt_rows]]
+        if rows.size == 0:
             return
-        rows, images = np.asarray(rows), np.asarray(images)
+        b = len(rows)
         x = self.cvts.x[rows]  # (B, N, 3)
-        d2 = np.sum((x - images[:, None]) ** 2, axis=-1)
+        dev = x - images[rows][:, None]
+        d2 = dev[..., 0] ** 2 + dev[..., 1] ** 2 + dev[..., 2] ** 2
         lw = normalize_log_weights(self.cvts.logw[rows] - 0.5 * d2 / cfg.reflector_sigma_m**2)
         w = np.exp(lw)
         n_eff = np.clip(np.floor(1.0 / np.sum(w**2, axis=1)), 1, nc - 1).astype(int)  # step 1
         order = np.argsort(-lw, axis=1)  # step 2: by descending weight
         rank = np.empty_like(order)
-        np.put_along_axis(rank, order, np.arange(nc)[None].repeat(len(rows), 0), axis=1)
+        bi = np.arange(b)[:, None]
+        rank[bi, order] = np.arange(nc)[None]
         low = rank >= n_eff[:, None]  # lower-weighted particles
         partner_rank = (self.rng.random(low.shape) * n_eff[:, None]).astype(int)
-        partner = np.take_along_axis(order, partner_rank, axis=1)  # a higher-weighted one
-        xh = np.take_along_axis(x, partner[..., None], axis=1)
+        partner = order[bi, partner_rank]  # a higher-weighted one
+        xh = x[bi, partner]
         mutate = self.rng.random(low.shape) <= cfg.mutation_probability
         a = cfg.crossover_alpha
         crossed = np.where(mutate[..., None], a * (2 * xh - x) + (1 - a) * xh,
@@ -448,6 +631,7 @@ class Tcse(CoopSlam):
         self.cvts.refresh(rows)
 
     def current_map(self):
+        self._cache = {}
         out = super().current_map()
         surfaces = []
         for l, r in enumerate(self.reflectors):
