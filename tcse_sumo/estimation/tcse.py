@@ -254,6 +254,30 @@ class Tcse(CoopSlam):
                                            np.ones(z.shape[:2], dtype=bool), lin, iterations=5)
         return mean[0]
 
+    def _particles_around(self, est: np.ndarray) -> np.ndarray:
+        """(N_V, 3) vehicle particles (x, y, b) [m] drawn around a radio solution ``est`` (3,)
+        with std ``wakeup_std_m`` (wake-up, and a relock of a GNSS newcomer)."""
+        nv, std = self.config.n_vehicle_particles, self.config.wakeup_std_m
+        parts = np.empty((nv, 3))
+        parts[:, :2] = est[:2] + self.rng.standard_normal((nv, 2)) * std
+        parts[:, 2] = est[2] + self.rng.standard_normal(nv) * std
+        return parts
+
+    def _move_snapshots(self, stored: dict[str, list], odo) -> None:
+        """Carry stored snapshots (``snap[3]``: the (2,) displacement [m] since the snapshot)
+        forward by one slot of each vehicle's odometry, so they refer to its position now."""
+        if not stored:
+            return
+        index = {v: i for i, v in enumerate(odo.vehicles.tolist())}
+        for v, snaps in stored.items():
+            i = index.get(v)
+            if i is None or not snaps:
+                continue
+            move = self.info.slot_s * odo.speed_mps[i] * np.array(
+                [np.cos(odo.heading_rad[i]), np.sin(odo.heading_rad[i])])
+            for snap in snaps:
+                snap[3] += move
+
     def residual_rms(self, est: np.ndarray, snapshots: list) -> float:
         """RMS of the snapshots' measurement residuals at (x, y, b) ``est``, in units of the
         measurement std (ToA, azimuth, polar; eq. 8)."""
@@ -297,8 +321,7 @@ class Tcse(CoopSlam):
                 est = self.refine(est, [[z, points, tcov, np.zeros(2)]])
             if np.hypot(*(est[:2] - np.asarray(fix[vid]))) > 3 * self.info.noise.sigma_gnss_m:
                 continue  # the radio solution contradicts the fix: keep the GNSS prior
-            self.vx[r, :, :2] = est[:2] + self.rng.standard_normal((nv, 2)) * cfg.wakeup_std_m
-            self.vx[r, :, 2] = est[2] + self.rng.standard_normal(nv) * cfg.wakeup_std_m
+            self.vx[r] = self._particles_around(est)
             self.vlogw[r] = -np.log(nv)
             self.stats["gnss_wakeups"] = self.stats.get("gnss_wakeups", 0) + 1
 
@@ -310,13 +333,7 @@ class Tcse(CoopSlam):
         # forget vehicles that left while waiting; move the stored snapshots with the odometry
         present = set(odo.vehicles.tolist())
         self._pending = {v: snaps for v, snaps in self._pending.items() if v in present}
-        for i in waiting:
-            snaps = self._pending.get(odo.vehicles[i])
-            if snaps:
-                step = self.info.slot_s * odo.speed_mps[i] * np.array(
-                    [np.cos(odo.heading_rad[i]), np.sin(odo.heading_rad[i])])
-                for snap in snaps:
-                    snap[3] += step
+        self._move_snapshots(self._pending, odo)
         if not waiting or len(meas) == 0:
             return
         if len(self.mapped_points()) < cfg.wakeup_min_points:
@@ -345,11 +362,7 @@ class Tcse(CoopSlam):
             start = snaps[0][4] + np.r_[snaps[0][3], 0.0]
             est = self.refine(start, snaps) if cfg.wakeup_refine else start
             del self._pending[vid]
-            nv = cfg.n_vehicle_particles
-            parts = np.empty((1, nv, 3))
-            parts[0, :, :2] = est[:2] + self.rng.standard_normal((nv, 2)) * cfg.wakeup_std_m
-            parts[0, :, 2] = est[2] + self.rng.standard_normal(nv) * cfg.wakeup_std_m
-            self._add_vehicles([vid], parts)
+            self._add_vehicles([vid], self._particles_around(est)[None])
             self._woken.add(vid)
             self._checked.add(vid)  # radio-positioned already: no relock check
             self.stats["wakeups"] += 1
@@ -382,7 +395,8 @@ class Tcse(CoopSlam):
         filter then locks onto a self-consistent wrong solution 20-30 m away that the
         lost-LoS recovery (a 3 m re-spread around it) cannot leave. During a newcomer's first
         ``relock_window_steps`` the wake-up pipeline (Viterbi decoding against the map,
-        eqs. 35-43, CWLS, eqs. 44-51, ML refinement over ``wakeup_snapshots`` snapshots) runs
+        eqs. 35-43, then the ML refinement over ``wakeup_snapshots`` snapshots in place of
+        CWLS, with a residual test) runs
         alongside the filter; when it disagrees with the filter's estimate by more than
         ``relock_gate_m`` and 3 of the filter's own std, the particles restart around the
         radio solution, as for a wake-up. Otherwise the filter is left alone.
@@ -393,14 +407,7 @@ class Tcse(CoopSlam):
         self._checks = {v: s for v, s in self._checks.items() if v in present}
         self._checked &= present
         self._check_from = {v: a for v, a in self._check_from.items() if v in present}
-        if self._checks:  # move the stored snapshots with the odometry (as _initialise_without_fix)
-            odo_i = {v: i for i, v in enumerate(odo.vehicles.tolist())}
-            for v, snaps in self._checks.items():
-                i = odo_i[v]
-                move = self.info.slot_s * odo.speed_mps[i] * np.array(
-                    [np.cos(odo.heading_rad[i]), np.sin(odo.heading_rad[i])])
-                for snap in snaps:
-                    snap[3] += move
+        self._move_snapshots(self._checks, odo)
         if len(meas) == 0 or len(self.mapped_points()) < cfg.wakeup_min_points:
             return
         todo = [(r, v) for r, v in enumerate(self.vid) if v not in self._checked]
@@ -442,8 +449,7 @@ class Tcse(CoopSlam):
             if np.hypot(*(est[:2] - mean[:2])) <= max(cfg.relock_gate_m, 3.0 * std):
                 continue
             nv = cfg.n_vehicle_particles
-            self.vx[r, :, :2] = est[:2] + self.rng.standard_normal((nv, 2)) * cfg.wakeup_std_m
-            self.vx[r, :, 2] = est[2] + self.rng.standard_normal(nv) * cfg.wakeup_std_m
+            self.vx[r] = self._particles_around(est)
             self.vlogw[r] = -np.log(nv)
             self.vlost[r] = 0
             self.stats["relocks"] += 1
