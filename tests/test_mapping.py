@@ -215,3 +215,27 @@ def test_soft_edge_reflective_probability_decays_across_the_edge():
     assert ps[0] == pytest.approx(hi, abs=1e-3) and ps[-1] == pytest.approx(lo, abs=1e-3)
     jump = np.flatnonzero(np.diff(ph) < 0)[0]
     assert lo + 0.1 * (hi - lo) < ps[jump] < hi - 0.1 * (hi - lo)  # in between at the edge
+
+
+def test_reflector_min_elements_gates_every_use_of_the_map(paper_config, tmp_path):
+    """Reflectors below ``reflector_min_elements`` steer nothing: with an unreachable gate tcse
+    equals tcse without image points and without CVT sampling, and differs from the default
+    (whose reliable reflectors do steer the estimates)."""
+    import numpy as np
+
+    from tcse_sumo import pipeline
+    from tcse_sumo.rundir import read_estimates
+
+    pipeline.simulate(paper_config, tmp_path / "run", seconds=60.0, seed=5)
+
+    def run(name, **options):
+        pipeline.estimate(tmp_path / "run", tmp_path / name, method="tcse", seed=3,
+                          options=options, map_history_s=0)
+        est = read_estimates(tmp_path / name)
+        return np.c_[est["x"], est["y"], est["clock_bias_m"]]
+
+    gated = run("gated", reflector_min_elements=10**9)
+    unused = run("unused", use_image_points=False, sampling_strategy=False)
+    default = run("default")
+    assert np.array_equal(gated, unused, equal_nan=True)
+    assert not np.array_equal(gated, default, equal_nan=True)

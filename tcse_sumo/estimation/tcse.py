@@ -94,6 +94,9 @@ class TcseConfig(CoopSlamConfig):
         only with reflective_feedback)
     ftrl_offset_alpha : FTRL l_alpha of the plane offset d (``MappingConfig.l_alpha_offset``);
         None: Table I's l_alpha scaled by sigma_d / sigma_theta (per-coordinate units)
+    reflector_min_elements : a reliable reflector (f_D >= 0.5) steers the filter (image
+        points, CVT sampling) only once it has this many reflecting elements (0: the paper's
+        f_D rule alone); early reflectors' image points are 0.2-0.4 m off
     """
 
     wakeup_min_paths: int = 4
@@ -123,6 +126,7 @@ class TcseConfig(CoopSlamConfig):
     relock_gate_m: float = 3.0
     relock_window_steps: int = 30
     relock_lost: bool = False
+    reflector_min_elements: int = 0
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -474,8 +478,10 @@ class Tcse(CoopSlam):
         has = refl >= 0
         if self.reflectors and has.any():
             dens = np.array([r.density_factor() for r in self.reflectors])
+            count = np.array([r.count for r in self.reflectors])
             pts = image_points(self.reflectors, self.bs)
-            reliable[has] = dens[refl[has]] >= 0.5
+            reliable[has] = (dens[refl[has]] >= 0.5) & (
+                count[refl[has]] >= self.config.reflector_min_elements)
             images[reliable] = pts[refl[reliable]]
         out = self._cache["reliable"] = (refl, reliable, images)
         return out
