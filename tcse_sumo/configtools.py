@@ -28,6 +28,7 @@ __all__ = [
     "from_mapping",
     "load_file",
     "load_toml",
+    "load_json",
     "to_mapping",
     "check_positive",
     "check_nonnegative",
@@ -61,6 +62,13 @@ def load_file(path: str | Path, parse: Callable[[bytes], Any], kind: str) -> Any
 def load_toml(path: str | Path) -> dict[str, Any]:
     """Parse a TOML file, raising :class:`InputFileError` naming the file on any failure."""
     return load_file(path, lambda data: tomllib.loads(data.decode("utf-8")), "TOML")
+
+
+def load_json(path: str | Path) -> Any:
+    """Parse a JSON file, raising :class:`InputFileError` naming the file on any failure."""
+    import json
+
+    return load_file(path, json.loads, "JSON")
 
 
 def _type_name(tp: Any) -> str:

@@ -41,7 +41,7 @@ from .configtools import (
     check_positive,
     check_probability,
     from_mapping,
-    load_file,
+    load_json,
     load_toml,
     to_mapping,
 )
@@ -1199,10 +1199,6 @@ def _points(value: Any, where: str, path: Path, min_points: int) -> np.ndarray:
     return arr
 
 
-def _load_json(path: Path) -> Any:
-    return load_file(path, json.loads, "JSON")
-
-
 def _entry_id(entry: Mapping[str, Any], where: str, path: Path, seen: set) -> str:
     ident = entry.get("id")
     if not isinstance(ident, (str, int)) or isinstance(ident, bool):
@@ -1240,7 +1236,7 @@ def read_surfaces_json(run_dir: str | Path) -> list[dict[str, Any]]:
     list of ``{"id": str, "polygon": (K, 3) float [m]}``
     """
     path = Path(run_dir) / SURFACES_FILE
-    data = _load_json(path)
+    data = load_json(path)
     if not isinstance(data, list):
         raise RunFormatError(f"{path}: must be a JSON list of surfaces")
     out, seen = [], set()
@@ -1383,7 +1379,7 @@ def read_map_json(path: str | Path) -> dict[str, list[dict[str, Any]]]:
     "normal": (3,) float, "offset": float, "edge": (K, 3) float}]}``
     """
     path = _map_path(path)
-    return _parse_map_doc(_load_json(path), path)
+    return _parse_map_doc(load_json(path), path)
 
 
 def _parse_map_doc(data: Any, path: Path | str) -> dict[str, list[dict[str, Any]]]:

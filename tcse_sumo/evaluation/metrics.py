@@ -251,8 +251,8 @@ def summary_row(metrics: dict, simulation: dict | None = None) -> dict[str, floa
     -------
     position_{median,mean,p90,rmse}_m, bias_{median,mean,p90,rmse}_m : error statistics
     coverage, vehicles, skip_vehicles
-    wakeup_newcomers, wakeup_woken, wakeup_share_1s, wakeup_latency_s,
-    wakeup_position_median_m, wakeup_sync_median_m : wake-up of newcomers without GNSS
+    wakeup_newcomers, wakeup_woken, wakeup_success_rate, wakeup_share_1s, wakeup_latency_s,
+    wakeup_{position,sync}_{median,mean,p90}_m : wake-up of newcomers without GNSS
     image_point_error_m, normal_error_deg, offset_error_m, edge_error_m, reflectors : the
     reflector map at the end; cvt_gospa_m, cvt_gospa_c, cvt_gospa_p, cvt_missed, cvt_false
     real_time_factor, wall_s, simulated_s, ms_per_step_<stage> : speed (when ``simulation``)
@@ -275,10 +275,13 @@ def summary_row(metrics: dict, simulation: dict | None = None) -> dict[str, floa
     row["wakeup_woken"] = num(wake.get("woken_up", 0))
     row["wakeup_share_1s"] = num(wake.get("share_woken_within_1s"))
     row["wakeup_latency_s"] = num(wake.get("latency_s_median"))
-    row["wakeup_position_median_m"] = num(
-        (metrics.get("position_error_by_source_m") or {}).get("wakeup", {}).get("median"))
-    row["wakeup_sync_median_m"] = num(
-        (metrics.get("clock_bias_error_by_source_m") or {}).get("wakeup", {}).get("median"))
+    newcomers = row["wakeup_newcomers"]
+    row["wakeup_success_rate"] = row["wakeup_woken"] / newcomers if newcomers > 0 else nan
+    for name, key in (("position", "position_error_by_source_m"),
+                      ("sync", "clock_bias_error_by_source_m")):
+        stats = (metrics.get(key) or {}).get("wakeup") or {}
+        for stat in ("median", "mean", "p90"):
+            row[f"wakeup_{name}_{stat}_m"] = num(stats.get(stat))
     mp = (metrics.get("extra") or {}).get("map") or {}
     row["image_point_error_m"] = num(mp.get("image_point_error_m_mean"))
     row["normal_error_deg"] = num(mp.get("normal_error_deg_mean"))

@@ -15,7 +15,6 @@ rows of the report.
 
 from __future__ import annotations
 
-import json
 import logging
 import math
 from collections.abc import Mapping, Sequence
@@ -26,7 +25,7 @@ from typing import Any
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from ..configtools import load_file, load_toml
+from ..configtools import load_json, load_toml
 from ..errors import InputFileError
 from ..evaluation import summary_row
 from ..rundir import SCENARIO_FILE
@@ -40,7 +39,6 @@ __all__ = [
     "ReportSource",
     "RunGroup",
     "load_source",
-    "report_row",
     "group_runs",
     "varying_keys",
     "param_label",
@@ -85,7 +83,7 @@ class RunRecord:
     run_dir : Path, the run directory (``scenario.toml``, ``truth/``)
     est_dir : Path, the estimator output (``errors.*``, ``metrics.json``, ``map.json``)
     skip_vehicles : int, first vehicles excluded from the metrics (and the report's figures)
-    row : dict of float, :func:`report_row` of the run (the tables' columns)
+    row : dict of float, :func:`~tcse_sumo.evaluation.summary_row` of the run (the tables' columns)
     metrics : dict, the parsed ``metrics.json``
     """
 
@@ -170,47 +168,14 @@ class RunGroup:
 # ---------------------------------------------------------------------------------------------
 
 
-def _read_json(path: Path) -> Any:
-    return load_file(path, json.loads, "JSON")
-
-
 def _optional_json(path: Path) -> dict:
     """A JSON object, or {} when the file does not exist."""
     if not path.is_file():
         return {}
-    doc = _read_json(path)
+    doc = load_json(path)
     if not isinstance(doc, dict):
         raise InputFileError(f"{path}: must be a JSON object, got {type(doc).__name__}")
     return doc
-
-
-def _num(value: Any) -> float:
-    try:
-        out = float(value)
-    except (TypeError, ValueError):
-        return math.nan
-    return out
-
-
-def report_row(metrics: Mapping[str, Any],
-               simulation: Mapping[str, Any] | None) -> dict[str, float]:
-    """The table columns of one run: :func:`tcse_sumo.evaluation.summary_row` plus derived ones.
-
-    Added columns
-    -------------
-    wakeup_success_rate : woken / newcomers without a fix (NaN when there were none)
-    wakeup_position_{mean,p90}_m, wakeup_sync_{mean,p90}_m : wake-up errors [m]
-    """
-    row = summary_row(dict(metrics), None if simulation is None else dict(simulation))
-    newcomers = row.get("wakeup_newcomers", math.nan)
-    row["wakeup_success_rate"] = (row.get("wakeup_woken", math.nan) / newcomers
-                                  if newcomers and math.isfinite(newcomers) else math.nan)
-    for name, key in (("position", "position_error_by_source_m"),
-                      ("sync", "clock_bias_error_by_source_m")):
-        stats = (metrics.get(key) or {}).get("wakeup") or {}
-        for stat in ("mean", "p90"):
-            row[f"wakeup_{name}_{stat}_m"] = _num(stats.get(stat))
-    return row
 
 
 def _offline_timing(simulation: Mapping[str, Any]) -> dict[str, Any]:
@@ -243,7 +208,7 @@ def _records_of_run(run_dir: Path, run_id: str, experiment: str, run_doc: Mappin
     records = []
     for est_dir in _estimator_dirs(run_dir):
         timing = simulation if est_dir.name == LOCKSTEP_DIR else _offline_timing(simulation)
-        metrics = _read_json(est_dir / METRICS_FILE)
+        metrics = load_json(est_dir / METRICS_FILE)
         if not isinstance(metrics, dict):
             raise InputFileError(f"{est_dir / METRICS_FILE}: must be a JSON object")
         # the batch's method belongs to its lockstep output "estimate"
@@ -252,7 +217,7 @@ def _records_of_run(run_dir: Path, run_id: str, experiment: str, run_doc: Mappin
         records.append(RunRecord(
             run_id=run_id, experiment=experiment, method=_method_of(est_dir, metrics, default),
             seed=seed, params=dict(params), run_dir=run_dir, est_dir=est_dir,
-            skip_vehicles=int(skip or 0), row=report_row(metrics, timing), metrics=metrics,
+            skip_vehicles=int(skip or 0), row=summary_row(metrics, timing), metrics=metrics,
         ))
     return records
 
