@@ -195,8 +195,9 @@ def test_ftrl_offset_rate_in_normalised_units(l_alpha_offset, recovers):
 
 
 def test_soft_edge_reflective_probability_decays_across_the_edge():
-    """edge_softness_m > 0: p_R falls smoothly from the inside value to the outside value
-    around the learned edge instead of the 0/1 jump of eq. (33); far from the edge both agree."""
+    """edge_softness_m > 0: p_R keeps the inside value of eq. (33) inside the learned edge and
+    falls smoothly (a Gaussian of the distance to the edge) to the outside value beyond it,
+    instead of the 0/1 jump; far from the edge both agree."""
     rng = np.random.default_rng(3)
     pts = np.c_[rng.uniform(40, 60, 4000), np.full(4000, 15.0), rng.uniform(0, 8, 4000)]
     hard, soft = (Reflector(w=np.array([-np.pi / 2, np.pi / 2, OFFSET]),
@@ -214,7 +215,11 @@ def test_soft_edge_reflective_probability_decays_across_the_edge():
     assert np.all(np.diff(ps) <= 1e-12)  # soft: monotone across the edge
     assert ps[0] == pytest.approx(hi, abs=1e-3) and ps[-1] == pytest.approx(lo, abs=1e-3)
     jump = np.flatnonzero(np.diff(ph) < 0)[0]
-    assert lo + 0.1 * (hi - lo) < ps[jump] < hi - 0.1 * (hi - lo)  # in between at the edge
+    np.testing.assert_allclose(ps[: jump + 1], ph[: jump + 1])  # inside: eq. (33) itself
+    assert lo + 0.1 * (hi - lo) < ps[jump + 1] < hi  # just outside: not ruled out
+    # 0.3 m scale: the antenna moves 0.5 m per sample and the reflection point ~0.15 m, so
+    # 2 m beyond the edge (~13 samples) p_R is back at the outside value
+    assert ps[jump + 14] == pytest.approx(lo, abs=1e-3)
 
 
 def test_reflector_min_elements_gates_every_use_of_the_map(paper_config, tmp_path):
@@ -239,3 +244,125 @@ def test_reflector_min_elements_gates_every_use_of_the_map(paper_config, tmp_pat
     default = run("default")
     assert np.array_equal(gated, unused, equal_nan=True)
     assert not np.array_equal(gated, default, equal_nan=True)
+
+
+def test_fuse_isotropic_is_the_product_of_the_two_gaussians():
+    from tcse_sumo.estimation.gaussian import fuse_isotropic
+
+    rng = np.random.default_rng(7)
+    a = rng.normal(size=(5, 3, 3))
+    cov = a @ np.swapaxes(a, 1, 2) * 0.01 + 1e-3 * np.eye(3)
+    mean, point = rng.normal(size=(5, 3)), rng.normal(size=(5, 3))
+    var = rng.uniform(0.001, 0.1, 5)
+    m, c = fuse_isotropic(mean, cov, point, var)
+    for k in range(5):  # information form, by numpy
+        info = np.linalg.inv(cov[k]) + np.eye(3) / var[k]
+        np.testing.assert_allclose(c[k], np.linalg.inv(info), rtol=1e-7, atol=1e-9)
+        np.testing.assert_allclose(
+            m[k], np.linalg.solve(info, np.linalg.solve(cov[k], mean[k]) + point[k] / var[k]),
+            rtol=1e-7, atol=1e-9)
+    # an infinitely uncertain second estimate changes nothing; a sure one takes over
+    m, c = fuse_isotropic(mean, cov, point, np.full(5, np.inf))
+    np.testing.assert_allclose(m, mean, atol=1e-9)
+    np.testing.assert_allclose(c, cov, atol=1e-9)
+    m, _ = fuse_isotropic(mean, cov, point, np.full(5, 1e-12))
+    np.testing.assert_allclose(m, point, atol=1e-6)
+
+
+def _tcse_after_60s(paper_config, tmp_path, **options):
+    """A Tcse estimator (``options``) after 60 s of paper_road (traffic seed 5)."""
+    from tcse_sumo import pipeline
+    from tcse_sumo.estimation.tcse import Tcse, TcseConfig
+    from tcse_sumo.rundir import load_run
+
+    pipeline.simulate(paper_config, tmp_path / "run", seconds=60.0, seed=5)
+    run = load_run(tmp_path / "run")
+    est = Tcse(run.info, np.random.default_rng(3), TcseConfig(**options))
+    for inp in run.iter_steps():
+        est.step(inp)
+    est._cache = {}
+    return est
+
+
+def test_adaptive_image_points_discount_a_lagging_plane(paper_config, tmp_path):
+    """``image_point_fusion = "adaptive"``: each reliable reflector's R_l enters the VT moments
+    the vehicles see with the variance max(image_point_std_m^2, misfit / 3); a reflector whose
+    image point has drifted far from its CVT no longer moves it, one that agrees dominates, and
+    "replace" substitutes R_l outright."""
+    from tcse_sumo.estimation.tcse import TcseConfig
+
+    est = _tcse_after_60s(paper_config, tmp_path)
+    refl, reliable, images = est._reliable()
+    rows = np.flatnonzero(reliable)
+    assert rows.size >= 2
+    misfit = np.array([est.reflectors[l].misfit_m2 for l in refl[rows]])
+    assert np.all(np.isfinite(misfit) & (misfit >= 0))  # measured for every reliable reflector
+    mean, cov = est._vt_moments()
+    # fused: at least as sure as either estimate alone (trace of the information adds)
+    for r in rows:
+        var = max(est.config.image_point_std_m**2, est.reflectors[refl[r]].misfit_m2 / 3)
+        assert np.trace(cov[r]) <= min(np.trace(est.cvts.cov[r]), 3 * var) + 1e-12
+    far, near = refl[rows[0]], refl[rows[1]]
+    est.reflectors[far].misfit_m2 = 1e6  # a plane 1 km off its CVT: ignored
+    est.reflectors[near].misfit_m2 = 0.0  # a plane that agrees: std image_point_std_m
+    est._cache = {}
+    mean, cov = est._vt_moments()
+    np.testing.assert_allclose(mean[rows[0]], est.cvts.mean[rows[0]], atol=1e-3)
+    s2 = est.config.image_point_std_m**2
+    expect = np.linalg.solve(np.linalg.inv(est.cvts.cov[rows[1]]) + np.eye(3) / s2,
+                             np.linalg.solve(est.cvts.cov[rows[1]], est.cvts.mean[rows[1]])
+                             + images[rows[1]] / s2)
+    np.testing.assert_allclose(mean[rows[1]], expect, atol=1e-9)
+    est.config = TcseConfig(image_point_fusion="replace")
+    est._cache = {}
+    mean, cov = est._vt_moments()
+    np.testing.assert_allclose(mean[rows], images[rows])
+    np.testing.assert_allclose(cov[rows], np.broadcast_to(s2 * np.eye(3), (rows.size, 3, 3)))
+
+
+@pytest.mark.parametrize("field, value", [("image_point_fusion", "mean"),
+                                          ("image_point_misfit_rate", 0.0),
+                                          ("image_point_std_m", 0.0)])
+def test_image_point_options_are_validated(field, value):
+    from tcse_sumo.errors import ConfigError
+    from tcse_sumo.estimation.tcse import TcseConfig
+
+    with pytest.raises(ConfigError, match=field):
+        TcseConfig(**{field: value})
+
+
+def test_no_reflector_belief_of_eq_20(paper_config, tmp_path):
+    """eta(rho_n = 0) (eq. 20): ~0 (the 0.01 floor) when the CVT's observers stand where its
+    reflector reflects (p_R ~ f_D ~ 1, p_d = 1), ~1 when they stand where it cannot, the mean
+    of 1 - p_d p_R over several observers, and 1 for a CVT nobody observed at this step."""
+    est = _tcse_after_60s(paper_config, tmp_path, reflective_feedback=True, edge_softness_m=1.0)
+    live = [l for l, r in enumerate(est.reflectors)
+            if est.reflectors[l].density_factor() > 0.9 and len(r.edge)]
+    assert live
+    l = live[0]
+    refl = est.reflectors[l]
+    img = refl.image_point(est.bs)
+    # antennas whose path to R_l crosses the plane at a stored reflecting point (inside), and
+    # the same moved 300 m along the road (their reflection point is off the facade)
+    pts = refl.points
+    pts = pts[np.argsort(np.linalg.norm(pts - pts.mean(axis=0), axis=1))[:50]]  # central ones
+    t = (est.h - pts[:, 2]) / (pts[:, 2] - img[2])
+    ant_in = pts + t[:, None] * (pts - img)
+    ant_in = ant_in[(t > 0) & np.isfinite(t)][:3]
+    assert len(ant_in) == 3
+    np.testing.assert_allclose(ant_in[:, 2], est.h, atol=1e-9)
+    ant_out = ant_in + np.array([300.0, 0.0, 0.0])
+    assert np.all(refl.reflective_probability(ant_in, est.bs) > 0.8)
+    assert np.all(refl.reflective_probability(ant_out, est.bs) < 0.2)
+    est.vmean = np.c_[np.r_[ant_in[:, :2], ant_out[:, :2]], np.zeros(6)]  # (x, y, b) of 6 rows
+    mature = np.arange(4)  # CVT rows 0..3, all with candidate reflector l
+    rows = np.array([0, 1, 2, 3, 4, 5, 0, 4, 3])
+    targets = np.array([0, 0, 0, 1, 1, 1, 2, 2, -2])  # CVT 0 seen from inside, 1 from outside,
+    eta0 = est._no_reflector_belief(mature, np.full(4, l), rows, targets)  # 2 mixed, 3 unseen
+    p_in = refl.reflective_probability(ant_in, est.bs)
+    p_out = refl.reflective_probability(ant_out, est.bs)
+    assert eta0[0] == pytest.approx(max(np.mean(1 - est.p_d * p_in), 0.01))
+    assert eta0[0] < 0.2
+    assert eta0[1] == pytest.approx(np.mean(1 - est.p_d * p_out)) and eta0[1] > 0.8
+    assert eta0[2] == pytest.approx(1 - est.p_d * (p_in[0] + p_out[1]) / 2)
+    assert eta0[3] == 1.0  # the base-station association is not an observation of CVT 3

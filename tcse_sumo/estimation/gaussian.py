@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["predict_measurement", "vehicle_jacobian", "log_gaussian", "wrap_residual", "inv3", "chol3",
-           "information_update", "sample_gaussian", "wrap_small", "quad_form_sym"]
+           "information_update", "sample_gaussian", "wrap_small", "quad_form_sym", "fuse_isotropic"]
 
 _LOG_2PI = np.log(2.0 * np.pi)
 
@@ -154,6 +154,27 @@ def information_update(
     post_cov = np.linalg.inv(info)
     post_cov = 0.5 * (post_cov + post_cov.T)
     post_mean = mean + post_cov @ np.einsum("kai,kab,kb->i", h_rows, s_inv, resid)
+    return post_mean, post_cov
+
+
+def fuse_isotropic(mean: np.ndarray, cov: np.ndarray, point: np.ndarray, var: np.ndarray
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """Product of N(mean, cov) and N(point, var I): two independent estimates of one point.
+
+    Parameters
+    ----------
+    mean : (K, 3), cov : (K, 3, 3) first estimate [m], [m^2]
+    point : (K, 3) second estimate [m]; var : (K,) its per-axis variance [m^2]
+
+    Returns
+    -------
+    fused mean (K, 3), fused covariance (K, 3, 3)
+    """
+    info_a, _ = inv3(cov + 1e-12 * np.eye(3))
+    post_cov, _ = inv3(info_a + np.eye(3) / var[:, None, None])  # information adds
+    post_cov = 0.5 * (post_cov + np.swapaxes(post_cov, -1, -2))
+    post_mean = np.einsum("kij,kj->ki", post_cov,
+                          np.einsum("kij,kj->ki", info_a, mean) + point / var[:, None])
     return post_mean, post_cov
 
 

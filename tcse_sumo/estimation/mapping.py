@@ -43,9 +43,11 @@ class MappingConfig:
     edge_directions : number of edge directions V (eq. 32)
     element_gate_m : reflecting elements farther than this from the current plane are ignored
     edge_margin_m : the ray-crossing test of eq. (33) uses the edge polygon grown by this [m]
-    edge_softness_m : > 0: the inside test of eq. (33) becomes the logistic of the signed
-        distance of the potential reflecting point to the edge polygon with this scale [m]
-        (0.5 at the edge), so reflections just outside a learned edge are not ruled out
+    edge_softness_m : > 0: the 0/1 inside test of eq. (33) is 1 inside the edge polygon and
+        exp(-d^2 / (2 s^2)) at a distance d outside it (s this scale [m]), so reflections just
+        outside a learned edge (a vehicle in another lane than those that drew it) are not
+        ruled out; the learned regions are thin bands (antennas at one height), so a soft test
+        that is below 1 inside them (a logistic, 0.5 at the edge) would leave p_R near f0
     reflective_floor : lower bound on p_R (0: none)
     edge_method : "directions" (the paper's V edge points) or "hull" (a concave hull of the
         elements, shapely.concave_hull with ``hull_ratio``)
@@ -189,8 +191,8 @@ def reflective_probabilities(reflectors: list, antenna: np.ndarray, bs: np.ndarr
     inside = (in_poly & (t > 0) & (t < 1)).astype(float)
     soft = np.array([r.config.edge_softness_m for r in refl])
     if np.any(soft > 0):
-        # a soft edge: the logistic of the signed distance of P_ml to the edge polygon
-        # (positive inside) with scale edge_softness_m, instead of the 0/1 of eq. (33)
+        # a soft edge: 1 inside, a Gaussian of the distance of P_ml to the edge polygon
+        # outside (scale edge_softness_m), instead of the 0/1 of eq. (33)
         a = e2[None]  # (1, L', V, 2)
         ab = np.roll(e2, -1, axis=-2)[None] - a
         ap = p2[:, :, None, :] - a  # (Q, L', V, 2)
@@ -198,11 +200,11 @@ def reflective_probabilities(reflectors: list, antenna: np.ndarray, bs: np.ndarr
                         0.0, 1.0)
         gap = ap - along[..., None] * ab
         dist = np.sqrt(np.min(np.sum(gap * gap, axis=-1), axis=-1))  # (Q, L')
-        signed = np.where(in_poly, dist, -dist)
-        with np.errstate(over="ignore", invalid="ignore"):
-            logistic = 1.0 / (1.0 + np.exp(-signed / np.where(soft > 0, soft, 1.0)))
-        ok = (t > 0) & (t < 1) & np.isfinite(logistic)
-        inside = np.where(soft > 0, np.where(ok, logistic, 0.0), inside)
+        with np.errstate(invalid="ignore"):
+            decay = np.where(in_poly, 1.0,
+                             np.exp(-0.5 * (dist / np.where(soft > 0, soft, 1.0)) ** 2))
+        ok = (t > 0) & (t < 1) & np.isfinite(decay)
+        inside = np.where(soft > 0, np.where(ok, decay, 0.0), inside)
     floor = np.array([r.config.reflective_floor for r in refl])
     out[:, live] = np.maximum(inside * f_d[live] + f0[live] * (1.0 - f_d[live]), floor)
     return out
@@ -218,6 +220,8 @@ class Reflector:
     z_ftrl, n_ftrl : FTRL state per coordinate (eq. 30)
     points : (H, 3) recent reflecting points (for the edge); count : H_l, elements seen
     edge : (V, 3) edge points Gamma_l (empty until estimated)
+    misfit_m2 : running mean squared distance [m^2] between the image point and the mean of
+        the CVT it explains (kept by the estimator; NaN until first measured)
     """
 
     w: np.ndarray
@@ -234,6 +238,7 @@ class Reflector:
     _density: float = 0.0
     _pending: list = field(default_factory=list)
     _n_pending: int = 0
+    misfit_m2: float = float("nan")
 
     @property
     def points(self) -> np.ndarray:

@@ -1,4 +1,4 @@
-"""TCSE (work in progress): cooperative SLAM with reflective mapping and wake-up (Secs. IV-VI).
+"""TCSE: cooperative SLAM with reflective mapping, its feedback and wake-up (Secs. III-B-VI).
 
 ``--method tcse`` runs :class:`~tcse_sumo.estimation.coop_slam.CoopSlam` and wakes up
 newcomers that have no GNSS fix: once the map is reliable (at least ``wakeup_min_points``
@@ -10,10 +10,12 @@ then it is reported as ``unknown`` rather than guessed.
 
 Reflective sensing and mapping (:mod:`.mapping`): mature CVTs found reflectors, associated to
 CVTs by BP (eqs. 17-22); reflecting elements train each reflector's plane by FTRL (eqs. 29-30);
-edges and the reflective probability (eqs. 31-34) replace coop-slam's visibility constants in
-the association; reliable reflectors steer their CVTs' particles (eqs. 23-24). The wake-up
-decodes against the mapped CVT positions (with their reflectors' image points they coincide
-once the map has converged).
+edges and the reflective probability (eqs. 31-34) can replace coop-slam's visibility constants
+in the associations (``reflective_feedback``); reliable reflectors steer their CVTs' particles
+(eqs. 23-24) and lend the vehicles their image points (Sec. VI), weighted by how well each
+image point agrees with its CVT (``image_point_fusion``). The wake-up decodes against the
+mapped CVT positions (with their reflectors' image points they coincide once the map has
+converged).
 
 Newcomers that do have a GNSS fix are checked by the same radio geometrization during their
 first seconds (``relock_check``): a fix 2-3 sigma_G off can make the first association take a
@@ -35,7 +37,7 @@ from ..geometry import wrap_angle
 from ..rundir import RunInfo, StepInput
 from .coop_slam import CoopSlam, CoopSlamConfig
 from .association import bp_association, most_probable_association
-from .gaussian import predict_measurement, wrap_residual
+from .gaussian import fuse_isotropic, predict_measurement, wrap_residual
 from .mapping import (
     MappingConfig, Reflector, image_points, learn_many, reflecting_elements,
     reflective_probabilities,
@@ -61,16 +63,32 @@ class TcseConfig(CoopSlamConfig):
     wakeup_std_m : std of the particles drawn around an accepted solution (position and bias)
     wakeup_refine : refine the CWLS solution by maximum likelihood (Gauss-Newton on eq. 8)
     mapping : learn reflectors (Sec. IV) and feed them back (Sec. VI)
-    reflective_feedback : use their reflective probability in the association (eqs. 9-13);
-        off by default: measured on paper_road (600 s, after 300 vehicles) it raises the median
-        error from 0.092 m to 0.130 m (0.111 m with the edges grown by 3 m): the 8-point edges
-        of the reflective regions cut off legitimate reflections near their borders
+    reflective_feedback : use their reflective probability p_R (eq. 34) in the association of
+        measurements to CVTs (eqs. 9-13) and in eta(rho_n = 0) of the reflector-CVT
+        association (eq. 20); off by default because every form measured so far costs accuracy
+        on paper_road (paired runs, ``benchmarks/bench_paired.py``): the learned reflective
+        regions are the thin bands where past reflection points fell, and a legitimate
+        reflection just outside them is suppressed. Hard 0/1 edges: median 0.118 vs 0.084 m
+        (600 s); soft edges (``edge_softness_m = 1``): +0.018 m over 12 pairs of 300 s (worse
+        in all 12), 0.090 vs 0.086 m and p90 0.49 vs 0.36 m over 4 pairs of 900 s; soft edges
+        with ``reflective_floor = 0.5`` (p_R never below f0): +0.003 m at 300 s, equal at 900 s,
+        and lower medians in 8 of the 9 mu_FA x p_d cells once converged (by <= 0.002 m)
     sampling_strategy : steer mapped CVTs' particles by their reflectors (eqs. 23-24)
     sampling_every_steps : the sampling strategy runs on the CVTs observed since its last run
         this often (every 5 steps saves ~0.5 ms per step but raised the median from 0.084 to
         0.091 m on paper_road)
-    use_image_points, image_point_std_m : vehicles use a reliable reflector's image point (with
-        this std) in place of its CVT's particle moments
+    use_image_points : vehicles use a reliable reflector's image point R_l (eq. 4) for its CVT
+    image_point_fusion : how: ``"adaptive"`` fuses R_l with the CVT's particle moments as two
+        independent estimates (product of Gaussians), R_l with the per-axis variance
+        max(image_point_std_m^2, m_l / 3), m_l the reflector's running mean squared distance
+        between R_l and its CVT's mean (rate ``image_point_misfit_rate`` per associated step):
+        a young plane learned from early, poor CVT estimates lags by 0.2-0.4 m and is then
+        discounted; ``"replace"`` (the paper's Sec. VI) substitutes R_l with std
+        image_point_std_m for the CVT. Measured on paper_road over 12 (traffic seed, estimator
+        seed) pairs of 300 s: median 0.103 m (adaptive) vs 0.144 m (replace) vs 0.119 m
+        (coop-slam); equal (0.085-0.086 m) at 900 s after 300 vehicles
+    image_point_std_m : std of R_l [m] (the floor of the adaptive one)
+    image_point_misfit_rate : EWMA rate of m_l, per step in which the CVT is associated
     reflector_min_observations : a CVT this mature without a reflector founds one
     reflector_sigma_m : spread of p(r_n | R_l) in the reflector-CVT association (eqs. 18-19)
         and the CVT weight update (eq. 23) [m]
@@ -127,6 +145,8 @@ class TcseConfig(CoopSlamConfig):
     relock_window_steps: int = 30
     relock_lost: bool = False
     reflector_min_elements: int = 0
+    image_point_fusion: str = "adaptive"
+    image_point_misfit_rate: float = 0.01
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -137,11 +157,17 @@ class TcseConfig(CoopSlamConfig):
         if self.wakeup_min_paths < 3 or self.wakeup_min_points < 3:
             raise ConfigError("wakeup_min_paths and wakeup_min_points must be >= 3")
         check_positive(self, "wakeup_sigma_m", "wakeup_bias_step_m", "wakeup_max_rms",
-                       "wakeup_std_m", "relock_gate_m")
+                       "wakeup_std_m", "relock_gate_m", "image_point_std_m")
+        if self.image_point_fusion not in ("adaptive", "replace"):
+            raise ConfigError("image_point_fusion must be 'adaptive' or 'replace', got "
+                              f"{self.image_point_fusion!r}")
+        if not 0.0 < self.image_point_misfit_rate <= 1.0:
+            raise ConfigError("image_point_misfit_rate must be in (0, 1], got "
+                              f"{self.image_point_misfit_rate}")
 
 
 class Tcse(CoopSlam):
-    """coop-slam with wake-up positioning of GNSS-less newcomers (``--method tcse``)."""
+    """coop-slam plus reflective mapping, its feedback and wake-up positioning (``--method tcse``)."""
 
     name = "tcse"
     config_class = TcseConfig
@@ -489,20 +515,41 @@ class Tcse(CoopSlam):
     def _vt_moments(self) -> tuple[np.ndarray, np.ndarray]:
         """Vehicles use a reliable reflector's image point R_l (eq. 4) for its CVT (Sec. VI):
         a plane learned from thousands of reflecting elements locates the VT better than the
-        CVT's particle cloud."""
+        CVT's particle cloud, once it has forgotten the CVT's early estimates
+        (``image_point_fusion``)."""
         mean, cov = self.cvts.mean, self.cvts.cov
         if not (self.config.mapping and self.config.use_image_points) or not self.rho:
             return mean, cov
         out = self._cache.get("vt_moments")
         if out is not None:
             return out
-        _, reliable, images = self._reliable()
+        refl, reliable, images = self._reliable()
         if reliable.any():
             mean, cov = mean.copy(), cov.copy()
-            mean[reliable] = images[reliable]
-            cov[reliable] = self.config.image_point_std_m**2 * np.eye(3)
+            j = np.flatnonzero(reliable)
+            var = np.full(j.size, self.config.image_point_std_m**2)
+            if self.config.image_point_fusion == "replace":
+                mean[j], cov[j] = images[j], var[:, None, None] * np.eye(3)
+            else:  # R_l and the CVT as two estimates of the VT, R_l discounted by its misfit
+                misfit = np.array([self.reflectors[l].misfit_m2 for l in refl[j]])
+                var = np.maximum(var, np.nan_to_num(misfit / 3, nan=np.inf))
+                mean[j], cov[j] = fuse_isotropic(mean[j], cov[j], images[j], var)
         self._cache["vt_moments"] = (mean, cov)
         return mean, cov
+
+    def _track_misfit(self, rows: np.ndarray) -> None:
+        """m_l <- (1 - a) m_l + a |R_l - mean of CVT row|^2 for the CVT rows (K,) associated
+        at this step that have a reflector (``image_point_fusion = "adaptive"``)."""
+        refl = self._reliable()[0][rows]
+        rows, refl = rows[refl >= 0], refl[refl >= 0]
+        if rows.size == 0:
+            return
+        d2 = np.sum((image_points(self.reflectors, self.bs)[refl] - self.cvts.mean[rows]) ** 2,
+                    axis=1)
+        a = self.config.image_point_misfit_rate
+        for l, v in zip(refl.tolist(), d2.tolist()):
+            r = self.reflectors[l]
+            r.misfit_m2 = v if np.isnan(r.misfit_m2) else (1 - a) * r.misfit_m2 + a * v
 
     def _reflective_probability(self, antenna: np.ndarray, p_vis: np.ndarray) -> None:
         """p_R of eq. (34) from the mapped reflector of each CVT (eqs. 9-13, 20)."""
@@ -524,7 +571,7 @@ class Tcse(CoopSlam):
             return
         step = self._step
         if step % cfg.cluster_every_steps == 0:
-            self._associate_reflectors()
+            self._associate_reflectors(assoc_row, assoc_target)
             self._cache = {}
         # reflecting elements of this step's paths (Sec. IV-A), per reflector
         cv = assoc_target >= 0
@@ -538,6 +585,8 @@ class Tcse(CoopSlam):
                                                   self.bs)
                 learn_many(self.reflectors, refl[use], pts, th, ph)  # eqs. (29)-(30)
                 self.stats["elements"] += int(use.sum())
+                if cfg.image_point_fusion == "adaptive":
+                    self._track_misfit(np.unique(assoc_target[cv][use]))
         if step % self.mapping_config.edge_every_steps == 0:
             for r in self.reflectors:
                 r.estimate_edge()  # eqs. (31)-(32)
@@ -553,8 +602,12 @@ class Tcse(CoopSlam):
                     self._sampled = set()
         self._cache = {}
 
-    def _associate_reflectors(self) -> None:
-        """Reflector-CVT association by BP (Sec. III-B, eqs. 17-22); new reflectors."""
+    def _associate_reflectors(self, assoc_row: np.ndarray, assoc_target: np.ndarray) -> None:
+        """Reflector-CVT association by BP (Sec. III-B, eqs. 17-22); new reflectors.
+
+        ``assoc_row``, ``assoc_target`` (K,): this step's associations (vehicle row, CVT row;
+        -2 the base station), the observers of eq. (20).
+        """
         cfg = self.config
         mature = np.flatnonzero((self.cvts.n_obs >= cfg.reflector_min_observations)
                                 & (self.cvts.mean[:, 2] > 0.0))  # below ground: ground-type, rho=0
@@ -567,9 +620,13 @@ class Tcse(CoopSlam):
             var = cfg.reflector_sigma_m**2 + np.trace(
                 self.cvts.cov[mature], axis1=1, axis2=2)[:, None] / 3
             # xi(gamma_l = n) of eqs. (18)-(19): Gaussian similarity of the CVT and the image
-            # point, against a new-reflector density of 1e-3 per m^3; eta(rho_n = 0) = 1
+            # point, against a new-reflector density of 1e-3 per m^3
             beta = np.exp(-0.5 * d2 / var) / (2 * np.pi * var) ** 1.5 * 1e3  # (C, L)
-            prob, _ = bp_association(beta, np.ones(len(mature)))  # (L, C + 1), eq. (21)
+            eta0 = np.ones(len(mature))  # eta(rho_n = 0): no reflective evidence
+            if cfg.reflective_feedback:
+                eta0 = self._no_reflector_belief(mature, np.argmax(beta, axis=1), assoc_row,
+                                                 assoc_target)
+            prob, _ = bp_association(beta, eta0)  # (L, C + 1), eq. (21)
             best = most_probable_association(prob)  # eq. (22), one CVT per reflector
             self.rho = {}
             for l, n in enumerate(best):
@@ -589,6 +646,36 @@ class Tcse(CoopSlam):
                                                       self.mapping_config, self.lambda_ref))
             self.rho[cid] = len(self.reflectors) - 1
             self.stats["reflectors"] += 1
+
+    def _no_reflector_belief(self, mature: np.ndarray, candidate: np.ndarray,
+                             assoc_row: np.ndarray, assoc_target: np.ndarray) -> np.ndarray:
+        """eta(rho_n = 0) of eq. (20) for the mature CVT rows (C,).
+
+        The probability that CVT n's observations are not a reflection off its candidate
+        reflector l (``candidate`` (C,), the one whose image point is closest in eq. 18):
+        p_O = 1 - p_d p_R(x_m; R_l) (eq. 34) averaged over the vehicles m that observed n at
+        this step (the integral over z of eq. 20 is 1), floored at 0.01 so that a reflective
+        region alone cannot link a CVT far from the image point. 1 for CVTs not observed now.
+        """
+        out = np.ones(len(mature))
+        where = np.full(len(self.cvts), -1)
+        where[mature] = np.arange(len(mature))
+        obs = assoc_target >= 0
+        k = where[assoc_target[obs]]
+        seen = k >= 0
+        if not seen.any():
+            return out
+        k, rows = k[seen], assoc_row[obs][seen]
+        ant = self._antenna(self.vmean[rows])
+        p_r = np.empty(len(k))
+        for l in np.unique(candidate[k]):  # one reflector at a time: (Q_l, 1)
+            sel = candidate[k] == l
+            p_r[sel] = reflective_probabilities([self.reflectors[l]], ant[sel], self.bs)[:, 0]
+        p_o = np.bincount(k, weights=1.0 - self.p_d * p_r, minlength=len(mature))
+        count = np.bincount(k, minlength=len(mature))
+        has = count > 0
+        out[has] = np.maximum(p_o[has] / count[has], 0.01)
+        return out
 
     def _merge_reflectors(self) -> None:
         """Reflectors whose image points converged within ``merge_distance_m`` are one surface:
