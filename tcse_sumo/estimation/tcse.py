@@ -666,11 +666,8 @@ class Tcse(CoopSlam):
         if not seen.any():
             return out
         k, rows = k[seen], assoc_row[obs][seen]
-        ant = self._antenna(self.vmean[rows])
-        p_r = np.empty(len(k))
-        for l in np.unique(candidate[k]):  # one reflector at a time: (Q_l, 1)
-            sel = candidate[k] == l
-            p_r[sel] = reflective_probabilities([self.reflectors[l]], ant[sel], self.bs)[:, 0]
+        p_r = reflective_probabilities(self.reflectors, self._antenna(self.vmean[rows]),
+                                       self.bs)[np.arange(len(k)), candidate[k]]  # eq. (34)
         p_o = np.bincount(k, weights=1.0 - self.p_d * p_r, minlength=len(mature))
         count = np.bincount(k, minlength=len(mature))
         has = count > 0
