@@ -236,12 +236,19 @@ def test_identical_metrics_whichever_executor(tmp_path):
         assert pq.read_table(tmp_path / "pool" / est).equals(pq.read_table(tmp_path / "dask" / est))
 
 
-def _start_cli_batch(sweep_path: Path, out: Path, workers: int) -> subprocess.Popen:
-    """``tcse-sumo batch`` in its own process group (so a test can kill it and its runs)."""
+def _start_cli_batch(sweep_path: Path, out: Path, workers: int,
+                     sigint=signal.SIG_DFL) -> subprocess.Popen:
+    """``tcse-sumo batch`` in its own process group (so a test can kill it and its runs).
+
+    ``sigint``: the SIGINT disposition the batch inherits. Default: as from a terminal (the
+    test itself may run as a shell's background job, which has SIGINT ignored, and the
+    ignore would be inherited); ``signal.SIG_IGN``: as a shell's background job.
+    """
     cmd = [sys.executable, "-m", "tcse_sumo.cli", "batch", str(sweep_path), "--out", str(out),
            "--workers", str(workers), "--no-progress"]
     return subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
+                            stderr=subprocess.DEVNULL,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, sigint))
 
 
 def test_killed_batch_resumes_with_every_run_exactly_once(tmp_path):
@@ -476,6 +483,26 @@ def test_interrupted_batch_stops_its_runs_and_keeps_them_pending(tmp_path):
     assert all(rows[run_id] == "pending" for run_id in running)
     todo = {r.run_id for r in plan(load_sweep(sweep_path), store)}
     assert running <= todo  # the next batch runs them
+
+
+def test_background_batch_stops_its_runs_on_sigterm(tmp_path):
+    """``tcse-sumo batch ... &`` from a script: the shell starts it with SIGINT ignored and its
+    run processes inherit that; ``kill PID`` (SIGTERM) must still stop the running runs (the
+    batch signals them with SIGINT), not wait for them to finish."""
+    sweep_path = _write(tmp_path, TINY.replace("seconds = 15", "seconds = 120"))
+    out = tmp_path / "batch"
+    proc = _start_cli_batch(sweep_path, out, workers=2, sigint=signal.SIG_IGN)
+    partial = out / ".partial"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and not (partial.is_dir() and any(partial.iterdir())):
+        time.sleep(0.02)
+    running = {p.name.split(".")[0] for p in partial.iterdir()}
+    proc.send_signal(signal.SIGTERM)
+    assert proc.wait(timeout=60) == 130
+    store = BatchStore(out)
+    # stopped: a run process that ignored the SIGINT would run to its end and commit
+    assert not (running & store.complete_ids()) and store.failed_ids() == set()
+    assert not list(partial.iterdir())
 
 
 def test_batch_end_leaves_partials_of_other_hosts(tmp_path):

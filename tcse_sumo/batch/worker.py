@@ -240,6 +240,9 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m tcse_sumo.batch.worker")
     p.add_argument("--record", type=Path, required=True, help="where to write the run's record")
     args = p.parse_args(argv)
+    # the batch stops its run processes with SIGINT (:func:`interrupt_runs`); a batch started
+    # as a shell's background job hands them SIGINT ignored, so take it back
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
     doc = json.loads(sys.stdin.read())
     record = execute_run(RunSpec.from_json(doc["spec"]), doc["batch_dir"])
