@@ -251,6 +251,19 @@ def _start_cli_batch(sweep_path: Path, out: Path, workers: int,
                             preexec_fn=lambda: signal.signal(signal.SIGINT, sigint))
 
 
+def _signal_when_running(proc: subprocess.Popen, out: Path, sig: int) -> set[str]:
+    """Send ``sig`` to the batch as soon as a run is in progress; the batch must exit with
+    130 (interrupted). Returns the ids of the runs that were in progress."""
+    partial = out / ".partial"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and not (partial.is_dir() and any(partial.iterdir())):
+        time.sleep(0.02)
+    running = {p.name.split(".")[0] for p in partial.iterdir()}
+    proc.send_signal(sig)
+    assert proc.wait(timeout=60) == 130
+    return running
+
+
 def test_killed_batch_resumes_with_every_run_exactly_once(tmp_path):
     sweep_path = _write(tmp_path, TINY)
     out = tmp_path / "batch"
@@ -469,13 +482,8 @@ def test_interrupted_batch_stops_its_runs_and_keeps_them_pending(tmp_path):
     sweep_path = _write(tmp_path, TINY)
     out = tmp_path / "batch"
     proc = _start_cli_batch(sweep_path, out, workers=2)
+    running = _signal_when_running(proc, out, signal.SIGINT)
     partial = out / ".partial"
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline and not (partial.is_dir() and any(partial.iterdir())):
-        time.sleep(0.02)
-    running = {p.name.split(".")[0] for p in partial.iterdir()}
-    proc.send_signal(signal.SIGINT)
-    assert proc.wait(timeout=60) == 130
     store = BatchStore(out)
     assert not (running & store.complete_ids())  # stopped, not run to the end
     assert store.failed_ids() == set() and not list(partial.iterdir())
@@ -492,13 +500,8 @@ def test_background_batch_stops_its_runs_on_sigterm(tmp_path):
     sweep_path = _write(tmp_path, TINY.replace("seconds = 15", "seconds = 120"))
     out = tmp_path / "batch"
     proc = _start_cli_batch(sweep_path, out, workers=2, sigint=signal.SIG_IGN)
+    running = _signal_when_running(proc, out, signal.SIGTERM)
     partial = out / ".partial"
-    deadline = time.monotonic() + 120
-    while time.monotonic() < deadline and not (partial.is_dir() and any(partial.iterdir())):
-        time.sleep(0.02)
-    running = {p.name.split(".")[0] for p in partial.iterdir()}
-    proc.send_signal(signal.SIGTERM)
-    assert proc.wait(timeout=60) == 130
     store = BatchStore(out)
     # stopped: a run process that ignored the SIGINT would run to its end and commit
     assert not (running & store.complete_ids()) and store.failed_ids() == set()
