@@ -3,7 +3,7 @@
     python benchmarks/bench_estimators.py [--scenario paper_road] [--seconds 900]
         [--skip-vehicles 300] [--seed 1] [--methods dead-reckoning,channel-slam,coop-slam]
         [--set clutter.false_alarm_mean=1 --set clutter.detection_probability=0.9]
-        [--option persistence=paper]   # coop-slam / channel-slam options
+        [--option deletion.policy=paper]   # an option table.key of the methods that have it
 
 Simulates the scenario once (same seed for every method), runs every estimator offline over
 the same run directory and evaluates it after the first ``--skip-vehicles`` vehicles (the
@@ -22,6 +22,7 @@ import time
 import _common  # noqa: E402,F401  (sets the BLAS / OpenMP thread variables before numpy)
 
 from tcse_sumo import pipeline  # noqa: E402
+from tcse_sumo.configtools import nest_dotted  # noqa: E402
 from tcse_sumo.scenario import load_scenario, with_overrides  # noqa: E402
 
 
@@ -35,7 +36,8 @@ def parse_value(text: str):
 
 
 def accepts(method: str, options: dict) -> bool:
-    """Whether ``method``'s config dataclass has every option key (e.g. wake-up keys: tcse)."""
+    """Whether ``method``'s config dataclass has every top-level option key or table (e.g. the
+    ``wakeup`` table: tcse only)."""
     import dataclasses
 
     from tcse_sumo.estimation import ESTIMATORS
@@ -54,9 +56,9 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--methods", default="dead-reckoning,channel-slam,coop-slam")
     ap.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE")
-    ap.add_argument("--option", action="append", default=[], metavar="KEY=VALUE",
-                    help="an estimator option ([estimator.<method>]), given to every method "
-                         "that has it")
+    ap.add_argument("--option", action="append", default=[], metavar="[TABLE.]KEY=VALUE",
+                    help="an estimator option ([estimator.<method>], dotted into its "
+                         "per-component tables), given to every method that has it")
     ap.add_argument("--quick", action="store_true", help="60 s, no vehicles skipped")
     args = ap.parse_args()
     if args.quick:
@@ -65,10 +67,8 @@ def main() -> None:
     for item in args.set:
         key, _, value = item.partition("=")
         overrides[key] = parse_value(value)
-    options = {}
-    for item in args.option:
-        key, _, value = item.partition("=")
-        options[key] = parse_value(value)
+    options = nest_dotted({key: parse_value(value) for key, _, value in
+                           (item.partition("=") for item in args.option)}, "--option")
     config = load_scenario(args.scenario)
     if overrides:
         config = with_overrides(config, overrides)

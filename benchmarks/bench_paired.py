@@ -13,7 +13,8 @@ error and of the mean clock-bias error, and against the first variant (the refer
 average paired difference and the number of pairs in which the variant's median is lower.
 
 Default variants: ``coop-slam``, ``tcse`` and ``tcse-replace`` (tcse with the paper's literal
-image-point substitution, ``image_point_fusion = "replace"``).
+image-point substitution, ``[feedback] image_point_fusion = "replace"``). Variant options are
+dotted into the method's per-component tables: ``tcse-3=tcse:wakeup.min_paths=3``.
 """
 
 from __future__ import annotations
@@ -34,7 +35,8 @@ from tcse_sumo import pipeline  # noqa: E402
 from tcse_sumo.evaluation import read_errors  # noqa: E402
 from tcse_sumo.scenario import load_scenario, with_overrides  # noqa: E402
 
-DEFAULT_VARIANTS = ["coop-slam=coop-slam", "tcse=tcse", "tcse-replace=tcse:image_point_fusion=replace"]
+DEFAULT_VARIANTS = ["coop-slam=coop-slam", "tcse=tcse",
+                    "tcse-replace=tcse:feedback.image_point_fusion=replace"]
 
 
 def parse_variant(text: str) -> tuple[str, str, dict]:
@@ -45,10 +47,11 @@ def parse_variant(text: str) -> tuple[str, str, dict]:
     method, _, opts = rest.partition(":")
     if not name or not method:
         raise SystemExit(f"--variant {text!r}: expected NAME=METHOD[:KEY=VALUE,...]")
-    options = {}
-    for item in filter(None, opts.split(",")):
-        key, _, value = item.partition("=")
-        options[key] = parse_value(value)
+    from tcse_sumo.configtools import nest_dotted
+
+    options = nest_dotted({key: parse_value(value) for key, _, value in
+                           (item.partition("=") for item in filter(None, opts.split(",")))},
+                          f"--variant {text!r}")
     return name, method, options
 
 

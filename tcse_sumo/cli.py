@@ -182,9 +182,11 @@ def _cmd(args: argparse.Namespace) -> int:
         options = None
         if args.config is not None:
             from .configtools import load_toml
+            from .estimation import method_options
 
             doc = load_toml(args.config)
-            options = doc.get("estimator", {}).get(args.method, {}) if "estimator" in doc else doc
+            options = (method_options(doc["estimator"], args.method, f"{args.config}: [estimator]")
+                       if "estimator" in doc else doc)
         res = pipeline.estimate(
             args.run_dir, args.out, method=args.method, seed=args.seed, fmt=args.format,
             progress=not args.no_progress and sys.stderr.isatty(), options=options,

@@ -231,3 +231,31 @@ def check_choice(obj: Any, name: str, choices: tuple[str, ...]) -> None:
     value = getattr(obj, name)
     if value not in choices:
         raise ConfigError(f"{name} must be one of {list(choices)}, got {value!r}")
+
+
+def check_min_int(obj: Any, minimum: int, *names: str) -> None:
+    """Every named field of ``obj`` is an integer >= ``minimum``."""
+    for name in names:
+        value = getattr(obj, name)
+        if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
+            raise ConfigError(f"{name} must be an integer >= {minimum}, got {value!r}")
+
+
+def nest_dotted(flat: Mapping[str, Any], where: str = "options") -> dict[str, Any]:
+    """``{"a.b": 1, "c": 2}`` -> ``{"a": {"b": 1}, "c": 2}``: dotted keys name nested tables
+    (``--set`` / sweep keys of the per-component option tables). A key that is both a value
+    and a table is an error naming it."""
+    out: dict[str, Any] = {}
+    for key, value in flat.items():
+        parts = str(key).split(".")
+        if not all(parts):
+            raise ConfigError(f"{where}: malformed key {key!r}")
+        table = out
+        for i, part in enumerate(parts[:-1]):
+            table = table.setdefault(part, {})
+            if not isinstance(table, dict):
+                raise ConfigError(f"{where}: {'.'.join(parts[:i + 1])!r} is a value, not a table")
+        if isinstance(table.get(parts[-1]), dict) and not isinstance(value, Mapping):
+            raise ConfigError(f"{where}: {key!r} is a table, not a value")
+        table[parts[-1]] = value
+    return out

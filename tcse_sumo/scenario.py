@@ -14,7 +14,8 @@ A scenario TOML has these tables (every key optional unless stated; unknown keys
     [gnss]          mode ("entry", "every_step", "none"), until_s
     [cosim]         chunk_steps: SUMO steps ray-traced and measured in one vectorised batch
     [output]        format ("parquet" or "csv"), flush_rows
-    [estimator.M]   options of estimation method M (e.g. [estimator.coop-slam] n_cvt_particles)
+    [estimator.M]   options of estimation method M, the one that runs, with its per-component
+                    tables (e.g. [estimator.tcse] n_cvt_particles, [estimator.tcse.wakeup])
 
 Relative paths are relative to the TOML file. Shipped scenarios live in ``scenarios/`` of the
 repository and are found by name (``tcse-sumo scenarios`` lists them).
@@ -30,9 +31,10 @@ from typing import Any, Literal
 
 from .configtools import check_positive, from_mapping, load_toml, to_mapping
 from .errors import ConfigError, InputFileError
+from .estimation import check_method, method_options
 from .measurements import GnssConfig
 from .raytrace import RadioConfig
-from .rundir import ClutterConfig, NoiseConfig, RunInfo
+from .contract import ClutterConfig, NoiseConfig, RunInfo
 from .scene import BuildingsConfig
 from .traffic import SumoConfig
 
@@ -161,6 +163,8 @@ class ScenarioConfig:
             raise ConfigError(f"{where}: unknown table(s) {', '.join(map(repr, unknown))}; "
                               f"allowed: {', '.join(allowed)}")
         config = from_mapping(cls, data, where)
+        for method in config.estimator:
+            check_method(method, f"{where}: [estimator.{method}]")
         return dataclasses.replace(
             config,
             sumo=_resolve_sumo(config.sumo, base_dir),
@@ -171,11 +175,9 @@ class ScenarioConfig:
         )
 
     def estimator_options(self, method: str) -> dict[str, Any]:
-        """The ``[estimator.<method>]`` table (empty when absent)."""
-        options = self.estimator.get(method, {})
-        if not isinstance(options, dict):
-            raise ConfigError(f"[estimator.{method}] must be a table, got {options!r}")
-        return options
+        """The ``[estimator.<method>]`` table (empty when absent); a table of another or an
+        unknown method is an error (:func:`~tcse_sumo.estimation.method_options`)."""
+        return method_options(self.estimator, method, f"{self.name}: [estimator]")
 
     def run_info(self) -> RunInfo:
         """The contract part seen by estimators."""
@@ -257,7 +259,8 @@ def load_scenario(name_or_path: str | Path) -> ScenarioConfig:
 
 def with_overrides(config: ScenarioConfig, overrides: dict[str, Any]) -> ScenarioConfig:
     """A copy with dotted keys replaced, e.g. ``{"clutter.false_alarm_mean": 1.0}``; estimator
-    options take three parts: ``{"estimator.tcse.n_cvt_particles": 200}``.
+    options name the method, then the option: ``{"estimator.tcse.n_cvt_particles": 200}``,
+    ``{"estimator.tcse.wakeup.min_paths": 3}`` (a per-component table).
 
     Values are validated exactly like the TOML file's (unknown keys are errors; estimator
     options are checked when the estimator is built).
@@ -274,8 +277,13 @@ def with_overrides(config: ScenarioConfig, overrides: dict[str, Any]) -> Scenari
             method, _, option = name.partition(".")
             if not option:
                 raise ConfigError(f"override {key!r}: expected 'estimator.<method>.<option>'")
+            check_method(method, f"override {key!r}")
+            *tables, name = option.split(".")
             table = table.setdefault(method, {})
-            name = option
+            for part in tables:
+                table = table.setdefault(part, {})
+                if not isinstance(table, dict):
+                    raise ConfigError(f"override {key!r}: {part!r} is a value, not a table")
         table[name] = value
     base = config.path.parent if config.path else Path.cwd()
     new = ScenarioConfig.from_dict(data, base, where=f"{config.name} (overrides)")

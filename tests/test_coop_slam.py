@@ -7,17 +7,19 @@ import numpy as np
 import pytest
 
 from tcse_sumo import pipeline
+from tcse_sumo.contract import RunInfo
 from tcse_sumo.errors import ConfigError, RunFormatError
-from tcse_sumo.estimation import ChannelSlam, CoopSlam, CoopSlamConfig
+from tcse_sumo.estimation import ChannelSlam, CoopSlam, CoopSlamConfig, make_estimator
 from tcse_sumo.estimation.affinity import affinity_propagation
-from tcse_sumo.estimation.association import (
-    bp_association,
-    brute_force_association,
-    most_probable_association,
-)
+from tcse_sumo.estimation.association import bp_association, most_probable_association
+from tcse_sumo.estimation.filter.config import DeletionConfig
 from tcse_sumo.estimation.gaussian import chol3, inv3, predict_measurement
 from tcse_sumo.rundir import load_run, read_estimates
 from tcse_sumo.scenario import with_overrides
+
+from oracles import brute_force_association
+
+INFO = RunInfo(base_station=(0.0, 0.0, 10.0), slot_s=0.1, antenna_height_m=1.5)
 
 # -- belief propagation data association ---------------------------------------------------------
 
@@ -126,8 +128,13 @@ def test_closed_form_3x3_helpers_match_numpy():
 def test_config_is_validated():
     with pytest.raises(ConfigError, match="n_vehicle_particles"):
         CoopSlamConfig(n_vehicle_particles=0)
-    with pytest.raises(ConfigError, match="persistence"):
-        CoopSlamConfig(persistence="forever")
+    with pytest.raises(ConfigError, match="policy"):
+        CoopSlamConfig(deletion=DeletionConfig(policy="forever"))
+    with pytest.raises(ConfigError, match=r"\[estimator.coop-slam\].deletion.policy"):
+        make_estimator("coop-slam", INFO, np.random.default_rng(0),
+                       {"deletion": {"policy": "forever"}})
+    with pytest.raises(ConfigError, match=r"\[estimator.coop-slam\].*persistence"):
+        make_estimator("coop-slam", INFO, np.random.default_rng(0), {"persistence": "paper"})
 
 
 @pytest.fixture(scope="module")
@@ -168,7 +175,7 @@ def test_coop_slam_map_matches_the_true_virtual_transmitters(quiet_run, tmp_path
     assert len(cvts) >= len(true_vts) - 2
     err = np.array([np.linalg.norm(true_vts - c, axis=1).min() for c in cvts])
     assert np.median(err) < 0.3
-    assert est.stats["associated"] > 0 and est.stats["to_bs"] > 0
+    assert est.filter.stats["associated"] > 0 and est.filter.stats["to_bs"] > 0
 
 
 def test_deterministic_from_seed(paper_run, tmp_path):
@@ -214,9 +221,9 @@ def test_channel_slam_keeps_private_cvts_and_drops_them_with_their_vehicle(paper
     owners_seen = set()
     for inp in run.iter_steps():
         est.step(inp)
-        owners = set(est.cvts.owner.tolist())
+        owners = set(est.filter.cvts.owner.tolist())
         assert None not in owners  # nothing is shared
-        assert owners <= set(est.vid)  # CVTs of departed vehicles are gone
+        assert owners <= set(est.filter.bank.ids)  # CVTs of departed vehicles are gone
         owners_seen |= owners
     assert owners_seen
 
@@ -224,24 +231,25 @@ def test_channel_slam_keeps_private_cvts_and_drops_them_with_their_vehicle(paper
 @pytest.mark.parametrize("persistence", ["timeout", "paper"])
 def test_persistence_policies(quiet_run, persistence):
     run = load_run(quiet_run)
-    est = CoopSlam(run.info, np.random.default_rng(1), CoopSlamConfig(persistence=persistence))
+    est = CoopSlam(run.info, np.random.default_rng(1),
+                   CoopSlamConfig(deletion=DeletionConfig(policy=persistence)))
     for inp in run.iter_steps():
         est.step(inp)
-    n_before = len(est.cvts)
+    n_before = len(est.filter.cvts)
     assert n_before > 0
     # a long gap with no vehicle: "paper" drops every unobserved CVT, "timeout" keeps the map
     last = inp.step
-    from tcse_sumo.rundir import MeasurementStep, OdometryStep, StepInput
+    from tcse_sumo.contract import MeasurementStep, OdometryStep, StepInput
 
     empty = StepInput(last + 100, (last + 100) * run.info.slot_s,
                       OdometryStep(np.zeros(0, object), np.zeros(0), np.zeros(0), np.zeros((0, 2))),
                       MeasurementStep(np.zeros(0, object), np.zeros(0), np.zeros(0), np.zeros(0)))
     est.step(empty)
-    kept = len(est.cvts)
+    kept = len(est.filter.cvts)
     if persistence == "paper":
         assert kept == 0
     else:
-        mature = int(np.sum(est.cvts.n_obs >= est.config.mature_observations))
+        mature = int(np.sum(est.filter.cvts.n_obs >= est.config.deletion.mature_observations))
         assert kept == n_before and mature > 0
 
 
@@ -249,7 +257,8 @@ def test_estimator_options_are_validated_and_used(paper_run, tmp_path):
     from tcse_sumo.cli import main
 
     good = tmp_path / "good.toml"
-    good.write_text("[estimator.coop-slam]\nn_vehicle_particles = 40\nn_cvt_particles = 30\n")
+    good.write_text("[estimator.coop-slam]\nn_vehicle_particles = 40\nn_cvt_particles = 30\n"
+                    "[estimator.coop-slam.resampling]\ness_threshold = 0.4\n")
     assert main(["estimate", str(paper_run.run_dir), "--out", str(tmp_path / "g"),
                  "--method", "coop-slam", "--config", str(good)]) == 0
     bad = tmp_path / "bad.toml"
@@ -260,11 +269,12 @@ def test_estimator_options_are_validated_and_used(paper_run, tmp_path):
         pipeline.estimate(paper_run.run_dir, tmp_path / "d", method="dead-reckoning",
                           options={"x": 1})
     run = load_run(paper_run.run_dir)
-    from tcse_sumo.estimation import make_estimator
-
     est = make_estimator("coop-slam", run.info, np.random.default_rng(0),
                          {"n_vehicle_particles": 40})
     assert est.config.n_vehicle_particles == 40
+    est = make_estimator("coop-slam", run.info, np.random.default_rng(0),
+                         {"resampling": {"ess_threshold": 0.4}})
+    assert est.config.resampling.ess_threshold == 0.4
     with pytest.raises(ConfigError, match=r"\[estimator.coop-slam\].n_vehicle_particles"):
         make_estimator("coop-slam", run.info, np.random.default_rng(0),
                        {"n_vehicle_particles": "many"})

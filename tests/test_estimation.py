@@ -9,18 +9,13 @@ import numpy as np
 import pytest
 
 from tcse_sumo import cli
+from tcse_sumo.contract import SOURCES as CONTRACT_SOURCES
+from tcse_sumo.contract import MeasurementStep, OdometryStep, RunInfo, StepInput
 from tcse_sumo.errors import ConfigError, RunFormatError
 from tcse_sumo.estimation import ESTIMATORS, SOURCES, make_estimator
 from tcse_sumo.evaluation import compute_metrics, match_estimates
 from tcse_sumo.pipeline import estimate, evaluate
-from tcse_sumo.rundir import (
-    ESTIMATE_SOURCES,
-    MeasurementStep,
-    OdometryStep,
-    RunInfo,
-    StepInput,
-    read_estimates,
-)
+from tcse_sumo.rundir import read_estimates
 
 SLOT = 0.1
 INFO = RunInfo(base_station=(0.0, 0.0, 10.0), slot_s=SLOT, antenna_height_m=1.5)
@@ -103,7 +98,7 @@ def test_dead_reckoning_unknown_until_a_fix():
     # a later fix resets the vehicle to the fix
     out = est.step(_input(4, ["a"], [10.0], [0.0], [[100.0, -3.0]]))
     assert list(out.source) == ["gnss"] and (out.x[0], out.y[0]) == (100.0, -3.0)
-    assert set(out.source) <= set(SOURCES) <= set(ESTIMATE_SOURCES)
+    assert set(out.source) <= set(SOURCES) <= set(CONTRACT_SOURCES)
 
 
 def test_dead_reckoning_forgets_vehicles_that_leave():

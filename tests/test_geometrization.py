@@ -6,11 +6,14 @@ import numpy as np
 import pytest
 
 from tcse_sumo import pipeline
+from tcse_sumo.contract import NoiseConfig, RunInfo
 from tcse_sumo.errors import GeometryError
-from tcse_sumo.estimation.geometrization import cwls_position, ordered_triples, viterbi_decode
+from tcse_sumo.estimation.tcse.geometrization import cwls_position, ordered_triples, viterbi_decode
 from tcse_sumo.estimation.likelihood import NoiseModel
-from tcse_sumo.rundir import NoiseConfig, RunInfo, read_estimates, write_scenario_toml
+from tcse_sumo.rundir import read_estimates, write_scenario_toml
 from tcse_sumo.scenario import with_overrides
+
+from oracles import viterbi_brute_force
 
 # the base station, the ground image and seven facade images of paper_road
 POINTS = np.array([
@@ -106,7 +109,7 @@ def test_tcse_wakes_up_newcomers_in_a_csv_run_where_gnss_stops(paper_config, tmp
     info = RunInfo(base_station=(50.0, 0.0, 8.0), slot_s=0.1, antenna_height_m=1.5)
     (run / "scenario.toml").unlink()
     write_scenario_toml(run, info)  # the contract keys only
-    options = {"wakeup_min_observations": 50}
+    options = {"wakeup": {"min_observations": 50}}
     pipeline.estimate(run, tmp_path / "tcse", method="tcse", options=options)
     est = read_estimates(tmp_path / "tcse")
     assert "wakeup" in set(est["source"])
@@ -120,29 +123,6 @@ def test_tcse_wakes_up_newcomers_in_a_csv_run_where_gnss_stops(paper_config, tmp
     assert pipeline.evaluate(run, tmp_path / "cs").coverage < metrics.coverage
 
 
-def _viterbi_brute_force(z, points, sigma, grid):
-    """Best log-probability of eqs. (37)-(41) by enumerating every assignment of distinct points."""
-    import itertools
-
-    order = np.argsort(z[:, 0], kind="stable")
-    zs = z[order]
-    u = np.c_[np.cos(zs[:, 1]) * np.sin(zs[:, 2]), np.sin(zs[:, 1]) * np.sin(zs[:, 2]),
-              np.cos(zs[:, 2])]
-    best = -np.inf
-    for b in grid:
-        o = (zs[:, 0] - b)[:, None] * u
-        for assign in itertools.permutations(range(len(points)), len(z)):
-            q = points[list(assign)]
-            lp = 0.0
-            for d in range(len(z) - 2):
-                a, c, e = d, d + 1, d + 2
-                qr = np.stack([q[a] - q[c], q[c] - q[e], q[e] - q[a]])
-                orl = np.stack([o[a] - o[c], o[c] - o[e], o[e] - o[a]])
-                lp += -0.5 * np.sum((qr - orl) ** 2) / sigma**2
-            best = max(best, lp)
-    return best
-
-
 def test_viterbi_equals_exhaustive_search():
     """The top-2 transition (max over i != l) finds the same optimum as enumeration."""
     rng = np.random.default_rng(11)
@@ -152,7 +132,7 @@ def test_viterbi_equals_exhaustive_search():
         pts = rng.normal(0, 15, (n, 3))
         z = np.c_[rng.uniform(20, 60, p), rng.uniform(-3, 3, p), rng.uniform(1, 2, p)]
         res = viterbi_decode(z, pts, 2.0, grid)
-        assert res.log_prob == pytest.approx(_viterbi_brute_force(z, pts, 2.0, grid), rel=1e-9)
+        assert res.log_prob == pytest.approx(viterbi_brute_force(z, pts, 2.0, grid), rel=1e-9)
         assert len(set(res.assignment.tolist())) == p
 
 
@@ -180,7 +160,7 @@ def test_relock_check_rescues_newcomers_with_a_bad_gnss_fix(paper_config, tmp_pa
     def wrong_vehicles(relock: bool) -> int:
         out = tmp_path / f"tcse_{relock}"
         pipeline.estimate(run, out, method="tcse",
-                          options={"wakeup_min_observations": 50, "relock_check": relock})
+                          options={"wakeup": {"min_observations": 50}, "relock": {"enabled": relock}})
         pipeline.evaluate(run, out)
         from tcse_sumo.evaluation.metrics import read_errors
 

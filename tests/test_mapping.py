@@ -5,9 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from tcse_sumo.estimation.mapping import (
-    MappingConfig,
+from tcse_sumo.estimation.tcse import FeedbackConfig, MappingConfig, TcseConfig
+from tcse_sumo.estimation.tcse.reflectors import (
     Reflector,
+    learn_many,
     plane_normal,
     point_in_polygon_2d,
     reflecting_elements,
@@ -20,6 +21,13 @@ BS = np.array([50.0, 0.0, 8.0])
 NORMAL = np.array([0.0, -1.0, 0.0])
 OFFSET = 15.0  # n.x + d = 0  <=>  -y + 15 = 0
 IMAGE = reflect_points(BS, NORMAL, OFFSET)
+#: sigma_d / sigma_theta of the paper's noise (0.2 m, 1 deg): lambda_ref = 20 x its square
+PAPER_SCALE = 0.2 / np.deg2rad(1.0)
+
+
+def scale_for(lambda_ref: float, config: MappingConfig = MappingConfig()) -> float:
+    """The offset_scale whose lambda_ref (lambda_ref_factor x offset_scale^2) is ``lambda_ref``."""
+    return float(np.sqrt(lambda_ref / config.lambda_ref_factor))
 
 
 def test_reflecting_elements_lie_on_the_bisector_with_the_right_normal():
@@ -42,7 +50,8 @@ def test_ftrl_recovers_a_known_plane_from_noisy_points():
     start_n = plane_normal(np.deg2rad(-78.0), np.deg2rad(90.0))
     start_d = -float(start_n @ np.array([50.0, 15.0, 5.0])) + 0.5
     refl = Reflector(w=np.array([np.deg2rad(-78.0), np.deg2rad(90.0), start_d]),
-                     config=MappingConfig(), lambda_ref=20.0 * (0.2 / np.deg2rad(1.0)) ** 2)
+                     config=MappingConfig(), offset_scale=PAPER_SCALE)
+    assert refl.lambda_ref == pytest.approx(20.0 * (0.2 / np.deg2rad(1.0)) ** 2)
     u = np.cross(true_n, [0, 0, 1.0])
     for _ in range(3000):
         a, h = rng.uniform(-10, 10, 20), rng.uniform(0, 10, 20)
@@ -61,7 +70,7 @@ def test_ftrl_recovers_a_known_plane_from_noisy_points():
 def test_edge_estimation_recovers_a_known_rectangle():
     rng = np.random.default_rng(2)
     refl = Reflector(w=np.array([-np.pi / 2, np.pi / 2, OFFSET]), config=MappingConfig(),
-                     lambda_ref=1.0)
+                     offset_scale=scale_for(1.0))
     # elements uniform on the rectangle x in [40, 60], z in [0, 8] of the facade y = 15
     pts = np.c_[rng.uniform(40, 60, 3000), np.full(3000, 15.0), rng.uniform(0, 8, 3000)]
     refl.points, refl.count = pts, 3000
@@ -88,7 +97,7 @@ def test_ray_crossing_on_convex_and_concave_polygons():
 
 def test_reflective_probability_blends_the_edge_test_with_f0():
     refl = Reflector(w=np.array([-np.pi / 2, np.pi / 2, OFFSET]), config=MappingConfig(),
-                     lambda_ref=1.0)
+                     offset_scale=scale_for(1.0))
     # unreliable (no elements): f0 everywhere (eq. 34 with f_D = 0)
     ant = np.array([[50.0, -1.6, 1.5], [200.0, -1.6, 1.5]])
     np.testing.assert_allclose(reflective_probabilities([refl], ant, BS)[:, 0], 0.5)
@@ -105,7 +114,7 @@ def test_reflective_probability_blends_the_edge_test_with_f0():
 
 
 def test_image_point_is_the_mirrored_base_station():
-    refl = Reflector.from_cvt(IMAGE, BS, MappingConfig(), 1.0)
+    refl = Reflector.from_cvt(IMAGE, BS, MappingConfig(), scale_for(1.0))
     np.testing.assert_allclose(refl.normal, NORMAL, atol=1e-12)
     assert refl.offset == pytest.approx(OFFSET)
     np.testing.assert_allclose(refl.image_point(BS), IMAGE, atol=1e-9)
@@ -139,7 +148,7 @@ def test_learn_many_equals_one_reflector_at_a_time():
 
     def make():
         return [Reflector(w=np.array([-np.pi / 2 + 0.01 * k, np.pi / 2, OFFSET + 0.1 * k]),
-                          config=cfg, lambda_ref=50.0) for k in range(3)]
+                          config=cfg, offset_scale=scale_for(50.0, cfg)) for k in range(3)]
 
     a, b = make(), make()
     for _ in range(20):
@@ -149,28 +158,11 @@ def test_learn_many_equals_one_reflector_at_a_time():
         ph = np.pi / 2 + rng.normal(0, 0.02, 30)
         for k in range(3):
             a[k].learn(pts[which == k], th[which == k], ph[which == k])
-        from tcse_sumo.estimation.mapping import learn_many
-
         learn_many(b, which, pts, th, ph)
     for x, y in zip(a, b):
         np.testing.assert_allclose(x.w, y.w, rtol=1e-10, atol=1e-12)
         assert x.count == y.count
         np.testing.assert_allclose(x.points, y.points)
-
-
-def test_hull_edges_follow_the_region():
-    rng = np.random.default_rng(6)
-    refl = Reflector(w=np.array([-np.pi / 2, np.pi / 2, OFFSET]),
-                     config=MappingConfig(edge_method="hull"), lambda_ref=1.0)
-    refl.points = np.c_[rng.uniform(40, 60, 3000), np.full(3000, 15.0), rng.uniform(0, 8, 3000)]
-    refl.count = 3000
-    refl.estimate_edge()
-    assert len(refl.edge) > 8
-    assert refl.area() == pytest.approx(160.0, rel=0.1)
-    ant = np.array([[50.0, -1.6, 1.5], [200.0, -1.6, 1.5]])
-    p = reflective_probabilities([refl], ant, BS)[:, 0]
-    f_d = refl.density_factor()
-    assert p[0] == pytest.approx(f_d + 0.5 * (1 - f_d)) and p[1] == pytest.approx(0.5 * (1 - f_d))
 
 
 @pytest.mark.parametrize("l_alpha_offset, recovers", [(None, True), (1.98e-3, False)])
@@ -184,7 +176,7 @@ def test_ftrl_offset_rate_in_normalised_units(l_alpha_offset, recovers):
     true_d = -float(true_n @ np.array([50.0, 15.0, 5.0]))
     cfg = MappingConfig(l_alpha_offset=l_alpha_offset)
     refl = Reflector(w=np.array([np.deg2rad(-90.0), np.deg2rad(90.0), true_d + 0.6]), config=cfg,
-                     lambda_ref=20.0 * (0.2 / np.deg2rad(1.0)) ** 2)
+                     offset_scale=PAPER_SCALE)
     for _ in range(3000):
         pts = np.c_[rng.uniform(40, 60, 20), np.full(20, 15.0), rng.uniform(0, 10, 20)]
         pts += rng.normal(0, 0.2, pts.shape)
@@ -195,21 +187,20 @@ def test_ftrl_offset_rate_in_normalised_units(l_alpha_offset, recovers):
 
 
 def test_soft_edge_reflective_probability_decays_across_the_edge():
-    """edge_softness_m > 0: p_R keeps the inside value of eq. (33) inside the learned edge and
+    """softness_m > 0 (``[feedback] edge_softness_m``): p_R keeps the inside value of eq. (33) inside the learned edge and
     falls smoothly (a Gaussian of the distance to the edge) to the outside value beyond it,
     instead of the 0/1 jump; far from the edge both agree."""
     rng = np.random.default_rng(3)
     pts = np.c_[rng.uniform(40, 60, 4000), np.full(4000, 15.0), rng.uniform(0, 8, 4000)]
-    hard, soft = (Reflector(w=np.array([-np.pi / 2, np.pi / 2, OFFSET]),
-                            config=MappingConfig(edge_softness_m=s), lambda_ref=1.0)
-                  for s in (0.0, 0.3))
-    for r in (hard, soft):
-        r.points, r.count = pts, 4000
-        r.estimate_edge()
+    refl = Reflector(w=np.array([-np.pi / 2, np.pi / 2, OFFSET]), config=MappingConfig(),
+                     offset_scale=scale_for(1.0))
+    refl.points, refl.count = pts, 4000
+    refl.estimate_edge()
     ant = np.c_[np.linspace(50.0, 120.0, 141), np.full(141, -1.6), np.full(141, 1.5)]
-    ph = reflective_probabilities([hard], ant, BS)[:, 0]
-    ps = reflective_probabilities([soft], ant, BS)[:, 0]
-    f_d = hard.density_factor()
+    ph = reflective_probabilities([refl], ant, BS)[:, 0]
+    np.testing.assert_array_equal(ph, reflective_probabilities([refl], ant, BS, softness_m=0.0)[:, 0])
+    ps = reflective_probabilities([refl], ant, BS, softness_m=0.3)[:, 0]
+    f_d = refl.density_factor()
     hi, lo = f_d + 0.5 * (1 - f_d), 0.5 * (1 - f_d)
     assert set(np.round(ph, 12)) == {round(hi, 12), round(lo, 12)}  # hard: two values
     assert np.all(np.diff(ps) <= 1e-12)  # soft: monotone across the edge
@@ -223,7 +214,7 @@ def test_soft_edge_reflective_probability_decays_across_the_edge():
 
 
 def test_reflector_min_elements_gates_every_use_of_the_map(paper_config, tmp_path):
-    """Reflectors below ``reflector_min_elements`` steer nothing: with an unreachable gate tcse
+    """Reflectors below ``[mapping] min_elements`` steer nothing: with an unreachable gate tcse
     equals tcse without image points and without CVT sampling, and differs from the default
     (whose reliable reflectors do steer the estimates)."""
     import numpy as np
@@ -233,14 +224,14 @@ def test_reflector_min_elements_gates_every_use_of_the_map(paper_config, tmp_pat
 
     pipeline.simulate(paper_config, tmp_path / "run", seconds=60.0, seed=5)
 
-    def run(name, **options):
+    def run(name, options=None):
         pipeline.estimate(tmp_path / "run", tmp_path / name, method="tcse", seed=3,
                           options=options, map_history_s=0)
         est = read_estimates(tmp_path / name)
         return np.c_[est["x"], est["y"], est["clock_bias_m"]]
 
-    gated = run("gated", reflector_min_elements=10**9)
-    unused = run("unused", use_image_points=False, sampling_strategy=False)
+    gated = run("gated", {"mapping": {"min_elements": 10**9}})
+    unused = run("unused", {"feedback": {"image_points": False, "sampling_strategy": False}})
     default = run("default")
     assert np.array_equal(gated, unused, equal_nan=True)
     assert not np.array_equal(gated, default, equal_nan=True)
@@ -269,18 +260,17 @@ def test_fuse_isotropic_is_the_product_of_the_two_gaussians():
     np.testing.assert_allclose(m, point, atol=1e-6)
 
 
-def _tcse_after_60s(paper_config, tmp_path, **options):
-    """A Tcse estimator (``options``) after 60 s of paper_road (traffic seed 5)."""
+def _tcse_after_60s(paper_config, tmp_path, config=None):
+    """A Tcse estimator (``config``, a TcseConfig) after 60 s of paper_road (traffic seed 5)."""
     from tcse_sumo import pipeline
-    from tcse_sumo.estimation.tcse import Tcse, TcseConfig
+    from tcse_sumo.estimation.tcse import Tcse
     from tcse_sumo.rundir import load_run
 
     pipeline.simulate(paper_config, tmp_path / "run", seconds=60.0, seed=5)
     run = load_run(tmp_path / "run")
-    est = Tcse(run.info, np.random.default_rng(3), TcseConfig(**options))
+    est = Tcse(run.info, np.random.default_rng(3), config or TcseConfig())
     for inp in run.iter_steps():
         est.step(inp)
-    est._cache = {}
     return est
 
 
@@ -289,33 +279,33 @@ def test_adaptive_image_points_discount_a_lagging_plane(paper_config, tmp_path):
     the vehicles see with the variance max(image_point_std_m^2, misfit / 3); a reflector whose
     image point has drifted far from its CVT no longer moves it, one that agrees dominates, and
     "replace" substitutes R_l outright."""
-    from tcse_sumo.estimation.tcse import TcseConfig
-
     est = _tcse_after_60s(paper_config, tmp_path)
-    refl, reliable, images = est._reliable()
+    cvts, rmap = est.filter.cvts, est.map
+    assert est.filter.vt_view == rmap.vt_moments  # the vehicles see the map's VT moments
+    view = rmap.view(cvts)
+    refl, reliable, images = view.reflector, view.reliable, view.images
     rows = np.flatnonzero(reliable)
     assert rows.size >= 2
-    misfit = np.array([est.reflectors[l].misfit_m2 for l in refl[rows]])
+    misfit = np.array([rmap.reflectors[l].misfit_m2 for l in refl[rows]])
     assert np.all(np.isfinite(misfit) & (misfit >= 0))  # measured for every reliable reflector
-    mean, cov = est._vt_moments()
+    mean, cov = rmap.vt_moments(cvts)
     # fused: at least as sure as either estimate alone (trace of the information adds)
+    fb = est.config.feedback
     for r in rows:
-        var = max(est.config.image_point_std_m**2, est.reflectors[refl[r]].misfit_m2 / 3)
-        assert np.trace(cov[r]) <= min(np.trace(est.cvts.cov[r]), 3 * var) + 1e-12
+        var = max(fb.image_point_std_m**2, rmap.reflectors[refl[r]].misfit_m2 / 3)
+        assert np.trace(cov[r]) <= min(np.trace(cvts.cov[r]), 3 * var) + 1e-12
     far, near = refl[rows[0]], refl[rows[1]]
-    est.reflectors[far].misfit_m2 = 1e6  # a plane 1 km off its CVT: ignored
-    est.reflectors[near].misfit_m2 = 0.0  # a plane that agrees: std image_point_std_m
-    est._cache = {}
-    mean, cov = est._vt_moments()
-    np.testing.assert_allclose(mean[rows[0]], est.cvts.mean[rows[0]], atol=1e-3)
-    s2 = est.config.image_point_std_m**2
-    expect = np.linalg.solve(np.linalg.inv(est.cvts.cov[rows[1]]) + np.eye(3) / s2,
-                             np.linalg.solve(est.cvts.cov[rows[1]], est.cvts.mean[rows[1]])
+    rmap.reflectors[far].misfit_m2 = 1e6  # a plane 1 km off its CVT: ignored
+    rmap.reflectors[near].misfit_m2 = 0.0  # a plane that agrees: std image_point_std_m
+    mean, cov = rmap.vt_moments(cvts)
+    np.testing.assert_allclose(mean[rows[0]], cvts.mean[rows[0]], atol=1e-3)
+    s2 = fb.image_point_std_m**2
+    expect = np.linalg.solve(np.linalg.inv(cvts.cov[rows[1]]) + np.eye(3) / s2,
+                             np.linalg.solve(cvts.cov[rows[1]], cvts.mean[rows[1]])
                              + images[rows[1]] / s2)
     np.testing.assert_allclose(mean[rows[1]], expect, atol=1e-9)
-    est.config = TcseConfig(image_point_fusion="replace")
-    est._cache = {}
-    mean, cov = est._vt_moments()
+    rmap.config = TcseConfig(feedback=FeedbackConfig(image_point_fusion="replace"))
+    mean, cov = rmap.vt_moments(cvts)
     np.testing.assert_allclose(mean[rows], images[rows])
     np.testing.assert_allclose(cov[rows], np.broadcast_to(s2 * np.eye(3), (rows.size, 3, 3)))
 
@@ -325,44 +315,64 @@ def test_adaptive_image_points_discount_a_lagging_plane(paper_config, tmp_path):
                                           ("image_point_std_m", 0.0)])
 def test_image_point_options_are_validated(field, value):
     from tcse_sumo.errors import ConfigError
-    from tcse_sumo.estimation.tcse import TcseConfig
+    from tcse_sumo.estimation import make_estimator
+    from tcse_sumo.contract import RunInfo
 
     with pytest.raises(ConfigError, match=field):
-        TcseConfig(**{field: value})
+        FeedbackConfig(**{field: value})
+    info = RunInfo(base_station=tuple(BS), slot_s=0.1, antenna_height_m=1.5)
+    with pytest.raises(ConfigError, match=rf"\[estimator.tcse\].feedback.*{field}"):
+        make_estimator("tcse", info, np.random.default_rng(0), {"feedback": {field: value}})
 
 
 def test_no_reflector_belief_of_eq_20(paper_config, tmp_path):
     """eta(rho_n = 0) (eq. 20): ~0 (the 0.01 floor) when the CVT's observers stand where its
     reflector reflects (p_R ~ f_D ~ 1, p_d = 1), ~1 when they stand where it cannot, the mean
     of 1 - p_d p_R over several observers, and 1 for a CVT nobody observed at this step."""
-    est = _tcse_after_60s(paper_config, tmp_path, reflective_feedback=True, edge_softness_m=1.0)
-    live = [l for l, r in enumerate(est.reflectors)
-            if est.reflectors[l].density_factor() > 0.9 and len(r.edge)]
+    from tcse_sumo.estimation.filter.associator import BASE_STATION, Association
+    from tcse_sumo.estimation.filter.predictor import Prediction
+
+    fb = FeedbackConfig(reflective_probability=True, edge_softness_m=1.0)
+    est = _tcse_after_60s(paper_config, tmp_path, TcseConfig(feedback=fb))
+    filt, rmap = est.filter, est.map
+    h, bs, p_d = filt.geometry.antenna_height_m, rmap.bs, rmap.p_d
+
+    def p_r(refl, ant):  # eq. (34) with the feedback's soft edges, as the map uses it
+        return reflective_probabilities([refl], ant, bs, fb.edge_softness_m,
+                                        fb.reflective_floor)[:, 0]
+
+    live = [l for l, r in enumerate(rmap.reflectors)
+            if rmap.reflectors[l].density_factor() > 0.9 and len(r.edge)]
     assert live
     l = live[0]
-    refl = est.reflectors[l]
-    img = refl.image_point(est.bs)
+    refl = rmap.reflectors[l]
+    img = refl.image_point(bs)
     # antennas whose path to R_l crosses the plane at a stored reflecting point (inside), and
     # the same moved 300 m along the road (their reflection point is off the facade)
     pts = refl.points
     pts = pts[np.argsort(np.linalg.norm(pts - pts.mean(axis=0), axis=1))[:50]]  # central ones
-    t = (est.h - pts[:, 2]) / (pts[:, 2] - img[2])
+    t = (h - pts[:, 2]) / (pts[:, 2] - img[2])
     ant_in = pts + t[:, None] * (pts - img)
     ant_in = ant_in[(t > 0) & np.isfinite(t)][:3]
     assert len(ant_in) == 3
-    np.testing.assert_allclose(ant_in[:, 2], est.h, atol=1e-9)
+    np.testing.assert_allclose(ant_in[:, 2], h, atol=1e-9)
     ant_out = ant_in + np.array([300.0, 0.0, 0.0])
-    assert np.all(refl.reflective_probability(ant_in, est.bs) > 0.8)
-    assert np.all(refl.reflective_probability(ant_out, est.bs) < 0.2)
-    est.vmean = np.c_[np.r_[ant_in[:, :2], ant_out[:, :2]], np.zeros(6)]  # (x, y, b) of 6 rows
+    assert np.all(p_r(refl, ant_in) > 0.8)
+    assert np.all(p_r(refl, ant_out) < 0.2)
+    # (x, y, b) of 6 vehicle rows: 3 inside, 3 outside
+    vmean = np.c_[np.r_[ant_in[:, :2], ant_out[:, :2]], np.zeros(6)]
+    prediction = Prediction(0, np.arange(6), np.arange(6), vmean,
+                            np.broadcast_to(np.eye(3), (6, 3, 3)).copy())
+    assert len(filt.cvts) >= 4
     mature = np.arange(4)  # CVT rows 0..3, all with candidate reflector l
     rows = np.array([0, 1, 2, 3, 4, 5, 0, 4, 3])
-    targets = np.array([0, 0, 0, 1, 1, 1, 2, 2, -2])  # CVT 0 seen from inside, 1 from outside,
-    eta0 = est._no_reflector_belief(mature, np.full(4, l), rows, targets)  # 2 mixed, 3 unseen
-    p_in = refl.reflective_probability(ant_in, est.bs)
-    p_out = refl.reflective_probability(ant_out, est.bs)
-    assert eta0[0] == pytest.approx(max(np.mean(1 - est.p_d * p_in), 0.01))
+    # CVT 0 seen from inside, 1 from outside, 2 mixed, 3 unseen
+    targets = np.array([0, 0, 0, 1, 1, 1, 2, 2, BASE_STATION])
+    assoc = Association(rows, np.zeros((9, 3)), targets, np.ones(9))
+    eta0 = rmap._no_reflector_belief(filt, prediction, mature, np.full(4, l), assoc)
+    p_in, p_out = p_r(refl, ant_in), p_r(refl, ant_out)
+    assert eta0[0] == pytest.approx(max(np.mean(1 - p_d * p_in), 0.01))
     assert eta0[0] < 0.2
-    assert eta0[1] == pytest.approx(np.mean(1 - est.p_d * p_out)) and eta0[1] > 0.8
-    assert eta0[2] == pytest.approx(1 - est.p_d * (p_in[0] + p_out[1]) / 2)
+    assert eta0[1] == pytest.approx(np.mean(1 - p_d * p_out)) and eta0[1] > 0.8
+    assert eta0[2] == pytest.approx(1 - p_d * (p_in[0] + p_out[1]) / 2)
     assert eta0[3] == 1.0  # the base-station association is not an observation of CVT 3

@@ -10,12 +10,10 @@ from tcse_sumo.errors import ConfigError, TcseError
 from tcse_sumo.geometry import wrap_angle
 from tcse_sumo.measurements import GnssConfig, MeasurementInputError, MeasurementModel
 from tcse_sumo.raytrace.paths import KIND_CODES, PathTable
+from tcse_sumo.contract import ClutterConfig, NoiseConfig, RunInfo
 from tcse_sumo.rundir import (
-    ClutterConfig,
     MEASUREMENTS,
-    NoiseConfig,
     ODOMETRY,
-    RunInfo,
     RunTablesWriter,
     TRUTH_PATHS,
     TRUTH_VEHICLES,

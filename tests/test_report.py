@@ -416,3 +416,31 @@ def test_report_cli(single_run, tmp_path, capsys):
     assert "figures ->" in out and (tmp_path / "rep" / "index.html").is_file()
     assert main(["report", str(tmp_path / "nothing"), "--out", str(tmp_path / "r2")]) == 2
     assert "nothing" in capsys.readouterr().err
+
+
+def test_network_path_from_net_or_sumocfg(tmp_path, caplog):
+    """The map's roads come from ``[sumo]`` net or config (read without the traffic stage)."""
+    from tcse_sumo.report.scene import network_path
+
+    paper = Path(__file__).resolve().parent.parent / "networks" / "paper_road"
+    run = tmp_path / "run"
+    run.mkdir()
+    head = "[base_station]\nposition = [0, 0, 8]\n[time]\nslot_s = 0.1\n" \
+           "[vehicles]\nantenna_height_m = 1.5\n"
+
+    def scenario(sumo: str) -> Path | None:
+        (run / "scenario.toml").write_text(head + sumo)
+        return network_path(run)
+
+    net = paper / "paper_road.net.xml"
+    assert scenario("") is None
+    assert scenario(f'[sumo]\nnet = "{net}"\n') == net
+    assert scenario(f'[sumo]\nconfig = "{paper / "paper_road.sumocfg"}"\n') == net
+    shutil.copy(paper / "paper_road.sumocfg", run / "local.sumocfg")  # net-file relative to it
+    assert scenario('[sumo]\nconfig = "local.sumocfg"\n') is None  # names a file not there
+    shutil.copy(net, run / net.name)
+    assert scenario('[sumo]\nconfig = "local.sumocfg"\n') == (run / net.name).resolve()
+    assert scenario('[sumo]\nconfig = "missing.sumocfg"\n') is None
+    assert "SUMO configuration (config) not found" in caplog.text
+    assert scenario(f'[sumo]\nnet = "{net}"\nconfig = "local.sumocfg"\n') is None
+    assert "mutually exclusive" in caplog.text

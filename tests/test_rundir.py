@@ -11,6 +11,7 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
+from tcse_sumo.contract import ClutterConfig, NoiseConfig, RunInfo, StepInput
 from tcse_sumo.errors import ConfigError, InputFileError, RunFormatError
 from tcse_sumo.rundir import (
     ESTIMATES,
@@ -18,10 +19,6 @@ from tcse_sumo.rundir import (
     ODOMETRY,
     TRUTH_PATHS,
     TRUTH_VEHICLES,
-    ClutterConfig,
-    NoiseConfig,
-    RunInfo,
-    StepInput,
     TableWriter,
     check_estimates,
     load_run,

@@ -9,18 +9,58 @@ import numpy as np
 
 from ..configtools import from_mapping
 from ..errors import ConfigError
-from ..rundir import RunInfo
-from .base import SOURCES, Estimator, MapEstimate, StepEstimate
-from .coop_slam import ChannelSlam, CoopSlam, CoopSlamConfig
+from ..contract import SOURCES, RunInfo
+from .base import Estimator, MapEstimate, StepEstimate
 from .dead_reckoning import DeadReckoning
+from .filter import ChannelSlam, CoopSlam, CoopSlamConfig
 from .tcse import Tcse, TcseConfig
 
-__all__ = ["CoopSlam", "ChannelSlam", "CoopSlamConfig", "Tcse", "TcseConfig", "ESTIMATORS", "make_estimator", "Estimator", "StepEstimate", "MapEstimate", "SOURCES"]
+__all__ = ["CoopSlam", "ChannelSlam", "CoopSlamConfig", "Tcse", "TcseConfig", "ESTIMATORS",
+           "make_estimator", "method_options", "check_method", "Estimator", "StepEstimate", "MapEstimate",
+           "SOURCES"]
 
 #: method name -> estimator class
 ESTIMATORS: dict[str, type[Estimator]] = {
     cls.name: cls for cls in (DeadReckoning, CoopSlam, ChannelSlam, Tcse)
 }
+
+
+def check_method(method: str, where: str) -> type[Estimator]:
+    """The estimator class registered as ``method``; an unknown name is a ConfigError at
+    ``where``."""
+    try:
+        return ESTIMATORS[method]
+    except KeyError:
+        raise ConfigError(
+            f"{where}: unknown estimation method {method!r}; available: "
+            f"{', '.join(sorted(ESTIMATORS))}"
+        ) from None
+
+
+def method_options(tables: Mapping[str, Any], method: str, where: str = "[estimator]"
+                   ) -> dict[str, Any]:
+    """The options of ``method`` from an ``[estimator]`` table of per-method tables.
+
+    Every key must name a known method, and the method running: a table for another method
+    would be silently ignored (a sweep over it would run identical duplicates), so it is an
+    error naming it.
+
+    Parameters
+    ----------
+    tables : {method name: its options table}
+    method : the method that runs
+    where : location for error messages
+    """
+    check_method(method, "--method")
+    for name in tables:
+        check_method(name, f"{where[:-1]}.{name}]")
+        if name != method:
+            raise ConfigError(f"{where[:-1]}.{name}] sets options of method {name!r}, but the "
+                              f"method running is {method!r}")
+    options = tables.get(method, {})
+    if not isinstance(options, Mapping):
+        raise ConfigError(f"{where[:-1]}.{method}] must be a table, got {options!r}")
+    return dict(options)
 
 
 def make_estimator(method: str, info: RunInfo, rng: np.random.Generator,
@@ -32,15 +72,10 @@ def make_estimator(method: str, info: RunInfo, rng: np.random.Generator,
     method : a key of :data:`ESTIMATORS`
     info : the run's contract settings
     rng : the estimator's only source of randomness
-    options : the method's settings (``[estimator.<method>]``), validated against its config
-        dataclass (unknown keys are errors)
+    options : the method's settings (``[estimator.<method>]`` with its nested per-component
+        tables), validated against its config dataclass (unknown keys are errors)
     """
-    try:
-        cls = ESTIMATORS[method]
-    except KeyError:
-        raise ConfigError(
-            f"unknown estimation method {method!r}; available: {', '.join(sorted(ESTIMATORS))}"
-        ) from None
+    cls = check_method(method, "--method")
     options = dict(options or {})
     if cls.config_class is None:
         if options:

@@ -21,11 +21,9 @@ and the association probabilities of eq. (14) are
 
 from __future__ import annotations
 
-import itertools
-
 import numpy as np
 
-__all__ = ["bp_association", "brute_force_association", "most_probable_association"]
+__all__ = ["bp_association", "most_probable_association"]
 
 
 def bp_association(
@@ -71,31 +69,6 @@ def bp_association(
     prob[..., 0] = 1.0 / denom  # eq. (14), o_p = 0
     prob[..., 1:] = np.swapaxes(phi, -1, -2) / denom[..., None]
     return prob, it
-
-
-def brute_force_association(beta: np.ndarray, beta0: np.ndarray) -> np.ndarray:
-    """Exact marginals p(o_p = n) by enumerating every consistent association (small cases).
-
-    Parameters and returns as :func:`bp_association`.
-    """
-    n, p = beta.shape
-    marg = np.zeros((p, n + 1))
-    total = 0.0
-    # each CVT takes one measurement or none (index p = none), no measurement twice
-    for assign in itertools.product(range(p + 1), repeat=n):
-        taken = [a for a in assign if a < p]
-        if len(taken) != len(set(taken)):
-            continue
-        w = 1.0
-        for cvt, a in enumerate(assign):
-            w *= beta[cvt, a] if a < p else beta0[cvt]
-        total += w
-        owner = np.zeros(p, dtype=np.int64)  # 0: no CVT
-        for cvt, a in enumerate(assign):
-            if a < p:
-                owner[a] = cvt + 1
-        marg[np.arange(p), owner] += w
-    return marg / total
 
 
 def most_probable_association(prob: np.ndarray) -> np.ndarray:

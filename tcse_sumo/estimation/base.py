@@ -1,8 +1,8 @@
 """The estimator interface: what every positioning method (dead reckoning, coop-SLAM, TCSE) implements.
 
 An estimator sees exactly what ``run-format.md`` gives it: the contract part of
-``scenario.toml`` (:class:`~tcse_sumo.rundir.RunInfo`) and, step by step, the odometry and
-measurements of the vehicles present (:class:`~tcse_sumo.rundir.StepInput`). The same object
+``scenario.toml`` (:class:`~tcse_sumo.contract.RunInfo`) and, step by step, the odometry and
+measurements of the vehicles present (:class:`~tcse_sumo.contract.StepInput`). The same object
 runs in lockstep inside ``tcse-sumo run`` and offline over a run directory.
 """
 
@@ -13,12 +13,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..rundir import RunInfo, StepInput
+from ..contract import SOURCES, RunInfo, StepInput
 
 __all__ = ["SOURCES", "StepEstimate", "MapEstimate", "Estimator"]
-
-#: Values of the ``source`` column of ``estimates``; ``unknown`` rows carry NaN.
-SOURCES: tuple[str, ...] = ("gnss", "wakeup", "slam", "dead_reckoning", "unknown")
 
 
 @dataclass(frozen=True)

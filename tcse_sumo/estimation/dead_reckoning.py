@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..rundir import StepInput
+from ..contract import StepInput
 from .base import Estimator, StepEstimate
 
 __all__ = ["DeadReckoning"]

@@ -9,10 +9,9 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["predict_measurement", "vehicle_jacobian", "log_gaussian", "wrap_residual", "inv3", "chol3",
-           "information_update", "sample_gaussian", "wrap_small", "quad_form_sym", "fuse_isotropic"]
+__all__ = ["predict_measurement", "vehicle_jacobian", "wrap_residual", "inv3", "chol3",
+           "wrap_small", "quad_form_sym", "fuse_isotropic"]
 
-_LOG_2PI = np.log(2.0 * np.pi)
 
 
 def predict_measurement(d: np.ndarray, jacobian: bool = True) -> tuple[np.ndarray, np.ndarray | None]:
@@ -125,38 +124,6 @@ def chol3(a: np.ndarray) -> np.ndarray:
     return l
 
 
-def log_gaussian(r: np.ndarray, cov: np.ndarray) -> np.ndarray:
-    """log N(r; 0, cov) for residuals (..., 3) and covariances (..., 3, 3) (broadcast)."""
-    inv, det = inv3(cov)
-    quad = np.einsum("...i,...ij,...j->...", r, inv, r)
-    return -0.5 * (quad + np.log(det) + 3 * _LOG_2PI)
-
-
-def information_update(
-    mean: np.ndarray, cov: np.ndarray, h_rows: np.ndarray, s_cov: np.ndarray, resid: np.ndarray
-) -> tuple[np.ndarray, np.ndarray]:
-    """One Gauss-Newton (extended Kalman) step for K measurements of one state.
-
-    Parameters
-    ----------
-    mean : (D,) prior mean; cov : (D, D) prior covariance
-    h_rows : (K, 3, D) Jacobians of each measurement wrt the state
-    s_cov : (K, 3, 3) measurement covariance of each (noise plus the other party's spread)
-    resid : (K, 3) z - h(linearisation point) + H (linearisation point - mean), wrapped
-
-    Returns
-    -------
-    post_mean : (D,), post_cov : (D, D)
-    """
-    d = mean.shape[0]
-    s_inv = np.linalg.inv(s_cov)
-    info = np.linalg.inv(cov + 1e-12 * np.eye(d)) + np.einsum("kai,kab,kbj->ij", h_rows, s_inv, h_rows)
-    post_cov = np.linalg.inv(info)
-    post_cov = 0.5 * (post_cov + post_cov.T)
-    post_mean = mean + post_cov @ np.einsum("kai,kab,kb->i", h_rows, s_inv, resid)
-    return post_mean, post_cov
-
-
 def fuse_isotropic(mean: np.ndarray, cov: np.ndarray, point: np.ndarray, var: np.ndarray
                    ) -> tuple[np.ndarray, np.ndarray]:
     """Product of N(mean, cov) and N(point, var I): two independent estimates of one point.
@@ -176,20 +143,3 @@ def fuse_isotropic(mean: np.ndarray, cov: np.ndarray, point: np.ndarray, var: np
     post_mean = np.einsum("kij,kj->ki", post_cov,
                           np.einsum("kij,kj->ki", info_a, mean) + point / var[:, None])
     return post_mean, post_cov
-
-
-def sample_gaussian(mean: np.ndarray, cov: np.ndarray, n: int, rng: np.random.Generator
-                    ) -> tuple[np.ndarray, np.ndarray]:
-    """n samples of N(mean, cov) and their log-densities.
-
-    Returns
-    -------
-    x : (n, D), logq : (n,)
-    """
-    d = mean.shape[0]
-    chol = np.linalg.cholesky(cov + 1e-12 * np.eye(d))
-    eps = rng.standard_normal((n, d))
-    x = mean + eps @ chol.T
-    logdet = 2.0 * np.sum(np.log(np.diag(chol)))
-    logq = -0.5 * (np.sum(eps * eps, axis=1) + logdet + d * _LOG_2PI)
-    return x, logq

@@ -1,4 +1,4 @@
-"""Particle utilities: log-domain normalisation, ESS, weighted moments, regularised resampling."""
+"""Particle utilities: log-domain normalisation, weighted moments, regularised resampling."""
 
 from __future__ import annotations
 
@@ -7,7 +7,6 @@ import numpy as np
 __all__ = [
     "logsumexp",
     "normalize_log_weights",
-    "effective_sample_size",
     "weighted_mean_cov",
     "weighted_mean",
     "systematic_resample",
@@ -30,12 +29,6 @@ def logsumexp(a: np.ndarray, axis: int = -1, keepdims: bool = False) -> np.ndarr
 def normalize_log_weights(logw: np.ndarray) -> np.ndarray:
     """log-weights shifted so that they sum to one in the linear domain (last axis)."""
     return logw - logsumexp(logw, axis=-1, keepdims=True)
-
-
-def effective_sample_size(logw: np.ndarray) -> np.ndarray:
-    """ESS = 1 / sum w^2 of normalised log-weights (last axis)."""
-    lw = normalize_log_weights(logw)
-    return np.exp(-logsumexp(2.0 * lw, axis=-1))
 
 
 def _weights(logw: np.ndarray) -> np.ndarray:

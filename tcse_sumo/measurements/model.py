@@ -40,15 +40,15 @@ import numpy as np
 from ..configtools import check_choice
 from ..errors import ConfigError, TcseError
 from ..geometry import wrap_angle
-from ..raytrace.paths import KIND_NAMES, PathTable
-from ..rundir import (
+from ..contract import (
+    TRACED_PATH_KINDS,
     ClutterConfig,
-    MeasurementStep,
     NoiseConfig,
-    OdometryStep,
     RunInfo,
     StepInput,
+    build_step_input,
 )
+from ..raytrace.paths import PathTable
 from ..traffic.states import VehicleStates
 
 __all__ = [
@@ -56,7 +56,7 @@ __all__ = [
 ]
 
 GNSS_MODES: tuple[str, ...] = ("entry", "every_step", "none")
-_KIND_NAMES = np.array(KIND_NAMES, dtype=object)
+_KIND_NAMES = np.array(TRACED_PATH_KINDS, dtype=object)
 
 
 class MeasurementInputError(TcseError, ValueError):
@@ -197,8 +197,8 @@ class MeasurementModel:
             raise MeasurementInputError(
                 f"path {i} has rx_index {int(rx[i])} outside the {n} vehicle rows")
         kind = np.asarray(paths.kind)
-        if p and (kind.min() < 0 or kind.max() >= len(KIND_NAMES)):
-            i = int(np.flatnonzero((kind < 0) | (kind >= len(KIND_NAMES)))[0])
+        if p and (kind.min() < 0 or kind.max() >= len(TRACED_PATH_KINDS)):
+            i = int(np.flatnonzero((kind < 0) | (kind >= len(TRACED_PATH_KINDS)))[0])
             raise MeasurementInputError(
                 f"step {row_step[rx[i]]}: path {i} of vehicle {ids[rx[i]]!r} has unknown kind "
                 f"{kind[i]}")
@@ -452,19 +452,8 @@ class ChunkRecords:
         """The estimator input of the chunk's step number ``s`` (0-based within the chunk)."""
         a, b = int(self.row_offsets[s]), int(self.row_offsets[s + 1])
         c, d = self.measurement_offsets[s], self.measurement_offsets[s + 1]
-        odo, meas = self.odometry, self.measurements
-        return StepInput(
-            step=int(self.steps[s]),
-            time_s=float(self.steps[s] * self.slot_s),
-            odometry=OdometryStep(
-                odo["vehicle"][a:b], odo["speed_mps"][a:b], odo["heading_rad"][a:b],
-                np.stack([odo["gnss_x"][a:b], odo["gnss_y"][a:b]], axis=1),
-            ),
-            measurements=MeasurementStep(
-                meas["vehicle"][c:d], meas["toa_m"][c:d], meas["azimuth_rad"][c:d],
-                meas["polar_rad"][c:d],
-            ),
-        )
+        return build_step_input(self.steps[s], self.steps[s] * self.slot_s, self.odometry,
+                                self.measurements, slice(a, b), slice(c, d))
 
     def step_inputs(self) -> Iterator[StepInput]:
         """One :class:`StepInput` per step, in order."""

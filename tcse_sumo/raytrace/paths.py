@@ -6,10 +6,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..contract import TRACED_PATH_KINDS
+
 __all__ = ["KIND_NAMES", "KIND_CODES", "PathTable"]
 
-#: Path kinds, index = code stored in :attr:`PathTable.kind` (``clutter`` is measurement-only).
-KIND_NAMES: tuple[str, ...] = ("los", "ground", "reflection", "reflection2")
+#: Path kinds, index = code stored in :attr:`PathTable.kind`: the run format's traced kinds
+#: (``truth/paths.kind``; ``clutter`` is measurement-only).
+KIND_NAMES: tuple[str, ...] = TRACED_PATH_KINDS
 KIND_CODES: dict[str, int] = {name: i for i, name in enumerate(KIND_NAMES)}
 
 

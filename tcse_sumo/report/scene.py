@@ -20,12 +20,11 @@ import numpy as np
 import shapely
 from shapely.geometry import MultiPoint, Polygon
 
-from ..configtools import from_mapping, load_toml
-from ..errors import TcseError
+from ..configtools import load_toml
+from ..errors import ConfigError, TcseError
 from ..evaluation import ERRORS
 from ..evaluation import plane_of_polygon
 from ..geometry import reflect_points, segment_plane_intersection
-from ..traffic import SumoConfig
 from ..rundir import (
     ESTIMATES,
     ESTIMATES_STEM,
@@ -42,6 +41,7 @@ from ..rundir import (
     read_table,
     table_columns,
 )
+from ..sumofiles import load_network, sumocfg_net_file
 from .load import RunRecord
 
 __all__ = ["MapScene", "Trajectory", "WakeupExample", "MapOverlay", "load_scene",
@@ -240,25 +240,22 @@ def network_path(run_dir: str | Path) -> Path | None:
     ones). Returns None when neither is given or the file does not exist.
     """
     run_dir = Path(run_dir)
-    sumo = dict(load_toml(run_dir / SCENARIO_FILE).get("sumo") or {})
-    if not sumo.get("net") and not sumo.get("config"):
+    sumo = load_toml(run_dir / SCENARIO_FILE).get("sumo") or {}
+    given = [key for key in ("net", "config") if sumo.get(key)]
+    if not given:
         return None
-    for key in ("net", "config"):
-        if sumo.get(key):
-            sumo[key] = str((run_dir / str(sumo[key])).resolve())
     try:
-        config = from_mapping(SumoConfig, {k: sumo[k] for k in ("net", "config") if k in sumo},
-                              "[sumo]")
-        nets = [path for role, path in config.input_files() if role == "net"]
+        if len(given) > 1:
+            raise ConfigError("[sumo]: net and config are mutually exclusive")
+        path = (run_dir / str(sumo[given[0]])).resolve()
+        net = path if given == ["net"] else sumocfg_net_file(path)
     except TcseError as exc:
         log.warning("%s: cannot find the SUMO network: %s", run_dir, exc)
         return None
-    return nets[0] if nets and nets[0].is_file() else None
+    return net if net.is_file() else None
 
 
 def _load_roads(run_dir: Path, notes: list[str]) -> tuple[list[np.ndarray], Any]:
-    from ..traffic import load_network  # sumolib is imported only when a map is drawn
-
     net = network_path(run_dir)
     if net is None:
         notes.append("roads not drawn: scenario.toml names no readable SUMO network")

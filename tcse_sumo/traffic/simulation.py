@@ -42,6 +42,7 @@ import numpy as np
 
 from ..errors import ConfigError, InputFileError, SumoError
 from ..geometry import wrap_angle
+from ..sumofiles import read_sumocfg, sumocfg_net_file
 from .states import VehicleStates
 
 __all__ = ["SumoConfig", "TrafficSimulation"]
@@ -74,45 +75,6 @@ def _as_paths(value: Any, field: str) -> tuple[Path, ...]:
     if not isinstance(value, (list, tuple)):
         raise ConfigError(f"{field} must be a list of paths, got {value!r}")
     return tuple(_as_path(v, f"{field}[{i}]") for i, v in enumerate(value))
-
-
-def _split_list(value: str) -> list[str]:
-    """SUMO's list option syntax: comma and/or space separated."""
-    return [v for v in value.replace(",", " ").split() if v]
-
-
-def _read_sumocfg(path: Path) -> dict[str, list[str]]:
-    """The ``net-file``, ``route-files`` and ``additional-files`` values of a .sumocfg."""
-    wanted = {"net-file": "net", "n": "net", "route-files": "routes", "r": "routes",
-              "additional-files": "additional", "a": "additional"}
-    found: dict[str, list[str]] = {"net": [], "routes": [], "additional": []}
-    depth = 0
-
-    def start(name: str, attrs: dict[str, str]) -> None:
-        nonlocal depth
-        depth += 1
-        if depth == 1 and name != "configuration" and not name.endswith("Configuration"):
-            raise InputFileError(f"{path}: not a SUMO configuration (root element <{name}>)")
-        key = wanted.get(name)
-        if key is not None:
-            value = attrs.get("value", attrs.get("v", ""))
-            found[key] = _split_list(value)
-
-    def end(name: str) -> None:
-        nonlocal depth
-        depth -= 1
-
-    parser = xml.parsers.expat.ParserCreate()
-    parser.StartElementHandler = start
-    parser.EndElementHandler = end
-    try:
-        with path.open("rb") as fh:
-            parser.ParseFile(fh)
-    except xml.parsers.expat.ExpatError as exc:
-        raise InputFileError(f"{path}: malformed SUMO configuration XML: {exc}") from None
-    except OSError as exc:
-        raise InputFileError(f"{path}: cannot read: {exc}") from None
-    return found
 
 
 def _check_xml(path: Path, role: str, root: str | None = None) -> None:
@@ -206,14 +168,10 @@ class SumoConfig:
         routes: list[Path] = list(self.routes)
         additional: list[Path] = list(self.additional)
         if self.config is not None:
-            if not self.config.is_file():
-                raise InputFileError(f"{self.config}: SUMO configuration (config) not found")
-            files.append(("config", self.config))
-            inner = _read_sumocfg(self.config)
+            net = sumocfg_net_file(self.config)
+            files += [("config", self.config), ("net", net)]
+            inner = read_sumocfg(self.config)
             base = self.config.parent
-            if not inner["net"]:
-                raise InputFileError(f"{self.config}: SUMO configuration names no net-file")
-            files.append(("net", base / inner["net"][0]))
             if not routes:
                 routes = [base / r for r in inner["routes"]]
             if not additional:

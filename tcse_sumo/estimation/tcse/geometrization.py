@@ -21,8 +21,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import GeometryError
-from .likelihood import NoiseModel
+from ...errors import GeometryError
+from ..likelihood import NoiseModel
 
 __all__ = ["ViterbiResult", "WakeupResult", "viterbi_decode", "cwls_position", "ordered_triples"]
 

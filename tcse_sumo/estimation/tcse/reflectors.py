@@ -15,52 +15,55 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..geometry import reflect_points, wrap_angle
-from .gaussian import wrap_small
+from ...geometry import reflect_points, wrap_angle
+from ...configtools import check_min_int, check_positive, check_probability
+from ..gaussian import wrap_small
 
 __all__ = ["MappingConfig", "reflecting_elements", "plane_normal", "Reflector",
            "point_in_polygon_2d", "reflective_probabilities", "learn_many", "image_points"]
 
 
+#: reflecting elements kept per reflector for its edge (the most recent)
+MAX_ELEMENTS = 4000
+
+
 @dataclass(frozen=True)
 class MappingConfig:
-    """Table I values and the mapping knobs.
+    """``[estimator.tcse.mapping]``: reflector learning (Sec. IV) and the paper's Table I.
 
     Attributes
     ----------
+    enabled : learn reflectors at all (off: tcse is coop-slam plus the wake-up)
+    reflector_min_observations : a CVT this mature without a reflector founds one
+    reflector_sigma_m : spread of p(r_n | R_l) in the reflector-CVT association (eqs. 18-19)
+        and the CVT weight update (eq. 23) [m]
+    min_elements : a reliable reflector (f_D >= 0.5) steers the filter (image points, CVT
+        sampling) only once it has this many reflecting elements (0: the paper's f_D rule)
     l_alpha, l_beta : FTRL per-coordinate learning-rate parameters (eq. 30, Table I), used for
         the angles theta and phi
     l_alpha_offset : l_alpha of the plane offset d [m]: with Table I's 1.98e-3 the
         AdaGrad-style step budget (~ l_alpha sqrt(T)) moves d by ~0.1 m in 3000 updates, so a
         plane started 0.6 m off stays off (measured in ``test_ftrl_recovers_a_known_plane``).
-        None: Table I's l_alpha times ``offset_scale``, i.e. FTRL run in the normalised
+        None: Table I's l_alpha times sigma_d / sigma_theta, i.e. FTRL run in the normalised
         coordinates (theta / sigma_theta, phi / sigma_theta, d / sigma_d) in which eq. (29)'s
         lambda_ref = 20 (sigma_d / sigma_theta)^2 already makes the terms commensurate
-    offset_scale : sigma_d / sigma_theta [m/rad] (Table I: 0.2 m / 1 deg = 11.5)
     lambda_ref_factor : lambda_ref = factor x (sigma_d / sigma_theta)^2 (Table I: 20)
     f0 : activation reflective probability of an unreliable reflector (eq. 34)
     h_scale : H_scale of the reflector density factor
     edge_directions : number of edge directions V (eq. 32)
-    element_gate_m : reflecting elements farther than this from the current plane are ignored
-    edge_margin_m : the ray-crossing test of eq. (33) uses the edge polygon grown by this [m]
-    edge_softness_m : > 0: the 0/1 inside test of eq. (33) is 1 inside the edge polygon and
-        exp(-d^2 / (2 s^2)) at a distance d outside it (s this scale [m]), so reflections just
-        outside a learned edge (a vehicle in another lane than those that drew it) are not
-        ruled out; the learned regions are thin bands (antennas at one height), so a soft test
-        that is below 1 inside them (a logistic, 0.5 at the edge) would leave p_R near f0
-    reflective_floor : lower bound on p_R (0: none)
-    edge_method : "directions" (the paper's V edge points) or "hull" (a concave hull of the
-        elements, shapely.concave_hull with ``hull_ratio``)
-    edge_every_steps : the edges (and the density factor) are re-estimated this often
     edge_quantile : in each direction, the edge is this quantile of the elements' distances
         from the centre within a cone of half the sector (a simplification of the areal-density
         criterion of eq. 32, whose literal form under-reaches in sectors spanning a corner)
-    max_elements : reflecting elements kept per reflector for the edge (most recent)
+    edge_every_steps : the edges (and the density factor) are re-estimated this often
+    element_gate_m : reflecting elements farther than this from the current plane are ignored
     """
 
+    enabled: bool = True
+    reflector_min_observations: int = 200
+    reflector_sigma_m: float = 0.3
+    min_elements: int = 0
     l_alpha: float = 1.98e-3
     l_alpha_offset: float | None = 0.05
-    offset_scale: float = 0.2 / float(np.deg2rad(1.0))
     l_beta: float = 0.99
     lambda_ref_factor: float = 20.0
     f0: float = 0.5
@@ -68,13 +71,17 @@ class MappingConfig:
     edge_directions: int = 8
     edge_quantile: float = 0.98
     edge_every_steps: int = 50
-    edge_method: str = "directions"
-    hull_ratio: float = 0.3
-    edge_margin_m: float = 0.0
-    edge_softness_m: float = 0.0
-    reflective_floor: float = 0.0
     element_gate_m: float = 1.0
-    max_elements: int = 4000
+
+    def __post_init__(self) -> None:
+        check_min_int(self, 0, "reflector_min_observations", "min_elements")
+        check_min_int(self, 3, "edge_directions")
+        check_min_int(self, 1, "edge_every_steps")
+        check_positive(self, "reflector_sigma_m", "l_alpha", "l_beta", "lambda_ref_factor",
+                       "h_scale", "element_gate_m")
+        if self.l_alpha_offset is not None:
+            check_positive(self, "l_alpha_offset")
+        check_probability(self, "f0", "edge_quantile")
 
 
 def _sorted_quantile(sorted_values: np.ndarray, q: float) -> float:
@@ -147,12 +154,23 @@ def image_points(reflectors: list, bs: np.ndarray) -> np.ndarray:
     return reflect_points(bs, plane_normal(w[:, 0], w[:, 1]), w[:, 2])
 
 
-def reflective_probabilities(reflectors: list, antenna: np.ndarray, bs: np.ndarray) -> np.ndarray:
+def reflective_probabilities(reflectors: list, antenna: np.ndarray, bs: np.ndarray,
+                             softness_m: float = 0.0, floor: float = 0.0) -> np.ndarray:
     """p_R(1 | x_m; R_l) of eq. (34) for Q antennas and L reflectors at once: (Q, L).
 
     The potential reflecting point P_ml is where the segment antenna -> R_l crosses the plane;
     eq. (33) tests it against the edge polygon by ray crossing; eq. (34) blends with f0 by the
     reflector density factor.
+
+    Parameters
+    ----------
+    reflectors : list of Reflector (L); antenna : (Q, 3) [m]; bs : (3,) [m]
+    softness_m : > 0: the 0/1 inside test of eq. (33) is 1 inside the edge polygon and
+        exp(-d^2 / (2 s^2)) at a distance d outside it (s this scale [m]), so reflections just
+        outside a learned edge (a vehicle in another lane than those that drew it) are not
+        ruled out; the learned regions are thin bands (antennas at one height), so a soft test
+        that is below 1 inside them (a logistic, 0.5 at the edge) would leave p_R near f0
+    floor : lower bound on p_R (0: none)
     """
     q, l = len(antenna), len(reflectors)
     out = np.empty((q, l))
@@ -182,17 +200,11 @@ def reflective_probabilities(reflectors: list, antenna: np.ndarray, bs: np.ndarr
     p = antenna[:, None] + t[..., None] * d
     p2 = np.stack([np.einsum("qld,ld->ql", p, u), np.einsum("qld,ld->ql", p, v)], axis=-1)
     e2 = np.stack([np.einsum("lvd,ld->lv", edge, u), np.einsum("lvd,ld->lv", edge, v)], axis=-1)
-    margin = np.array([r.config.edge_margin_m for r in refl])[:, None, None]
-    if np.any(margin > 0):  # grow each polygon outwards by the margin (radially)
-        c2 = e2.mean(axis=1, keepdims=True)
-        rad = np.linalg.norm(e2 - c2, axis=-1, keepdims=True)
-        e2 = c2 + (e2 - c2) * (1.0 + margin / np.maximum(rad, 1e-6))
     in_poly = point_in_polygon_2d(p2, e2[None])
     inside = (in_poly & (t > 0) & (t < 1)).astype(float)
-    soft = np.array([r.config.edge_softness_m for r in refl])
-    if np.any(soft > 0):
+    if softness_m > 0:
         # a soft edge: 1 inside, a Gaussian of the distance of P_ml to the edge polygon
-        # outside (scale edge_softness_m), instead of the 0/1 of eq. (33)
+        # outside (scale softness_m), instead of the 0/1 of eq. (33)
         a = e2[None]  # (1, L', V, 2)
         ab = np.roll(e2, -1, axis=-2)[None] - a
         ap = p2[:, :, None, :] - a  # (Q, L', V, 2)
@@ -201,11 +213,9 @@ def reflective_probabilities(reflectors: list, antenna: np.ndarray, bs: np.ndarr
         gap = ap - along[..., None] * ab
         dist = np.sqrt(np.min(np.sum(gap * gap, axis=-1), axis=-1))  # (Q, L')
         with np.errstate(invalid="ignore"):
-            decay = np.where(in_poly, 1.0,
-                             np.exp(-0.5 * (dist / np.where(soft > 0, soft, 1.0)) ** 2))
+            decay = np.where(in_poly, 1.0, np.exp(-0.5 * (dist / softness_m) ** 2))
         ok = (t > 0) & (t < 1) & np.isfinite(decay)
-        inside = np.where(soft > 0, np.where(ok, decay, 0.0), inside)
-    floor = np.array([r.config.reflective_floor for r in refl])
+        inside = np.where(ok, decay, 0.0)
     out[:, live] = np.maximum(inside * f_d[live] + f0[live] * (1.0 - f_d[live]), floor)
     return out
 
@@ -220,13 +230,14 @@ class Reflector:
     z_ftrl, n_ftrl : FTRL state per coordinate (eq. 30)
     points : (H, 3) recent reflecting points (for the edge); count : H_l, elements seen
     edge : (V, 3) edge points Gamma_l (empty until estimated)
+    offset_scale : sigma_d / sigma_theta [m/rad] (sets lambda_ref and the default offset rate)
     misfit_m2 : running mean squared distance [m^2] between the image point and the mean of
         the CVT it explains (kept by the estimator; NaN until first measured)
     """
 
     w: np.ndarray
     config: MappingConfig
-    lambda_ref: float
+    offset_scale: float = 0.2 / float(np.deg2rad(1.0))
     z_ftrl: np.ndarray = field(default=None)
     n_ftrl: np.ndarray = field(default_factory=lambda: np.zeros(3))
     _points: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
@@ -242,10 +253,10 @@ class Reflector:
 
     @property
     def points(self) -> np.ndarray:
-        """(H, 3) the most recent ``max_elements`` reflecting points."""
+        """(H, 3) the most recent :data:`MAX_ELEMENTS` reflecting points."""
         if self._pending:
             self._points = np.concatenate([self._points] + self._pending)[
-                -self.config.max_elements:]
+                -MAX_ELEMENTS:]
             self._pending, self._n_pending = [], 0
         return self._points
 
@@ -258,7 +269,7 @@ class Reflector:
         """Append reflecting points (kept in chunks, joined when :attr:`points` is read)."""
         self._pending.append(points)
         self._n_pending += len(points)
-        if self._n_pending > self.config.max_elements:
+        if self._n_pending > MAX_ELEMENTS:
             _ = self.points  # bound the memory
 
     def __post_init__(self) -> None:
@@ -267,20 +278,25 @@ class Reflector:
             self.z_ftrl = -np.asarray(self.w, dtype=float) / eta0  # w_0 = -eta_0 z_0
 
     @property
+    def lambda_ref(self) -> float:
+        """lambda_ref of eq. (29): ``lambda_ref_factor`` (sigma_d / sigma_theta)^2 (Table I)."""
+        return self.config.lambda_ref_factor * self.offset_scale**2
+
+    @property
     def _alpha(self) -> np.ndarray:
         """Per-coordinate l_alpha for (theta, phi, d)."""
         cfg = self.config
-        a_d = cfg.l_alpha * cfg.offset_scale if cfg.l_alpha_offset is None else cfg.l_alpha_offset
+        a_d = cfg.l_alpha * self.offset_scale if cfg.l_alpha_offset is None else cfg.l_alpha_offset
         return np.array([cfg.l_alpha, cfg.l_alpha, a_d])
 
     @classmethod
     def from_cvt(cls, cvt: np.ndarray, bs: np.ndarray, config: MappingConfig,
-                 lambda_ref: float) -> "Reflector":
+                 offset_scale: float) -> "Reflector":
         """Start from the perpendicular bisector of the base station and the CVT."""
         n = (bs - cvt) / np.linalg.norm(bs - cvt)
         d = -float(n @ (0.5 * (bs + cvt)))
         w = np.array([np.arctan2(n[1], n[0]), np.arccos(np.clip(n[2], -1, 1)), d])
-        return cls(w=w, config=config, lambda_ref=lambda_ref)
+        return cls(w=w, config=config, offset_scale=offset_scale)
 
     @property
     def normal(self) -> np.ndarray:
@@ -330,18 +346,6 @@ class Reflector:
         a, b = rel @ u, rel @ v
         ang = np.arctan2(b, a)
         rad = np.hypot(a, b)
-        if cfg.edge_method == "hull":
-            import shapely
-            from shapely.geometry import MultiPoint
-
-            hull = shapely.concave_hull(MultiPoint(np.c_[a, b]), ratio=cfg.hull_ratio)
-            if hull.geom_type == "Polygon" and hull.area > 0:
-                ring = np.asarray(hull.exterior.coords)[:-1]
-                self.edge = centre + ring[:, :1] * u + ring[:, 1:2] * v
-                area = self.area()
-                self._density = 0.0 if self.count <= cfg.h_scale or area <= 0 else float(
-                    1.0 - np.exp(-self.count / (cfg.h_scale * area)))
-                return
         width = 2 * np.pi / cfg.edge_directions
         th = -np.pi + (np.arange(cfg.edge_directions) + 0.5) * width
         order = np.argsort(rad, kind="stable")

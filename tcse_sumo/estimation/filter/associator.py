@@ -1,0 +1,230 @@
+"""Measurement-CVT association by loopy BP (Sec. III-A, eqs. 5-16), batched over vehicles.
+
+Each vehicle's measurements are associated with the base station (the known anchor of LoS
+paths) and the CVTs. With lambda(z) = mu_FA f_FA(z) + mu_new f_new(z) the intensity of
+measurements that belong to no legacy CVT (f_FA, f_new uniform over the measurement space),
+beta = p_d p_R f(z | CVT) / lambda(z) (eq. 12) and the "no legacy CVT" weight of a measurement
+is 1. The reflective probability p_R comes from a **visibility model**: coop-slam's memory
+(:class:`MemoryVisibility`: ``p_visible_seen`` for a CVT the vehicle associated at the previous
+step, f0 = ``p_visible_unseen`` otherwise) or tcse's reflective probability of eq. (34)
+(:class:`~tcse_sumo.estimation.tcse.visibility.ReflectiveVisibility`). Where the vehicles
+believe each CVT is comes from a **VT view** (the CVT particles' moments, or tcse's fusion
+with the reflectors' image points).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol
+
+import numpy as np
+from scipy.special import ndtr
+
+from ...contract import ClutterConfig
+from ..association import bp_association, most_probable_association
+from ..gaussian import inv3, predict_measurement, quad_form_sym, vehicle_jacobian, wrap_residual
+from .config import AssociationConfig
+from .kernels import RadioGeometry, gauss_newton, pad_groups
+from .predictor import Prediction
+from .state import CvtMap, VehicleBank
+
+__all__ = ["UNASSOCIATED", "BASE_STATION", "Association", "VisibilityModel", "VtView",
+           "MemoryVisibility", "cvt_moments", "BpAssociator"]
+
+#: association target of a measurement that belongs to no legacy CVT (clutter or a new VT)
+UNASSOCIATED = -1
+#: association target of a LoS measurement (the base station); CVT rows are >= 0
+BASE_STATION = -2
+
+_LOG_2PI = float(np.log(2.0 * np.pi))
+
+
+@dataclass(frozen=True)
+class Association:
+    """One step's measurements of tracked vehicles and what they were associated with.
+
+    Attributes
+    ----------
+    row : (P,) int, bank row of each measurement's vehicle
+    z : (P, 3) float, [toa_m, azimuth_world_rad, polar_rad]
+    target : (P,) int, :data:`UNASSOCIATED`, :data:`BASE_STATION` or a CVT row
+    possible : (P,) float, probability that the measurement is physically possible (its
+        range d - b not shorter than the LoS range)
+    """
+
+    row: np.ndarray
+    z: np.ndarray
+    target: np.ndarray
+    possible: np.ndarray
+
+    @classmethod
+    def empty(cls) -> "Association":
+        return cls(np.zeros(0, dtype=np.int64), np.zeros((0, 3)), np.zeros(0, dtype=np.int64),
+                   np.zeros(0))
+
+    @property
+    def to_base_station(self) -> np.ndarray:
+        """(P,) bool: LoS measurements."""
+        return self.target == BASE_STATION
+
+    @property
+    def to_cvt(self) -> np.ndarray:
+        """(P,) bool: measurements of a legacy CVT."""
+        return self.target >= 0
+
+    @property
+    def associated(self) -> np.ndarray:
+        """(P,) bool: measurements of the base station or a CVT."""
+        return self.target != UNASSOCIATED
+
+    def subset(self, mask: np.ndarray) -> "Association":
+        return Association(self.row[mask], self.z[mask], self.target[mask], self.possible[mask])
+
+
+class VisibilityModel(Protocol):
+    """p_R of every target for the vehicles at bank ``rows``: (V, 1 + C), base station first."""
+
+    def __call__(self, rows: np.ndarray, antenna: np.ndarray, bank: VehicleBank,
+                 cvts: CvtMap) -> np.ndarray: ...
+
+
+class VtView(Protocol):
+    """Where the vehicles believe each CVT is: (C, 3) means and (C, 3, 3) covariances."""
+
+    def __call__(self, cvts: CvtMap) -> tuple[np.ndarray, np.ndarray]: ...
+
+
+def cvt_moments(cvts: CvtMap) -> tuple[np.ndarray, np.ndarray]:
+    """The VT view of coop-slam: the CVT particles' moments."""
+    return cvts.mean, cvts.cov
+
+
+class MemoryVisibility:
+    """coop-slam's p_R: ``p_seen`` for the base station and for CVTs the vehicle associated at
+    the previous step, ``p_unseen`` (f0 of eq. 34 without a map) for the others."""
+
+    def __init__(self, p_seen: float, p_unseen: float) -> None:
+        self.p_seen, self.p_unseen = p_seen, p_unseen
+
+    def __call__(self, rows: np.ndarray, antenna: np.ndarray, bank: VehicleBank,
+                 cvts: CvtMap) -> np.ndarray:
+        p_vis = np.full(1 + len(cvts), self.p_unseen)[None].repeat(len(rows), 0)
+        p_vis[:, 0] = self.p_seen  # the base station: LoS expected
+        if len(cvts):
+            col_of = {int(c): j for j, c in enumerate(cvts.ids)}
+            for i, r in enumerate(rows):
+                cols = [col_of[c] for c in bank.seen[r] if c in col_of]
+                if cols:
+                    p_vis[i, 1 + np.asarray(cols)] = self.p_seen
+        return p_vis
+
+
+class BpAssociator:
+    """Associates every vehicle's measurements at once (eqs. 5-16).
+
+    Parameters
+    ----------
+    config : AssociationConfig
+    geometry : RadioGeometry
+    clutter : the run's clutter settings (mu_FA, p_d, the ToA range of f_FA)
+    visibility : VisibilityModel; vt_view : VtView
+    share : CVTs are common to all vehicles (False: each vehicle sees only its own)
+    los_iterations : Gauss-Newton iterations of the LoS conditioning of uncertain vehicles
+    """
+
+    def __init__(self, config: AssociationConfig, geometry: RadioGeometry,
+                 clutter: ClutterConfig, visibility: VisibilityModel, vt_view: VtView,
+                 share: bool = True, los_iterations: int = 2) -> None:
+        self.config, self.geometry, self.los_iterations = config, geometry, los_iterations
+        self.visibility, self.vt_view, self.share = visibility, vt_view, share
+        volume = clutter.toa_max_m * 2.0 * np.pi * np.pi  # f_FA = f_new = 1 / volume
+        self.log_lambda = float(np.log(
+            (clutter.false_alarm_mean + config.new_vt_intensity) / volume))
+        self.p_d = float(clutter.detection_probability)
+
+    def candidates(self, rows: np.ndarray, bank: VehicleBank, cvts: CvtMap) -> np.ndarray:
+        """(V, 1 + C) bool: which targets (base station, then CVTs) each vehicle may observe."""
+        mask = np.ones((len(rows), 1 + len(cvts)), dtype=bool)
+        if not self.share and len(cvts):
+            owners = np.array([bank.ids[r] for r in rows], dtype=object)
+            mask[:, 1:] = cvts.owner[None, :] == owners[:, None]
+        return mask
+
+    def associate(self, row: np.ndarray, z: np.ndarray, bank: VehicleBank, cvts: CvtMap,
+                  prediction: Prediction) -> Association:
+        """BP association of measurements ``z`` (P, 3) of bank rows ``row`` (P,), then a second
+        pass for uncertain vehicles conditioned on their LoS (:meth:`reassociate_uncertain`)."""
+        target, possible = self._associate(row, z, bank, cvts, prediction)
+        return self.reassociate_uncertain(Association(row, z, target, possible), bank, cvts,
+                                          prediction)
+
+    def _associate(self, meas_row: np.ndarray, z: np.ndarray, bank: VehicleBank, cvts: CvtMap,
+                   prediction: Prediction) -> tuple[np.ndarray, np.ndarray]:
+        """The likelihoods of eqs. (7) and (12) integrated over the vehicle's and the CVT's
+        uncertainty (eqs. (6), (11)) with Gaussian marginals and a linearised measurement
+        model: f(z | n) = N(z; h(mu_m, mu_n), R + H_m P_m H_m^T + J_n P_n J_n^T).
+
+        Returns target (P,) and possible (P,) as :class:`Association`.
+        """
+        geo = self.geometry
+        rows, (zp,), mmask, inverse, slot = pad_groups(meas_row, [z])  # (V, K, 3)
+        mu, cov = prediction.mean[rows], prediction.cov[rows]
+        vt_mean, vt_cov = self.vt_view(cvts)
+        targets = np.concatenate([geo.bs[None], vt_mean])  # (N, 3), BS first
+        tcov = np.concatenate([np.zeros((1, 3, 3)), vt_cov])
+        ant = np.concatenate([mu[:, :2], np.full((len(rows), 1), geo.antenna_height_m)], axis=1)
+        hz, jac = predict_measurement(targets[None] - ant[:, None])  # (V, N, 3), (V, N, 3, 3)
+        hz[..., 0] += mu[:, None, 2]
+        hv = vehicle_jacobian(jac)
+        s_cov = (geo.R + hv @ cov[:, None] @ np.swapaxes(hv, -1, -2)
+                 + jac @ tcov[None] @ np.swapaxes(jac, -1, -2))  # (V, N, 3, 3)
+        resid = wrap_residual(zp[:, None, :, :] - hz[:, :, None, :])  # (V, N, K, 3)
+        s_inv, s_det = inv3(s_cov)  # (V, N, 3, 3)
+        log_f = -0.5 * (quad_form_sym(resid[..., 0], resid[..., 1], resid[..., 2],
+                                      s_inv[:, :, None])
+                        + np.log(s_det)[..., None] + 3 * _LOG_2PI)  # (V, N, K)
+        p_vis = self.visibility(rows, ant, bank, cvts)
+        cand = self.candidates(rows, bank, cvts)
+        p_obs = np.where(cand, self.p_d * p_vis, 0.0)
+        log_beta = np.log(np.maximum(p_obs, 1e-300))[..., None] + log_f - self.log_lambda
+        beta = np.exp(np.minimum(log_beta, 700.0))  # eq. (12)
+        beta = beta * (cand[..., None] & mmask[:, None, :])
+        beta0 = np.maximum(1.0 - p_obs, 1e-6)  # eq. (10)
+        prob, _ = bp_association(beta, beta0)  # eq. (14), (V, K, N + 1)
+        best = most_probable_association(prob)[inverse, slot]  # eq. (15)
+        target = np.full(len(meas_row), UNASSOCIATED, dtype=np.int64)
+        target[best == 1] = BASE_STATION
+        has_cvt = best >= 2
+        target[has_cvt] = best[has_cvt] - 2
+        # any path is at least as long as the LoS: P(toa - b - |bs - r| > -3 sigma_d)
+        margin = resid[:, 0, :, 0] + 3.0 * geo.noise.sigma_toa_m
+        possible = ndtr(margin / np.sqrt(s_cov[:, 0, 0, 0])[:, None])[inverse, slot]
+        return target, possible
+
+    def reassociate_uncertain(self, assoc: Association, bank: VehicleBank, cvts: CvtMap,
+                              prediction: Prediction) -> Association:
+        """Second association pass for uncertain vehicles (e.g. newcomers with a 5 m GNSS prior).
+
+        Their LoS (the known base station) is unambiguous; conditioning their Gaussian on it
+        (:func:`~.kernels.gauss_newton`, moments only) collapses the position along the line
+        of sight, and associating again with those moments resolves which CVT each reflection
+        belongs to. The particle update itself (eq. 28) then starts from the predicted prior
+        with the final association, so nothing is counted twice.
+        """
+        geo = self.geometry
+        m_row, z = assoc.row, assoc.z
+        std = np.sqrt(np.trace(prediction.cov[:, :2, :2], axis1=1, axis2=2))
+        unsure = (std[m_row] > self.config.reassociate_std_m) & assoc.to_base_station
+        if not unsure.any():
+            return assoc
+        rows, (zp,), mask, _, _ = pad_groups(m_row[unsure], [z[unsure]])
+        lin = geo.vehicle_lin(np.broadcast_to(geo.bs, zp.shape).copy(),
+                              np.zeros(zp.shape[:2] + (3, 3)))
+        mean, cov, _, _ = gauss_newton(prediction.mean[rows], prediction.cov[rows], zp, mask, lin,
+                                       iterations=self.los_iterations)
+        conditioned = prediction.with_moments(rows, mean, cov + 1e-6 * np.eye(3))
+        redo = bank.row_mask(rows)[m_row]
+        t2, p2 = self._associate(m_row[redo], z[redo], bank, cvts, conditioned)
+        target, possible = assoc.target.copy(), assoc.possible.copy()
+        target[redo], possible[redo] = t2, p2
+        return Association(m_row, z, target, possible)

@@ -1,0 +1,79 @@
+"""Prediction (eq. 26): vehicle particles move with the noisy odometry; CVTs are static (eq. 25)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...contract import NoiseConfig
+from .state import VehicleBank
+
+__all__ = ["Prediction", "predict_odometry", "OdometryPredictor"]
+
+
+@dataclass(frozen=True)
+class Prediction:
+    """The predicted state of one step, handed to the association and the update.
+
+    Attributes
+    ----------
+    step : int
+    odometry_row_of : (N,) int, bank row of each odometry row's vehicle (-1: not tracked)
+    rows : (T,) int, bank rows of the tracked vehicles present, in odometry order
+    mean, cov : (M, 3), (M, 3, 3) the Gaussian marginals of every bank row after prediction
+        (the moments used by eqs. (11) and (27))
+    """
+
+    step: int
+    odometry_row_of: np.ndarray
+    rows: np.ndarray
+    mean: np.ndarray
+    cov: np.ndarray
+
+    @property
+    def tracked(self) -> np.ndarray:
+        """(N,) bool over the odometry rows: the vehicle has a state."""
+        return self.odometry_row_of >= 0
+
+    def with_moments(self, rows: np.ndarray, mean: np.ndarray, cov: np.ndarray) -> "Prediction":
+        """A copy whose moments at bank ``rows`` are replaced (e.g. conditioned on the LoS)."""
+        m, c = self.mean.copy(), self.cov.copy()
+        m[rows], c[rows] = mean, cov
+        return Prediction(self.step, self.odometry_row_of, self.rows, m, c)
+
+
+def predict_odometry(x: np.ndarray, speed_mps: np.ndarray, heading_rad: np.ndarray,
+                     slot_s: float, noise: NoiseConfig, rng: np.random.Generator) -> None:
+    """Eq. (26) in place: r_k = r_{k-1} + (v + n_v) t_slot (cos, sin)(alpha + n_alpha).
+
+    Parameters
+    ----------
+    x : (M, N, 3) float, particles [x m, y m, b m] (x and y are moved)
+    speed_mps : (M,) float [m/s]; heading_rad : (M,) float [rad], world frame
+    slot_s : float [s]; noise : the odometry noise stds
+    """
+    m, nv = x.shape[:2]
+    if m == 0:
+        return
+    v = speed_mps[:, None] + rng.standard_normal((m, nv)) * noise.sigma_speed_mps
+    h = heading_rad[:, None] + rng.standard_normal((m, nv)) * np.deg2rad(noise.sigma_heading_deg)
+    x[:, :, 0] += slot_s * v * np.cos(h)
+    x[:, :, 1] += slot_s * v * np.sin(h)
+
+
+class OdometryPredictor:
+    """Moves every tracked vehicle's particles by its odometry, except those initialised at this
+    step (their prior already refers to now)."""
+
+    def __init__(self, slot_s: float, noise: NoiseConfig, rng: np.random.Generator) -> None:
+        self.slot_s, self.noise, self.rng = slot_s, noise, rng
+
+    def predict(self, bank: VehicleBank, rows: np.ndarray, speed_mps: np.ndarray,
+                heading_rad: np.ndarray) -> None:
+        """Predict bank ``rows`` (T,) with their odometry (T,) [m/s], [rad]."""
+        old = bank.age[rows] > 0
+        rows = rows[old]
+        x = bank.x[rows]
+        predict_odometry(x, speed_mps[old], heading_rad[old], self.slot_s, self.noise, self.rng)
+        bank.x[rows] = x

@@ -1,0 +1,44 @@
+"""Resampling: systematic, when the effective sample size falls below ``ess_threshold`` x N,
+followed by a Gaussian kernel jitter (a regularised particle filter)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..particles import normalize_log_weights, regularized_resample
+from .config import ResamplingConfig
+from .state import CvtMap, VehicleBank
+
+__all__ = ["Resampler"]
+
+
+class Resampler:
+    """Normalises the weights of the updated particle sets and resamples the degenerate ones."""
+
+    def __init__(self, config: ResamplingConfig, rng: np.random.Generator) -> None:
+        self.config, self.rng = config, rng
+
+    def _degenerate(self, logw: np.ndarray, n: int) -> np.ndarray:
+        ess = 1.0 / np.sum(np.exp(2.0 * logw), axis=-1)  # 1 / sum w^2
+        return ess < self.config.ess_threshold * n
+
+    def resample(self, bank: VehicleBank, rows: np.ndarray, cvts: CvtMap,
+                 cvt_rows: np.ndarray) -> None:
+        """Vehicles at bank ``rows``, then CVTs at ``cvt_rows`` (whose moments are refreshed)."""
+        cfg = self.config
+        nv = bank.n_particles
+        bank.logw[rows] = normalize_log_weights(bank.logw[rows])
+        jitter = np.array([cfg.vehicle_jitter_m] * 3)
+        for r in rows[self._degenerate(bank.logw[rows], nv)]:
+            bank.x[r] = regularized_resample(bank.x[r], bank.logw[r], self.rng,
+                                             cfg.vehicle_bandwidth, jitter)
+            bank.logw[r] = -np.log(nv)
+        if len(cvt_rows) == 0:
+            return
+        nc = cvts.n_particles
+        cvts.logw[cvt_rows] = normalize_log_weights(cvts.logw[cvt_rows])
+        for c in cvt_rows[self._degenerate(cvts.logw[cvt_rows], nc)]:
+            cvts.x[c] = regularized_resample(cvts.x[c], cvts.logw[c], self.rng,
+                                             cfg.cvt_bandwidth, cfg.cvt_jitter_m)
+            cvts.logw[c] = -np.log(nc)
+        cvts.refresh(cvt_rows)

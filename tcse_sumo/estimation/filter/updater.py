@@ -1,0 +1,94 @@
+"""The team update (Sec. III-D, eqs. 27-28): vehicles and the CVTs they observed, jointly.
+
+Both parties use the other's *predicted* distribution: each vehicle particle integrates the
+likelihood over the associated CVT (eq. 28) and each CVT particle over the observing vehicle
+(eq. 27), either over the other's Gaussian marginal (``integration = "gaussian"``) or over a
+random batch of its particles (``"batch"``, the paper's stochastic batches). CVTs learn only
+from vehicles anchored by their LoS at this step. A GNSS fix after entry is a likelihood on the
+position (:func:`gnss_update`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .associator import Association, VtView
+from .config import UpdateConfig
+from .kernels import RadioGeometry, batch_loglik, pad_groups, proposal_update
+from .predictor import Prediction
+from .state import CvtMap, VehicleBank
+
+__all__ = ["gnss_update", "TeamUpdater"]
+
+
+def gnss_update(bank: VehicleBank, rows: np.ndarray, gnss_xy: np.ndarray, sigma_m: float) -> None:
+    """log w += log N(fix; (x, y), sigma^2 I) for the particles of bank ``rows`` (K,) with
+    fixes ``gnss_xy`` (K, 2) [m]."""
+    for r, fix in zip(rows, gnss_xy):
+        d2 = np.sum((bank.x[r, :, :2] - fix) ** 2, axis=1)
+        bank.logw[r] += -0.5 * d2 / sigma_m**2
+
+
+class TeamUpdater:
+    """Updates vehicles (eq. 28) and CVTs (eq. 27) from one step's associations."""
+
+    def __init__(self, config: UpdateConfig, geometry: RadioGeometry, rng: np.random.Generator
+                 ) -> None:
+        self.config, self.geometry, self.rng = config, geometry, rng
+
+    def _loglik(self, z, other, other_logw, vehicle_side: bool):
+        if self.config.integration != "batch":
+            return None
+        return batch_loglik(self.geometry, z, other, other_logw, vehicle_side,
+                            self.config.batch_size, self.rng)
+
+    def update(self, bank: VehicleBank, cvts: CvtMap, prediction: Prediction,
+               assoc: Association, vt_view: VtView) -> None:
+        """Joint update from the associated measurements ``assoc`` (no UNASSOCIATED rows)."""
+        cfg, geo = self.config, self.geometry
+        if len(assoc.row) == 0:
+            return
+        row, z, target = assoc.row, assoc.z, assoc.target
+        is_bs = assoc.to_base_station
+        t_mean = np.broadcast_to(geo.bs, (len(row), 3)).copy()
+        t_cov = np.zeros((len(row), 3, 3))
+        vt_mean, vt_cov = vt_view(cvts)
+        t_mean[~is_bs] = vt_mean[target[~is_bs]]
+        t_cov[~is_bs] = vt_cov[target[~is_bs]]
+        v_mean, v_cov = prediction.mean[row], prediction.cov[row]
+        batch = cfg.integration == "batch"
+        if batch:  # the particles of the other party, as predicted (before this update)
+            v_parts, v_logw = bank.x[row].copy(), bank.logw[row].copy()
+            nc = cvts.n_particles
+            t_parts = np.broadcast_to(geo.bs, (len(row), nc, 3)).copy()
+            t_logw = np.full((len(row), nc), -np.log(nc))
+            t_parts[~is_bs] = cvts.x[target[~is_bs]]
+            t_logw[~is_bs] = cvts.logw[target[~is_bs]]
+        # eq. (28): vehicles
+        extra = [t_parts, t_logw] if batch else []
+        rows, padded, mask, _, _ = pad_groups(row, [z, t_mean, t_cov] + extra)
+        zp, tm, tc = padded[:3]
+        loglik = self._loglik(zp, padded[3], padded[4], True) if batch else None
+        x, lw = proposal_update(prediction.mean[rows], prediction.cov[rows], zp, mask,
+                                geo.vehicle_lin(tm, tc), bank.n_particles, self.rng,
+                                inflation=cfg.proposal_inflation,
+                                iterations=cfg.gauss_newton_iterations, particle_loglik=loglik)
+        bank.x[rows], bank.logw[rows] = x, lw
+        # eq. (27): CVTs, from vehicles anchored by their LoS at this step
+        cv = assoc.to_cvt & bank.row_mask(row[is_bs])[row]
+        if not cv.any():
+            return
+        extra = [v_parts[cv], v_logw[cv]] if batch else []
+        keys, padded, mask, _, _ = pad_groups(target[cv], [z[cv], v_mean[cv], v_cov[cv]] + extra)
+        zp, vm, vc = padded[:3]
+        loglik = self._loglik(zp, padded[3], padded[4], False) if batch else None
+        # a small random walk keeps CVTs adaptable (their early estimates come from poorly
+        # localised vehicles; without it the first, biased information never fades)
+        steps_since = np.maximum(prediction.step - cvts.last_seen[keys], 1)
+        prior_cov = cvts.cov[keys] + (cfg.cvt_process_std_m**2 * steps_since)[:, None,
+                                                                               None] * np.eye(3)
+        x, lw = proposal_update(cvts.mean[keys], prior_cov, zp, mask, geo.cvt_lin(vm, vc),
+                                cvts.n_particles, self.rng, inflation=cfg.proposal_inflation,
+                                iterations=1, evidence_weight=cfg.cvt_evidence_weight,
+                                particle_loglik=loglik)
+        cvts.x[keys], cvts.logw[keys] = x, lw

@@ -1,0 +1,125 @@
+"""Options of ``tcse``: coop-slam's tables plus ``[mapping]``, ``[feedback]``, ``[wakeup]`` and
+``[relock]`` (``[estimator.tcse.<table>]``). Numbers behind the defaults: ``docs/results.md``."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Literal
+
+from ...configtools import (
+    check_choice, check_min_int, check_nonnegative, check_positive, check_probability,
+)
+from ...errors import ConfigError
+from ..filter.config import CoopSlamConfig
+from .reflectors import MappingConfig
+
+__all__ = ["FeedbackConfig", "WakeupConfig", "RelockConfig", "TcseConfig", "MappingConfig"]
+
+
+@dataclass(frozen=True)
+class FeedbackConfig:
+    """``[feedback]``: how the map steers the filter (Secs. III-B, VI).
+
+    Attributes
+    ----------
+    reflective_probability : use the reflectors' p_R (eq. 34) in the association of
+        measurements to CVTs (eqs. 9-13) and in eta(rho_n = 0) of the reflector-CVT
+        association (eq. 20); off by default: every form measured so far costs accuracy on
+        paper_road (paired runs; the learned reflective regions are the thin bands where past
+        reflection points fell, and a legitimate reflection just outside them is suppressed)
+    edge_softness_m : soft edges for p_R (0: the 0/1 ray-crossing test of eq. 33) [m]
+    reflective_floor : lower bound on p_R
+    sampling_strategy : steer mapped CVTs' particles by their reflectors (eqs. 23-24)
+    crossover_alpha, mutation_probability : alpha_C and p_M of eq. (24) (Table I)
+    image_points : vehicles use a reliable reflector's image point R_l (eq. 4) for its CVT
+    image_point_fusion : ``"adaptive"`` fuses R_l with the CVT's particle moments as two
+        independent estimates (product of Gaussians), R_l with the per-axis variance
+        max(image_point_std_m^2, m_l / 3), m_l the reflector's running mean squared distance
+        between R_l and its CVT's mean (rate ``image_point_misfit_rate`` per associated step):
+        a young plane learned from early, poor CVT estimates lags by 0.2-0.4 m and is then
+        discounted; ``"replace"`` (the paper's Sec. VI) substitutes R_l with std
+        image_point_std_m for the CVT
+    image_point_std_m : std of R_l [m] (the floor of the adaptive one)
+    image_point_misfit_rate : EWMA rate of m_l, per step in which the CVT is associated
+    """
+
+    reflective_probability: bool = False
+    edge_softness_m: float = 0.0
+    reflective_floor: float = 0.0
+    sampling_strategy: bool = True
+    crossover_alpha: float = 0.95
+    mutation_probability: float = 0.05
+    image_points: bool = True
+    image_point_fusion: Literal["adaptive", "replace"] = "adaptive"
+    image_point_std_m: float = 0.1
+    image_point_misfit_rate: float = 0.01
+
+    def __post_init__(self) -> None:
+        check_nonnegative(self, "edge_softness_m")
+        check_probability(self, "reflective_floor", "crossover_alpha", "mutation_probability")
+        check_choice(self, "image_point_fusion", ("adaptive", "replace"))
+        check_positive(self, "image_point_std_m")
+        if not 0.0 < self.image_point_misfit_rate <= 1.0:
+            raise ConfigError("image_point_misfit_rate must be in (0, 1], got "
+                              f"{self.image_point_misfit_rate!r}")
+
+
+@dataclass(frozen=True)
+class WakeupConfig:
+    """``[wakeup]``: radio geometrization of newcomers without a GNSS fix (Sec. V).
+
+    Attributes
+    ----------
+    min_paths : a newcomer needs this many paths (the paper: more than three)
+    min_points : mapped points (base station included) for the map to count as reliable
+    min_observations : associated measurements that make a CVT a mapped point
+    bias_step_m : grid step of the clock-bias search during decoding [m]
+    max_rms : accept a solution whose normalised measurement residual RMS is below this
+    std_m : std of the particles drawn around an accepted solution (position and bias) [m]
+    refine : refine the CWLS solution by maximum likelihood (Gauss-Newton on eq. 8)
+    snapshots : decoded snapshots (steps with enough paths) combined, through the odometry,
+        before waking a vehicle up: 1 is the paper's single-shot wake-up
+    """
+
+    min_paths: int = 4
+    min_points: int = 4
+    min_observations: int = 200
+    bias_step_m: float = 0.5
+    max_rms: float = 3.0
+    std_m: float = 0.5
+    refine: bool = True
+    snapshots: int = 5
+
+    def __post_init__(self) -> None:
+        check_min_int(self, 3, "min_paths", "min_points")
+        check_min_int(self, 0, "min_observations")
+        check_min_int(self, 1, "snapshots")
+        check_positive(self, "bias_step_m", "max_rms", "std_m")
+
+
+@dataclass(frozen=True)
+class RelockConfig:
+    """``[relock]``: newcomers that do have a GNSS fix are also positioned by radio
+    geometrization (the wake-up's ``snapshots``) during their first ``window_steps``; if the
+    filter's estimate is farther than ``gate_m`` (and 3 of its own std) from that map-based
+    solution, the filter locked onto a wrong solution from a bad fix and its particles restart
+    around the radio solution."""
+
+    enabled: bool = True
+    gate_m: float = 3.0
+    window_steps: int = 30
+
+    def __post_init__(self) -> None:
+        check_positive(self, "gate_m")
+        check_min_int(self, 0, "window_steps")
+
+
+@dataclass(frozen=True)
+class TcseConfig(CoopSlamConfig):
+    """``[estimator.tcse]``: coop-slam's particle counts and role tables, plus the map, its
+    feedback, the wake-up and the relock check."""
+
+    mapping: MappingConfig = field(default_factory=MappingConfig)
+    feedback: FeedbackConfig = field(default_factory=FeedbackConfig)
+    wakeup: WakeupConfig = field(default_factory=WakeupConfig)
+    relock: RelockConfig = field(default_factory=RelockConfig)

@@ -1,0 +1,265 @@
+"""The reflector map of tcse (Sec. IV) and how it steers the filter (Secs. III-B, VI).
+
+:class:`ReflectorMap` is a map extension of :class:`~..filter.coop_slam.CoopSlamFilter`:
+after each team update, mature CVTs found reflectors, which are associated with CVTs by BP
+(eqs. 17-22); the reflecting elements of the step's paths train each reflector's plane by
+FTRL (eqs. 29-30); edges are re-estimated (eqs. 31-32); reliable reflectors steer their
+CVTs' particles (eqs. 23-24, :mod:`.sampling`). It is also the filter's VT view
+(:meth:`ReflectorMap.vt_moments`): vehicles see a reliable reflector's image point R_l
+(eq. 4) for its CVT, fused with the CVT's particle moments (``image_point_fusion``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..association import bp_association, most_probable_association
+from ..filter.associator import Association
+from ..filter.predictor import Prediction
+from ..filter.state import CvtMap
+from ..gaussian import fuse_isotropic
+from ..particles import weighted_mean
+from .config import TcseConfig
+from .reflectors import Reflector, image_points, learn_many, reflecting_elements, reflective_probabilities
+from .sampling import steer_particles
+
+__all__ = ["MapView", "ReflectorMap"]
+
+
+class MapView:
+    """The map as the vehicles see it, per CVT row.
+
+    Attributes
+    ----------
+    reflector : (C,) int, the reflector index of each CVT row (-1: none)
+    reliable : (C,) bool, that reflector is reliable (f_D >= 0.5, enough elements)
+    images : (C, 3) float [m], its image point R_l where reliable (else 0)
+    """
+
+    def __init__(self, reflector: np.ndarray, reliable: np.ndarray, images: np.ndarray) -> None:
+        self.reflector, self.reliable, self.images = reflector, reliable, images
+
+
+class ReflectorMap:
+    """Reflectors, their links rho to CVTs, and their feedback to the filter.
+
+    Parameters
+    ----------
+    config : TcseConfig (its mapping, feedback, initiation and deletion tables)
+    bs : (3,) float [m], the base station
+    p_d : detection probability (eq. 20)
+    offset_scale : sigma_d / sigma_theta [m/rad] of the run's noise (FTRL scaling, Table I)
+    rng : the estimator's generator (the sampling strategy)
+    """
+
+    def __init__(self, config: TcseConfig, bs: np.ndarray, p_d: float, offset_scale: float,
+                 rng: np.random.Generator) -> None:
+        self.config, self.bs, self.p_d, self.rng = config, bs, p_d, rng
+        self.offset_scale = offset_scale
+        self.reflectors: list[Reflector] = []
+        self.rho: dict[int, int] = {}  # CVT id -> reflector index (the rho_n of eq. 22)
+
+    # -- views -------------------------------------------------------------------------------
+
+    def view(self, cvts: CvtMap) -> MapView:
+        """Reflector index, reliability and image point of every CVT row."""
+        refl = np.array([self.rho.get(c, -1) for c in cvts.ids.tolist()], dtype=np.int64)
+        reliable = np.zeros(len(refl), dtype=bool)
+        images = np.zeros((len(refl), 3))
+        has = refl >= 0
+        if self.reflectors and has.any():
+            dens = np.array([r.density_factor() for r in self.reflectors])
+            count = np.array([r.count for r in self.reflectors])
+            pts = image_points(self.reflectors, self.bs)
+            reliable[has] = (dens[refl[has]] >= 0.5) & (
+                count[refl[has]] >= self.config.mapping.min_elements)
+            images[reliable] = pts[refl[reliable]]
+        return MapView(refl, reliable, images)
+
+    def vt_moments(self, cvts: CvtMap) -> tuple[np.ndarray, np.ndarray]:
+        """The VT view of tcse (Sec. VI): a reliable reflector's image point R_l (eq. 4) for its
+        CVT; a plane learned from thousands of reflecting elements locates the VT better than
+        the CVT's particle cloud once it has forgotten the CVT's early estimates."""
+        mean, cov = cvts.mean, cvts.cov
+        if not self.rho:
+            return mean, cov
+        fb = self.config.feedback
+        view = self.view(cvts)
+        if view.reliable.any():
+            mean, cov = mean.copy(), cov.copy()
+            j = np.flatnonzero(view.reliable)
+            var = np.full(j.size, fb.image_point_std_m**2)
+            if fb.image_point_fusion == "replace":
+                mean[j], cov[j] = view.images[j], var[:, None, None] * np.eye(3)
+            else:  # R_l and the CVT as two estimates of the VT, R_l discounted by its misfit
+                misfit = np.array([self.reflectors[l].misfit_m2 for l in view.reflector[j]])
+                var = np.maximum(var, np.nan_to_num(misfit / 3, nan=np.inf))
+                mean[j], cov[j] = fuse_isotropic(mean[j], cov[j], view.images[j], var)
+        return mean, cov
+
+    def reflective_probability(self, cvts: CvtMap, antenna: np.ndarray, p_vis: np.ndarray
+                               ) -> None:
+        """Replace p_vis (V, 1 + C) by p_R of eq. (34) where a CVT has a live reflector."""
+        if not self.rho:
+            return
+        refl = self.view(cvts).reflector
+        j = np.flatnonzero(refl >= 0)
+        if j.size == 0:
+            return
+        l = refl[j]
+        fb = self.config.feedback
+        p_r = reflective_probabilities([self.reflectors[i] for i in l], antenna, self.bs,
+                                       fb.edge_softness_m, fb.reflective_floor)
+        live = np.array([self.reflectors[i].density_factor() > 0 for i in l])
+        p_vis[:, 1 + j[live]] = p_r[:, live]
+
+    # -- learning after each update (the filter's map extension) ---------------------------
+
+    def after_update(self, filt, prediction: Prediction, assoc: Association) -> None:
+        cfg, cvts = self.config, filt.cvts
+        if len(cvts) == 0:
+            return
+        step = prediction.step
+        target = assoc.target
+        if step % cfg.initiation.every_steps == 0:
+            self._associate_reflectors(filt, prediction, assoc)
+        # reflecting elements of this step's paths (Sec. IV-A), per reflector
+        cv = assoc.to_cvt
+        if cv.any():
+            refl = self.view(cvts).reflector[target[cv]]
+            use = refl >= 0
+            if use.any():
+                rows = assoc.row[cv][use]
+                ant = filt.geometry.antenna(weighted_mean(filt.bank.x[rows], filt.bank.logw[rows]))
+                pts, th, ph = reflecting_elements(cvts.mean[target[cv][use]], ant, self.bs)
+                learn_many(self.reflectors, refl[use], pts, th, ph)  # eqs. (29)-(30)
+                filt.stats["elements"] += int(use.sum())
+                if cfg.feedback.image_point_fusion == "adaptive":
+                    self._track_misfit(cvts, np.unique(target[cv][use]))
+        if step % cfg.mapping.edge_every_steps == 0:
+            for r in self.reflectors:
+                r.estimate_edge()  # eqs. (31)-(32)
+        if cfg.feedback.sampling_strategy:
+            self._steer(cvts, np.unique(target[cv]))
+
+    def _track_misfit(self, cvts: CvtMap, rows: np.ndarray) -> None:
+        """m_l <- (1 - a) m_l + a |R_l - mean of CVT row|^2 for the CVT rows (K,) associated
+        at this step that have a reflector (``image_point_fusion = "adaptive"``)."""
+        refl = self.view(cvts).reflector[rows]
+        rows, refl = rows[refl >= 0], refl[refl >= 0]
+        if rows.size == 0:
+            return
+        d2 = np.sum((image_points(self.reflectors, self.bs)[refl] - cvts.mean[rows]) ** 2, axis=1)
+        a = self.config.feedback.image_point_misfit_rate
+        for l, v in zip(refl.tolist(), d2.tolist()):
+            r = self.reflectors[l]
+            r.misfit_m2 = v if np.isnan(r.misfit_m2) else (1 - a) * r.misfit_m2 + a * v
+
+    def _associate_reflectors(self, filt, prediction: Prediction, assoc: Association) -> None:
+        """Reflector-CVT association by BP (Sec. III-B, eqs. 17-22); new reflectors."""
+        cfg, cvts = self.config, filt.cvts
+        mature = np.flatnonzero((cvts.n_obs >= cfg.mapping.reflector_min_observations)
+                                & (cvts.mean[:, 2] > 0.0))  # below ground: ground-type, rho=0
+        if mature.size == 0:
+            return
+        merge_m = cfg.deletion.merge_distance_m
+        if self.reflectors:
+            images = image_points(self.reflectors, self.bs)  # R_l (eq. 4)
+            d2 = np.sum((cvts.mean[mature][:, None] - images[None]) ** 2, axis=-1)
+            var = cfg.mapping.reflector_sigma_m**2 + np.trace(
+                cvts.cov[mature], axis1=1, axis2=2)[:, None] / 3
+            # xi(gamma_l = n) of eqs. (18)-(19): Gaussian similarity of the CVT and the image
+            # point, against a new-reflector density of 1e-3 per m^3
+            beta = np.exp(-0.5 * d2 / var) / (2 * np.pi * var) ** 1.5 * 1e3  # (C, L)
+            eta0 = np.ones(len(mature))  # eta(rho_n = 0): no reflective evidence
+            if cfg.feedback.reflective_probability:
+                eta0 = self._no_reflector_belief(filt, prediction, mature,
+                                                 np.argmax(beta, axis=1), assoc)
+            prob, _ = bp_association(beta, eta0)  # (L, C + 1), eq. (21)
+            best = most_probable_association(prob)  # eq. (22), one CVT per reflector
+            self.rho = {int(cvts.ids[mature[n - 1]]): l for l, n in enumerate(best) if n > 0}
+        self._merge_reflectors(merge_m)
+        images = image_points(self.reflectors, self.bs)
+        for n in mature:
+            cid = int(cvts.ids[n])
+            if cid in self.rho:
+                continue
+            near = np.linalg.norm(images - cvts.mean[n], axis=1) if len(images) else []
+            if len(near) and near.min() < merge_m:
+                continue  # its reflector exists (taken by a closer CVT): no duplicate
+            # a mature CVT that no reflector explains: a new reflector
+            self.reflectors.append(Reflector.from_cvt(cvts.mean[n], self.bs, cfg.mapping,
+                                                      self.offset_scale))
+            self.rho[cid] = len(self.reflectors) - 1
+            filt.stats["reflectors"] += 1
+
+    def _no_reflector_belief(self, filt, prediction: Prediction, mature: np.ndarray,
+                             candidate: np.ndarray, assoc: Association) -> np.ndarray:
+        """eta(rho_n = 0) of eq. (20) for the mature CVT rows (C,).
+
+        The probability that CVT n's observations are not a reflection off its candidate
+        reflector l (``candidate`` (C,), the one whose image point is closest in eq. 18):
+        p_O = 1 - p_d p_R(x_m; R_l) (eq. 34) averaged over the vehicles m that observed n at
+        this step (the integral over z of eq. 20 is 1), floored at 0.01 so that a reflective
+        region alone cannot link a CVT far from the image point. 1 for CVTs not observed now.
+        """
+        out = np.ones(len(mature))
+        where = np.full(len(filt.cvts), -1)
+        where[mature] = np.arange(len(mature))
+        obs = assoc.to_cvt
+        k = where[assoc.target[obs]]
+        seen = k >= 0
+        if not seen.any():
+            return out
+        k, rows = k[seen], assoc.row[obs][seen]
+        fb = self.config.feedback
+        p_r = reflective_probabilities(self.reflectors, filt.geometry.antenna(prediction.mean[rows]),
+                                       self.bs, fb.edge_softness_m, fb.reflective_floor
+                                       )[np.arange(len(k)), candidate[k]]  # eq. (34)
+        p_o = np.bincount(k, weights=1.0 - self.p_d * p_r, minlength=len(mature))
+        count = np.bincount(k, minlength=len(mature))
+        has = count > 0
+        out[has] = np.maximum(p_o[has] / count[has], 0.01)
+        return out
+
+    def _merge_reflectors(self, distance_m: float) -> None:
+        """Reflectors whose image points converged within ``distance_m`` are one surface:
+        keep the one with more elements (CVT links to the other move to it)."""
+        i = 0
+        while i < len(self.reflectors):
+            img = self.reflectors[i].image_point(self.bs)
+            j = i + 1
+            while j < len(self.reflectors):
+                if np.linalg.norm(self.reflectors[j].image_point(self.bs) - img) < distance_m:
+                    keep, drop = (i, j) if self.reflectors[i].count >= self.reflectors[j].count else (j, i)
+                    self.reflectors[keep].count += self.reflectors[drop].count
+                    self.reflectors[i] = self.reflectors[keep]
+                    del self.reflectors[j]
+                    self.rho = {c: (i if l in (i, j) else (l - 1 if l > j else l))
+                                for c, l in self.rho.items()}
+                    img = self.reflectors[i].image_point(self.bs)
+                else:
+                    j += 1
+            i += 1
+
+    def _steer(self, cvts: CvtMap, cvt_rows: np.ndarray) -> None:
+        """The sampling strategy (eqs. 23-24) on the observed CVTs with a reliable reflector."""
+        fb = self.config.feedback
+        view = self.view(cvts)
+        rows = cvt_rows[view.reliable[cvt_rows]]
+        if rows.size == 0:
+            return
+        cvts.x[rows], cvts.logw[rows] = steer_particles(
+            cvts.x[rows], cvts.logw[rows], view.images[rows], self.config.mapping.reflector_sigma_m,
+            fb.crossover_alpha, fb.mutation_probability, self.rng)
+        cvts.refresh(rows)
+
+    # -- output ------------------------------------------------------------------------------
+
+    def surfaces(self) -> list[dict]:
+        """``map.json`` surface entries of the reflectors that learned from any element."""
+        return [{"id": f"reflector{l}", "normal": [float(v) for v in r.normal],
+                 "offset": r.offset, "edge": [[float(v) for v in p] for p in r.edge],
+                 "image_point": [float(v) for v in r.image_point(self.bs)],
+                 "elements": int(r.count)}
+                for l, r in enumerate(self.reflectors) if r.count > 0]

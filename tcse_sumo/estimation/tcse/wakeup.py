@@ -1,0 +1,314 @@
+"""Radio geometrization of vehicles against the map (Sec. V): the wake-up and the relock check.
+
+:class:`RadioPositioner` positions and synchronises one vehicle from its paths alone: the first
+snapshot by Viterbi reflector decoding (eqs. 35-43) and constrained WLS (eqs. 44-51), later
+snapshots by gating against the first one's solution carried by the odometry; the snapshots
+are combined by maximum likelihood (Gauss-Newton on eq. 8).
+
+- :class:`WakeupInitiator` (a vehicle initiator of the filter): newcomers without a GNSS fix,
+  once the map is reliable (``[wakeup] min_points`` mapped points: the base station and CVTs
+  with ``min_observations`` associated measurements), start from the combined solution of
+  ``snapshots`` decoded snapshots of at least ``min_paths`` paths (source ``wakeup``); until
+  then they are reported as ``unknown`` rather than guessed.
+- :class:`RelockCheck`: newcomers that do have a GNSS fix are checked by the same radio
+  geometrization during their first ``[relock] window_steps``: a fix 2-3 sigma_G off can make
+  the first association take a reflection for the LoS and lock the filter onto a
+  self-consistent wrong solution 20-30 m away; when the map-based solution disagrees with the
+  filter by more than ``gate_m`` (and 3 of the filter's own std) the particles restart around
+  it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from ...contract import OdometryStep, StepInput
+from ...errors import GeometryError
+from ..filter.kernels import gauss_newton
+from ..gaussian import predict_measurement, wrap_residual
+from ..particles import weighted_mean_cov
+from .config import RelockConfig, WakeupConfig
+from .geometrization import WakeupResult, cwls_position, viterbi_decode
+
+__all__ = ["Snapshot", "RadioFix", "RadioPositioner", "WakeupInitiator", "RelockCheck"]
+
+#: std of the relative-geometry mismatch of the Viterbi emission (eq. 37) [m]: it scales
+#: every log-emission alike, so the decoded assignment does not depend on it (it was an option,
+#: and the option test showed that no value changed a run)
+VITERBI_SIGMA_M = 1.0
+
+
+@dataclass
+class Snapshot:
+    """One step's decoded paths of a vehicle, kept to be combined with later ones.
+
+    Attributes
+    ----------
+    z : (P, 3) float, [toa_m, azimuth_world_rad, polar_rad]
+    points : (P, 3) float [m], the mapped point (base station or CVT) each path decoded to
+    point_cov : (P, 3, 3) float [m^2], their covariances
+    start : (3,) float, the snapshot's own solution (x m, y m, b m) at its time
+    offset_m : (2,) float [m], the odometry displacement from the snapshot's time to now
+        (moved every step by :func:`move_snapshots`)
+    """
+
+    z: np.ndarray
+    points: np.ndarray
+    point_cov: np.ndarray
+    start: np.ndarray
+    offset_m: np.ndarray
+
+    def guess_now(self) -> np.ndarray:
+        """(3,) the snapshot's solution carried to now by the odometry."""
+        return self.start + np.r_[self.offset_m, 0.0]
+
+    def shifted_points(self) -> np.ndarray:
+        """(P, 3) the points shifted by the displacement: the vehicle was at (x, y) - offset,
+        which is the same as the points shifted by + offset."""
+        return self.points + np.r_[self.offset_m, 0.0]
+
+
+@dataclass(frozen=True)
+class RadioFix:
+    """A decoded snapshot: its solution and the points its paths decoded to."""
+
+    solution: WakeupResult
+    points: np.ndarray
+    point_cov: np.ndarray
+
+    def snapshot(self, z: np.ndarray) -> Snapshot:
+        sol = self.solution
+        return Snapshot(z, self.points, self.point_cov,
+                        np.array([sol.position[0], sol.position[1], sol.bias_m]), np.zeros(2))
+
+
+def move_snapshots(stored: dict[str, list[Snapshot]], odo: OdometryStep, slot_s: float) -> None:
+    """Carry stored snapshots forward by one slot of each vehicle's odometry."""
+    if not stored:
+        return
+    index = {v: i for i, v in enumerate(odo.vehicles.tolist())}
+    for v, snaps in stored.items():
+        i = index.get(v)
+        if i is None or not snaps:
+            continue
+        move = slot_s * odo.speed_mps[i] * np.array(
+            [np.cos(odo.heading_rad[i]), np.sin(odo.heading_rad[i])])
+        for snap in snaps:
+            snap.offset_m += move
+
+
+class RadioPositioner:
+    """Positions one vehicle against the mapped points of a filter (see the module doc)."""
+
+    def __init__(self, config: WakeupConfig, sigma_clock_m: float) -> None:
+        self.config = config
+        self.bias_grid = np.arange(-4 * sigma_clock_m, 4 * sigma_clock_m + 1e-9,
+                                   config.bias_step_m)
+
+    def _mapped(self, filt) -> np.ndarray:
+        return np.flatnonzero(filt.cvts.n_obs >= self.config.min_observations)
+
+    def mapped_points(self, filt) -> np.ndarray:
+        """(L, 3): the base station and the CVTs mature enough to decode against."""
+        return np.concatenate([filt.geometry.bs[None], filt.cvts.mean[self._mapped(filt)]])
+
+    def map_ready(self, filt) -> bool:
+        return len(self.mapped_points(filt)) >= self.config.min_points
+
+    def _point_cov(self, filt, idx: np.ndarray) -> np.ndarray:
+        tcov = np.zeros((len(idx), 3, 3))
+        tcov[idx > 0] = filt.cvts.cov[self._mapped(filt)[idx[idx > 0] - 1]]
+        return tcov
+
+    def decode(self, filt, z: np.ndarray, cwls: bool = True) -> RadioFix | None:
+        """Viterbi decoding and CWLS for one snapshot (P, 3) (world azimuth).
+
+        With ``cwls=False`` the position is the mean of the paths recast (eq. 2) from their
+        decoded points with the decoded grid bias, a start for :meth:`refine` only (no CWLS,
+        no residual test: the caller tests the refined solution, :meth:`residual_rms`).
+        None when the decoding is inconsistent.
+        """
+        cfg, geo = self.config, filt.geometry
+        points = self.mapped_points(filt)
+        decoded = viterbi_decode(z, points, VITERBI_SIGMA_M, self.bias_grid)
+        if len(set(decoded.assignment.tolist())) < len(z):
+            return None  # two paths decoded to one point: not a consistent geometry
+        if cwls:
+            order = np.argsort(z[:, 0], kind="stable")  # the shortest path is the reference
+            try:
+                sol = cwls_position(z[order], points[decoded.assignment[order]], geo.noise,
+                                    antenna_height_m=geo.antenna_height_m)
+            except GeometryError:
+                return None
+            if not np.isfinite(sol.residual_rms) or sol.residual_rms > cfg.max_rms:
+                return None
+        else:  # r = VT_p - kappa(d_p - b, theta_p, phi_p) for each path (eq. 2 inverted)
+            u = np.stack([np.cos(z[:, 1]) * np.sin(z[:, 2]), np.sin(z[:, 1]) * np.sin(z[:, 2]),
+                          np.cos(z[:, 2])], axis=1)
+            pos = np.mean(points[decoded.assignment] - (z[:, :1] - decoded.bias_m) * u, axis=0)
+            sol = WakeupResult(np.array([pos[0], pos[1], geo.antenna_height_m]), decoded.bias_m,
+                               0.0, 0, 0.0)
+        idx = decoded.assignment
+        return RadioFix(sol, points[idx], self._point_cov(filt, idx))
+
+    def follow(self, filt, z: np.ndarray, guess: np.ndarray) -> RadioFix | None:
+        """Associate a later snapshot by gating against the first one's solution (no decoding).
+
+        ``guess`` is (x, y, b) now (the first solution moved by the odometry); each path takes
+        the mapped point whose predicted (ToA, azimuth, polar) is closest in Mahalanobis
+        distance (an optimal one-to-one assignment). None if a path is farther than 5 sigma
+        from every point.
+        """
+        geo = filt.geometry
+        points = self.mapped_points(filt)
+        ant = np.array([guess[0], guess[1], geo.antenna_height_m])
+        hz, _ = predict_measurement(points - ant, jacobian=False)
+        hz[:, 0] += guess[2]
+        noise = geo.noise
+        spread = np.array([1.0 + noise.sigma_toa_m, noise.sigma_azimuth_rad + 0.05,
+                           noise.sigma_polar_rad + 0.05])  # the guess is ~1 m off
+        r = wrap_residual(z[:, None, :] - hz[None, :, :]) / spread
+        cost = np.sum(r * r, axis=-1)  # (P, L)
+        rows, cols = linear_sum_assignment(cost)
+        if len(rows) < len(z) or np.any(cost[rows, cols] > 25.0 * 3):
+            return None
+        idx = np.empty(len(z), dtype=np.int64)
+        idx[rows] = cols
+        sol = WakeupResult(np.array([guess[0], guess[1], geo.antenna_height_m]), float(guess[2]),
+                           0.0, 0, 0.0)
+        return RadioFix(sol, points[idx], self._point_cov(filt, idx))
+
+    def add_snapshot(self, filt, snaps: list[Snapshot], z: np.ndarray, cwls: bool) -> bool:
+        """Decode (the first) or follow (later ones) snapshot ``z`` into ``snaps``; False when
+        it does not decode."""
+        fix = (self.follow(filt, z, snaps[0].guess_now()) if snaps
+               else self.decode(filt, z, cwls=cwls))
+        if fix is None:
+            return False
+        snaps.append(fix.snapshot(z))
+        return True
+
+    def refine(self, filt, start: np.ndarray, snapshots: list[Snapshot]) -> np.ndarray:
+        """Maximum-likelihood (x, y, b) now from one or more snapshots: iterated Gauss-Newton
+        on eq. (8) from ``start`` (3,) with a vague prior."""
+        z = np.concatenate([s.z for s in snapshots])[None]
+        pts = np.concatenate([s.shifted_points() for s in snapshots])[None]
+        cov = np.concatenate([s.point_cov for s in snapshots])[None]
+        lin = filt.geometry.vehicle_lin(pts, cov)
+        mean, _, _, _ = gauss_newton(start[None], np.eye(3)[None] * 100.0**2, z,
+                                     np.ones(z.shape[:2], dtype=bool), lin, iterations=5)
+        return mean[0]
+
+    def residual_rms(self, filt, est: np.ndarray, snapshots: list[Snapshot]) -> float:
+        """RMS of the snapshots' measurement residuals at (x, y, b) ``est``, in units of the
+        measurement std (ToA, azimuth, polar; eq. 8)."""
+        z = np.concatenate([s.z for s in snapshots])[None]
+        pts = np.concatenate([s.shifted_points() for s in snapshots])[None]
+        cov = np.zeros(pts.shape + (3,))
+        h, _, _ = filt.geometry.vehicle_lin(pts, cov)(est[None, None], jacobian=False)
+        r = wrap_residual(z - h[:, 0]) / np.sqrt(np.diag(filt.geometry.R))
+        return float(np.sqrt(np.mean(r * r)))
+
+    def particles_around(self, est: np.ndarray, n: int, rng: np.random.Generator) -> np.ndarray:
+        """(n, 3) vehicle particles (x, y, b) [m] drawn around a radio solution ``est`` (3,)
+        with std ``std_m``."""
+        std = self.config.std_m
+        parts = np.empty((n, 3))
+        parts[:, :2] = est[:2] + rng.standard_normal((n, 2)) * std
+        parts[:, 2] = est[2] + rng.standard_normal(n) * std
+        return parts
+
+
+class WakeupInitiator:
+    """Starts newcomers without a GNSS fix from radio geometrization (a vehicle initiator)."""
+
+    def __init__(self, positioner: RadioPositioner) -> None:
+        self.positioner = positioner
+        self.pending: dict[str, list[Snapshot]] = {}  # snapshots of vehicles waiting to wake
+
+    def initialise(self, inp: StepInput, filt) -> set[str]:
+        pos, cfg = self.positioner, self.positioner.config
+        odo, meas = inp.odometry, inp.measurements
+        known = set(filt.bank.ids)
+        waiting = [i for i, v in enumerate(odo.vehicles.tolist()) if v not in known]
+        # forget vehicles that left while waiting; move the stored snapshots with the odometry
+        present = set(odo.vehicles.tolist())
+        self.pending = {v: s for v, s in self.pending.items() if v in present}
+        move_snapshots(self.pending, odo, filt.info.slot_s)
+        woken: set[str] = set()
+        if not waiting or len(meas) == 0 or not pos.map_ready(filt):
+            return woken
+        world = inp.world_measurements()
+        for i in waiting:
+            z = world.of_vehicle(i)
+            if len(z) < cfg.min_paths:
+                continue  # too few usable paths: wait
+            filt.stats["wakeup_attempts"] += 1
+            vid = odo.vehicles[i]
+            snaps = self.pending.setdefault(vid, [])
+            if not pos.add_snapshot(filt, snaps, z, cwls=True) or len(snaps) < cfg.snapshots:
+                continue
+            start = snaps[0].guess_now()
+            est = pos.refine(filt, start, snaps) if cfg.refine else start
+            del self.pending[vid]
+            filt.bank.add([vid], pos.particles_around(est, filt.bank.n_particles, filt.rng)[None])
+            woken.add(vid)
+            filt.stats["wakeups"] += 1
+        return woken
+
+
+class RelockCheck:
+    """Checks GNSS newcomers against radio geometrization and restarts wrong locks."""
+
+    def __init__(self, config: RelockConfig, positioner: RadioPositioner) -> None:
+        self.config, self.positioner = config, positioner
+        self.checks: dict[str, list[Snapshot]] = {}  # radio snapshots of vehicles under check
+        self.checked: set[str] = set()  # vehicles whose check is done (or not needed)
+
+    def exempt(self, vehicles: set[str]) -> None:
+        """Vehicles positioned by radio already (woken up) need no check."""
+        self.checked |= vehicles
+
+    def check(self, inp: StepInput, filt) -> None:
+        """One step of the check for every tracked vehicle not checked yet (after the step)."""
+        pos, cfg = self.positioner, self.config
+        odo, meas = inp.odometry, inp.measurements
+        present = set(odo.vehicles.tolist())
+        self.checks = {v: s for v, s in self.checks.items() if v in present}
+        self.checked &= present
+        move_snapshots(self.checks, odo, filt.info.slot_s)
+        if len(meas) == 0 or not pos.map_ready(filt):
+            return
+        bank = filt.bank
+        todo = [(r, v) for r, v in enumerate(bank.ids) if v not in self.checked]
+        if not todo:
+            return
+        world = inp.world_measurements()
+        odo_row = {v: i for i, v in enumerate(odo.vehicles.tolist())}
+        for r, vid in todo:
+            if bank.age[r] > cfg.window_steps:
+                self.checked.add(vid)
+                self.checks.pop(vid, None)
+                continue
+            z = world.of_vehicle(odo_row[vid])
+            if len(z) < pos.config.min_paths:
+                continue
+            snaps = self.checks.setdefault(vid, [])
+            # the first snapshot: Viterbi only; the ML refinement below replaces CWLS
+            if not pos.add_snapshot(filt, snaps, z, cwls=False) or len(snaps) < pos.config.snapshots:
+                continue
+            est = pos.refine(filt, snaps[0].guess_now(), snaps)
+            del self.checks[vid]
+            self.checked.add(vid)
+            filt.stats["relock_checks"] += 1
+            if pos.residual_rms(filt, est, snaps) > pos.config.max_rms:
+                continue  # the radio solution does not explain its own paths: no verdict
+            mean, cov = weighted_mean_cov(bank.x[r], bank.logw[r])
+            std = np.sqrt(max(np.linalg.eigvalsh(cov[:2, :2])[-1], 0.0))
+            if np.hypot(*(est[:2] - mean[:2])) <= max(cfg.gate_m, 3.0 * std):
+                continue
+            bank.reset(r, pos.particles_around(est, bank.n_particles, filt.rng))
+            filt.stats["relocks"] += 1
