@@ -67,6 +67,32 @@ def _result_columns(row: dict) -> dict:
 
 
 # ------------------------------------------------------------------------------ sweeps
+def test_sweep_estimator_keys_name_the_method_that_runs(tmp_path):
+    """A per-component option reaches its method's nested table; an option of another method
+    than the one a run uses would make identical duplicates, so it is an error naming it."""
+    sweep = _sweep(tmp_path, """
+[sweep]
+name = "wake"
+seconds = 30
+[vary]
+method = ["tcse"]
+"estimator.tcse.wakeup.min_paths" = [3, 5]
+""")
+    assert [r.config().estimator_options("tcse") for r in sweep.runs] == [
+        {"wakeup": {"min_paths": 3}}, {"wakeup": {"min_paths": 5}}]
+    with pytest.raises(ConfigError, match=r"\[estimator\.coop-slam\].*'tcse'"):
+        _sweep(tmp_path, """
+[sweep]
+name = "dup"
+seconds = 30
+[vary]
+method = ["coop-slam", "tcse"]
+"estimator.coop-slam.n_cvt_particles" = [60, 80]
+""")
+    with pytest.raises(ConfigError, match="unknown estimation method 'kalman'"):
+        _sweep(tmp_path, '[sweep]\nname = "k"\n[vary]\nmethod = ["tcse"]\n"estimator.kalman.n" = [1]\n')
+
+
 def test_sweep_is_the_product_of_its_axes(tmp_path):
     text = """
 [sweep]
@@ -80,20 +106,18 @@ seconds = 30
 method = ["coop-slam", "tcse"]
 seed = { start = 3, count = 2 }
 "clutter.false_alarm_mean" = [0.0, 0.5, 1.0]
-"estimator.coop-slam.n_cvt_particles" = [60]
+"sumo.scale" = [1.0]
 """
     sweep = _sweep(tmp_path, text)
     runs = sweep.runs
     assert len(runs) == 2 * 2 * 3 * 1
     assert len({r.run_id for r in runs}) == len(runs)
     assert {r.seed for r in runs} == {3, 4}
-    assert sweep.param_keys == ["method", "seed", "clutter.false_alarm_mean",
-                                "estimator.coop-slam.n_cvt_particles"]
+    assert sweep.param_keys == ["method", "seed", "clutter.false_alarm_mean", "sumo.scale"]
     run = next(r for r in runs if r.method == "tcse" and r.params["clutter.false_alarm_mean"] == 0.5)
     config = run.config()
     assert config.clutter.false_alarm_mean == 0.5
     assert config.gnss.until_s == 10.0
-    assert config.estimator_options("coop-slam") == {"n_cvt_particles": 60}
     assert run.seconds == 30.0
     # ids are stable: the same sweep expands to the same ids (resume relies on it)
     assert [r.run_id for r in _sweep(tmp_path, text).runs] == [r.run_id for r in runs]

@@ -21,13 +21,14 @@ from tcse_sumo.estimation.filter.config import (
 from tcse_sumo.estimation.filter.coop_slam import CoopSlamFilter
 from tcse_sumo.estimation.filter.deleter import merge_cvts, stale_cvts
 from tcse_sumo.estimation.filter.initiator import CvtInitiator
-from tcse_sumo.estimation.filter.kernels import RadioGeometry
+from tcse_sumo.estimation.filter.kernels import RadioGeometry, batch_loglik
 from tcse_sumo.estimation.filter.predictor import OdometryPredictor, Prediction, predict_odometry
 from tcse_sumo.estimation.filter.recovery import LostVehicleRecovery
 from tcse_sumo.estimation.filter.resampler import Resampler
 from tcse_sumo.estimation.filter.state import CvtMap, VehicleBank, VtBuffer
 from tcse_sumo.estimation.filter.updater import TeamUpdater, gnss_update
 from tcse_sumo.estimation.gaussian import predict_measurement
+from tcse_sumo.estimation.likelihood import log_likelihood
 from tcse_sumo.estimation.particles import logsumexp, weighted_mean, weighted_mean_cov
 from tcse_sumo.estimation.tcse.config import WakeupConfig
 from tcse_sumo.estimation.tcse.sampling import steer_particles
@@ -53,19 +54,20 @@ def measure(state: np.ndarray, target: np.ndarray) -> np.ndarray:
     return z
 
 
-def make_bank(states, std, n=200, rng=None, offset=None) -> VehicleBank:
+def make_bank(states, std, n=200, rng=None, offset=None, ids=None) -> VehicleBank:
     """A bank with one row per state (x, y, b): Gaussian particles of ``std`` around it
-    (``offset`` added to every row's centre)."""
+    (``offset`` added to every row's centre), ids ``ids`` (default v0, v1, ...)."""
     rng = rng or np.random.default_rng(0)
     states = np.atleast_2d(np.asarray(states, float))
     centre = states + (0.0 if offset is None else np.asarray(offset, float))
     bank = VehicleBank(n)
-    bank.add([f"v{i}" for i in range(len(states))],
+    bank.add(ids or [f"v{i}" for i in range(len(states))],
              centre[:, None, :] + rng.standard_normal((len(states), n, 3)) * std)
     return bank
 
 
 def make_cvts(points, std, owners=None, n=200, rng=None, n_obs=100, step=0) -> CvtMap:
+    """A CVT map with one CVT per point: Gaussian particles of ``std`` around it."""
     rng = rng or np.random.default_rng(1)
     cvts = CvtMap(n)
     for i, p in enumerate(np.atleast_2d(points)):
@@ -87,12 +89,18 @@ def test_vehicle_bank_add_keep_reset_keep_rows_in_step():
     bank = VehicleBank(50)
     centres = np.array([[0.0, 0.0, 0.0], [100.0, 0.0, 1.0], [0.0, 200.0, 2.0]])
     bank.add(["a", "b"], centres[:2, None] + rng.standard_normal((2, 50, 3)))
+    assert bank.age.tolist() == [0, 0] and bank.lost.tolist() == [0, 0]
+    assert bank.seen == [set(), set()]
+    bank.age[:], bank.lost[:] = [5, 6], [1, 3]
+    bank.logw[0] = np.log(np.r_[np.full(49, 0.5 / 49), 0.5])
     bank.add(["c"], centres[2:, None] + rng.standard_normal((1, 50, 3)))
     assert len(bank) == 3 and bank.ids == ["a", "b", "c"]
     assert bank.x.shape == (3, 50, 3) and bank.logw.shape == (3, 50)
     np.testing.assert_allclose(logsumexp(bank.logw, axis=-1), 0.0, atol=1e-12)  # normalised
-    assert bank.age.tolist() == [0, 0, 0] and bank.lost.tolist() == [0, 0, 0]
-    assert bank.seen == [set(), set(), set()]
+    np.testing.assert_allclose(np.exp(bank.logw[2]), 1 / 50)  # a newcomer: equal weights
+    assert np.exp(bank.logw[0, -1]) == pytest.approx(0.5)  # the others keep theirs
+    assert bank.age.tolist() == [5, 6, 0] and bank.lost.tolist() == [1, 3, 0]
+    assert np.linalg.norm(bank.estimate(np.array([2]))[0] - centres[2]) < 1.0
     # every row's particles stay with its id and bookkeeping through keep()
     bank.age[:] = [5, 6, 7]
     bank.lost[:] = [0, 3, 9]
@@ -220,8 +228,8 @@ def _associator(share=True, config=None):
 
 def _scene(owners=None, vehicle_std=0.05, offset=None, seed=4):
     rng = np.random.default_rng(seed)
-    bank = make_bank([VEHICLES["a"], VEHICLES["b"]], vehicle_std, rng=rng, offset=offset)
-    bank.ids = ["a", "b"]
+    bank = make_bank([VEHICLES["a"], VEHICLES["b"]], vehicle_std, rng=rng, offset=offset,
+                     ids=["a", "b"])
     cvts = make_cvts(VTS, 0.05, owners=owners, rng=rng)
     return bank, cvts
 
@@ -260,14 +268,25 @@ def test_bp_associator_without_sharing_sees_only_own_cvts():
 
 
 def test_bp_associator_resolves_an_uncertain_vehicle_through_its_los():
-    """A newcomer with a wide prior 2 m off (a GNSS-like prior): its noiseless LoS and
-    reflections still go to the right targets (the LoS-conditioned second pass)."""
+    """A newcomer with a wide prior (a GNSS-like prior): its noiseless LoS and reflections go
+    to the right targets, also when its prior is 12 m off (2.4 sigma of a 5 m fix) among five
+    VTs within 55 degrees of each other, where the reflections are ambiguous until the
+    vehicle is conditioned on its LoS (the second association pass: with this draw of the
+    prior, the first pass alone mixes them up)."""
     bank, cvts = _scene(vehicle_std=2.0, offset=[1.5, -1.5, 2.0])
     a = VEHICLES["a"]
     z = np.array([measure(a, VTS[2]), measure(a, BS), measure(a, VTS[1]), measure(a, VTS[0])])
     assoc = _associator().associate(np.zeros(4, dtype=np.int64), z, bank, cvts,
                                     prediction_of(bank))
     assert assoc.target.tolist() == [2, BASE_STATION, 1, 0]
+    vts = np.array([[18.7, 23.5, 10.0], [6.9, 28.2, 10.0], [33.2, 21.6, 10.0],
+                    [29.8, 21.1, 10.0], [16.5, 22.9, 10.0]])
+    bank = make_bank([a], 5.0, rng=np.random.default_rng(2), offset=[9.6, -7.1, -2.6])
+    cvts = make_cvts(vts, 0.05, rng=np.random.default_rng(3))
+    z = np.array([measure(a, BS)] + [measure(a, v) for v in vts])
+    assoc = _associator().associate(np.zeros(6, dtype=np.int64), z, bank, cvts,
+                                    prediction_of(bank))
+    assert assoc.target.tolist() == [BASE_STATION, 0, 1, 2, 3, 4]
 
 
 def test_memory_visibility():
@@ -318,6 +337,44 @@ def test_batch_integration_agrees_with_gaussian(cvt_std):
     assert np.linalg.norm(batch[:2] - VEHICLES["a"][:2]) < 0.3
 
 
+def test_batch_loglik_integrates_over_the_other_party():
+    """The stochastic batch of eqs. (27)-(28): over a point-like party it is eq. (8) itself,
+    particles of (almost) zero weight do not count, and over a 0.5-1 m cloud it agrees with
+    the Gaussian marginal N(z; h, R + J P J^T) of the "gaussian" integration."""
+    rng = np.random.default_rng(24)
+    a = VEHICLES["a"]
+    z = np.array([measure(a, BS), measure(a, VTS[1])])[None]  # (B=1, K=2, 3)
+    x = (a + 0.3 * rng.standard_normal((6, 3)))[None]  # six vehicle particles
+    m = 4000
+
+    def exact(vt):
+        ant = GEO.antenna(x[0])[:, None]
+        return log_likelihood(z[0, :, 0], z[0, :, 1], z[0, :, 2], ant, x[0, :, None, 2],
+                              vt, GEO.noise)  # (6, 2)
+
+    point = np.stack([np.broadcast_to(BS, (m, 3)), np.broadcast_to(VTS[1], (m, 3))])[None]
+    uniform = np.full((1, 2, m), -np.log(m))
+    ll = batch_loglik(GEO, z, point, uniform, True, 16, rng)(x)
+    np.testing.assert_allclose(ll[0], exact(np.stack([BS, VTS[1]])), atol=1e-9)
+    # half of the CVT's particles 5 m away, but with negligible weight
+    ghost = point.copy()
+    ghost[0, 1, ::2] += [5.0, 0.0, 0.0]
+    lw = uniform.copy()
+    lw[0, 1, ::2] = -800.0
+    ll = batch_loglik(GEO, z, ghost, lw, True, 400, rng)(x)
+    np.testing.assert_allclose(ll[0], exact(np.stack([BS, VTS[1]])), atol=1e-6)
+    for std in (0.5, 1.0):
+        cloud = point.copy()
+        cloud[0, 1] = VTS[1] + std * rng.standard_normal((m, 3))
+        ll = batch_loglik(GEO, z, cloud, uniform, True, m, rng)(x)
+        tcov = np.stack([np.zeros((3, 3)), std**2 * np.eye(3)])[None]
+        h, _, s = GEO.vehicle_lin(np.stack([BS, VTS[1]])[None], tcov)(x)
+        r = z[:, None] - h
+        gauss = (-0.5 * np.einsum("...i,...ij,...j->...", r, np.linalg.inv(s), r)
+                 - 0.5 * np.log(np.linalg.det(2 * np.pi * s)))
+        np.testing.assert_allclose(ll, gauss, atol=0.15)
+
+
 def test_team_update_moves_a_cvt_only_from_vehicles_anchored_by_their_los():
     """Three well-localised vehicles see CVT 1, 1.4 m off its true place with a 0.7 m prior:
     it moves towards the truth; without their LoS at this step it does not move at all."""
@@ -353,15 +410,16 @@ def test_gnss_update_weights_particles_by_the_fix():
     rng = np.random.default_rng(12)
     bank = make_bank([[0.0, 0.0, 0.0], [100.0, 0.0, 0.0]], 5.0, n=5000, rng=rng)
     logw1 = bank.logw[1].copy()
-    fix, sigma = np.array([[3.0, -2.0]]), 1.0
+    fix, sigma = np.array([[3.0, -2.0]]), 2.0
     gnss_update(bank, np.array([0]), fix, sigma)
     d2 = np.sum((bank.x[0, :, :2] - fix[0]) ** 2, axis=1)
     np.testing.assert_allclose(bank.logw[0] + np.log(5000), -0.5 * d2 / sigma**2, atol=1e-9)
     np.testing.assert_array_equal(bank.logw[1], logw1)  # other rows untouched
-    # the posterior: the product of the 5 m prior and the 1 m fix
-    mean = bank.estimate(np.array([0]))[0]
-    expect = fix[0] * 25.0 / 26.0
-    np.testing.assert_allclose(mean[:2], expect, atol=0.15)
+    # the posterior: the product of the 5 m prior (at 0) and the 2 m fix
+    mean, cov = weighted_mean_cov(bank.x[0], bank.logw[0])
+    np.testing.assert_allclose(mean[:2], fix[0] * 25.0 / 29.0, atol=0.15)
+    np.testing.assert_allclose(np.sqrt(np.diag(cov)[:2]), np.sqrt(25.0 * 4.0 / 29.0), rtol=0.1)
+    assert np.sqrt(cov[2, 2]) == pytest.approx(5.0, rel=0.1)  # the fix says nothing of b
 
 
 # -- resampling ----------------------------------------------------------------------------------

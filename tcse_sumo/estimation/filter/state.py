@@ -99,6 +99,8 @@ class CvtMap:
     last_seen : (C,) int, step of the last associated measurement
     owner : (C,) object, None for a shared CVT, else the id of the one vehicle that owns it
     mean, cov : (C, 3), (C, 3, 3) the particles' moments (``refresh`` keeps them current)
+    version : int, bumped whenever the rows or their moments change (a key for caches of
+        views of the map)
     """
 
     _FIELDS = ("ids", "x", "logw", "n_obs", "last_seen", "owner", "mean", "cov")
@@ -114,6 +116,7 @@ class CvtMap:
         self.mean = np.zeros((0, 3))
         self.cov = np.zeros((0, 3, 3))
         self._next_id = 0
+        self.version = 0
 
     def __len__(self) -> int:
         return int(self.ids.size)
@@ -129,6 +132,7 @@ class CvtMap:
         mean, cov = weighted_mean_cov(self.x[which], self.logw[which])
         self.mean[which] = mean
         self.cov[which] = cov + 1e-8 * np.eye(3)
+        self.version += 1
 
     def add(self, particles: np.ndarray, step: int, owner: str | None, n_obs: int) -> None:
         """A new CVT from equally weighted ``particles`` (N_C, 3) with ``n_obs`` observations."""
@@ -150,6 +154,7 @@ class CvtMap:
         """Keep the rows where ``mask`` (C,) bool is True."""
         for name in self._FIELDS:
             setattr(self, name, getattr(self, name)[mask])
+        self.version += 1
 
     def reset(self, row: int, particles: np.ndarray) -> None:
         """Replace row ``row``'s particles by equally weighted ``particles`` (N_C, 3)."""

@@ -58,11 +58,21 @@ class ReflectorMap:
         self.offset_scale = offset_scale
         self.reflectors: list[Reflector] = []
         self.rho: dict[int, int] = {}  # CVT id -> reflector index (the rho_n of eq. 22)
+        self._version = 0  # bumped whenever reflectors, their planes, edges or rho change
+        self._view: tuple | None = None  # (version, CVT ids, MapView)
+        self._moments: tuple | None = None  # (key, the VT view's means and covariances)
 
     # -- views -------------------------------------------------------------------------------
 
+    def _changed(self) -> None:
+        self._version += 1
+
     def view(self, cvts: CvtMap) -> MapView:
-        """Reflector index, reliability and image point of every CVT row."""
+        """Reflector index, reliability and image point of every CVT row (cached until the
+        map or the CVT rows change)."""
+        key = (self._version, cvts.ids.tobytes())
+        if self._view is not None and self._view[0] == key:
+            return self._view[1]
         refl = np.array([self.rho.get(c, -1) for c in cvts.ids.tolist()], dtype=np.int64)
         reliable = np.zeros(len(refl), dtype=bool)
         images = np.zeros((len(refl), 3))
@@ -74,7 +84,9 @@ class ReflectorMap:
             reliable[has] = (dens[refl[has]] >= 0.5) & (
                 count[refl[has]] >= self.config.mapping.min_elements)
             images[reliable] = pts[refl[reliable]]
-        return MapView(refl, reliable, images)
+        view = MapView(refl, reliable, images)
+        self._view = (key, view)
+        return view
 
     def vt_moments(self, cvts: CvtMap) -> tuple[np.ndarray, np.ndarray]:
         """The VT view of tcse (Sec. VI): a reliable reflector's image point R_l (eq. 4) for its
@@ -84,6 +96,11 @@ class ReflectorMap:
         if not self.rho:
             return mean, cov
         fb = self.config.feedback
+        # cached until the map, the CVT moments, the misfits or the options change
+        key = (self._version, cvts.version, fb,
+               np.array([r.misfit_m2 for r in self.reflectors]).tobytes())
+        if self._moments is not None and self._moments[0] == key:
+            return self._moments[1]
         view = self.view(cvts)
         if view.reliable.any():
             mean, cov = mean.copy(), cov.copy()
@@ -95,6 +112,7 @@ class ReflectorMap:
                 misfit = np.array([self.reflectors[l].misfit_m2 for l in view.reflector[j]])
                 var = np.maximum(var, np.nan_to_num(misfit / 3, nan=np.inf))
                 mean[j], cov[j] = fuse_isotropic(mean[j], cov[j], view.images[j], var)
+        self._moments = (key, (mean, cov))
         return mean, cov
 
     def reflective_probability(self, cvts: CvtMap, antenna: np.ndarray, p_vis: np.ndarray
@@ -123,6 +141,7 @@ class ReflectorMap:
         target = assoc.target
         if step % cfg.initiation.every_steps == 0:
             self._associate_reflectors(filt, prediction, assoc)
+            self._changed()  # rho, merged and new reflectors
         # reflecting elements of this step's paths (Sec. IV-A), per reflector
         cv = assoc.to_cvt
         if cv.any():
@@ -133,12 +152,14 @@ class ReflectorMap:
                 ant = filt.geometry.antenna(weighted_mean(filt.bank.x[rows], filt.bank.logw[rows]))
                 pts, th, ph = reflecting_elements(cvts.mean[target[cv][use]], ant, self.bs)
                 learn_many(self.reflectors, refl[use], pts, th, ph)  # eqs. (29)-(30)
+                self._changed()
                 filt.stats["elements"] += int(use.sum())
                 if cfg.feedback.image_point_fusion == "adaptive":
                     self._track_misfit(cvts, np.unique(target[cv][use]))
         if step % cfg.mapping.edge_every_steps == 0:
             for r in self.reflectors:
                 r.estimate_edge()  # eqs. (31)-(32)
+            self._changed()
         if cfg.feedback.sampling_strategy:
             self._steer(cvts, np.unique(target[cv]))
 

@@ -380,9 +380,11 @@ class Reflector:
         with the edge (:meth:`estimate_edge`)."""
         return self._density
 
-    def reflective_probability(self, antenna: np.ndarray, bs: np.ndarray) -> np.ndarray:
-        """p_R(1 | x_m; R_l) of eq. (34) for antenna positions (Q, 3)."""
-        return reflective_probabilities([self], antenna, bs)[:, 0]
+    def reflective_probability(self, antenna: np.ndarray, bs: np.ndarray, softness_m: float = 0.0,
+                               floor: float = 0.0) -> np.ndarray:
+        """p_R(1 | x_m; R_l) of eq. (34) for antenna positions (Q, 3) (softness and floor as
+        :func:`reflective_probabilities`)."""
+        return reflective_probabilities([self], antenna, bs, softness_m, floor)[:, 0]
 
 
 def learn_many(reflectors: list, which: np.ndarray, points: np.ndarray, theta_bar: np.ndarray,
