@@ -238,3 +238,34 @@ def test_every_option_changes_the_run(option_run, base_runs, name):
         reference = _run(option_run, method, base)
     changed = _run(option_run, method, {**base, name: NON_DEFAULT[name]})
     assert _differs(changed, reference), f"{method}: {name} = {NON_DEFAULT[name]!r} changed nothing"
+
+
+def test_a_table_of_another_or_an_unknown_method_is_an_error(paper_config, paper_run, tmp_path,
+                                                             capsys):
+    """[estimator.<name>] of a method that does not run would be silently ignored (a sweep over
+    it runs identical duplicates): it is an error, in a scenario, an override and --config."""
+    from tcse_sumo import cli
+    from tcse_sumo.scenario import ScenarioConfig
+
+    data = paper_config.to_dict()
+    with pytest.raises(ConfigError, match=r"\[estimator\.coop_slam\].*unknown estimation method"):
+        ScenarioConfig.from_dict({**data, "estimator": {"coop_slam": {}}}, tmp_path)
+    two = ScenarioConfig.from_dict({**data, "estimator": {"tcse": {}, "coop-slam": {}}}, tmp_path)
+    with pytest.raises(ConfigError, match=r"\[estimator\.coop-slam\] sets options of method "
+                                          r"'coop-slam', but the method running is 'tcse'"):
+        two.estimator_options("tcse")
+    with pytest.raises(ConfigError, match="override 'estimator.kalman.n'"):
+        with_overrides(paper_config, {"estimator.kalman.n": 1})
+    toml = tmp_path / "options.toml"
+    toml.write_text("[estimator.coop-slam]\nn_cvt_particles = 50\n")
+    code = cli.main(["estimate", str(paper_run.run_dir), "--method", "tcse", "--out",
+                     str(tmp_path / "est"), "--config", str(toml)])
+    err = capsys.readouterr().err
+    assert code == 2 and "[estimator.coop-slam] sets options" in err and "'tcse'" in err
+    toml.write_text("[estimator.tcse.wakeup]\nmin_paths = 3\n")
+    assert cli.main(["estimate", str(paper_run.run_dir), "--method", "tcse", "--out",
+                     str(tmp_path / "est"), "--config", str(toml)]) == 0
+    import json
+
+    options = json.loads((tmp_path / "est" / "estimator.json").read_text())["options"]
+    assert options["wakeup"]["min_paths"] == 3
