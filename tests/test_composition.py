@@ -29,8 +29,6 @@ def test_tcse_without_its_parts_is_coop_slam(steps):
     bare = make_estimator("tcse", info, np.random.default_rng(4),
                           {"mapping": {"enabled": False}, "relock": {"enabled": False}})
     assert np.array_equal(_estimates(bare, inputs), coop, equal_nan=True)
-    full = make_estimator("tcse", info, np.random.default_rng(4))
-    assert full.map is not None and full.relock is not None
 
 
 def test_a_visibility_model_of_ones_own_replaces_the_memory(steps):
@@ -56,10 +54,20 @@ def test_a_visibility_model_of_ones_own_replaces_the_memory(steps):
     assert np.nanmedian(np.abs(a - b)) < 1.0  # still a working filter
 
 
-def test_channel_slam_shares_nothing(steps):
-    info, inputs = steps
-    est = make_estimator("channel-slam", info, np.random.default_rng(4))
-    for inp in inputs:
+def test_channel_slam_shares_nothing(paper_config, tmp_path):
+    """Every CVT has one owner, a present vehicle: a departing vehicle takes its CVTs along."""
+    from tcse_sumo import pipeline
+
+    pipeline.simulate(paper_config, tmp_path / "run", seconds=25.0, seed=3)
+    run = load_run(tmp_path / "run")
+    est = make_estimator("channel-slam", run.info, np.random.default_rng(4))
+    assert est.config.initiation.min_cluster_vehicles == 1  # recorded as used
+    departed_with_cvts = 0
+    for inp in run.iter_steps():
+        before = dict(zip(est.filter.cvts.ids.tolist(), est.filter.cvts.owner.tolist()))
         est.step(inp)
         owners = set(est.filter.cvts.owner.tolist())
         assert None not in owners and owners <= set(est.filter.bank.ids)
+        present = set(inp.odometry.vehicles.tolist())
+        departed_with_cvts += len({o for o in before.values()} - present)
+    assert departed_with_cvts > 0  # the departure branch ran

@@ -165,7 +165,7 @@ def test_learn_many_equals_one_reflector_at_a_time():
         np.testing.assert_allclose(x.points, y.points)
 
 
-@pytest.mark.parametrize("l_alpha_offset, recovers", [(None, True), (1.98e-3, False)])
+@pytest.mark.parametrize("l_alpha_offset, recovers", [("normalised", True), (1.98e-3, False)])
 def test_ftrl_offset_rate_in_normalised_units(l_alpha_offset, recovers):
     """Table I's l_alpha in the units where eq. (29) is balanced (d / sigma_d, angles /
     sigma_theta), i.e. l_alpha x sigma_d / sigma_theta for d, moves a plane started 0.6 m off

@@ -78,7 +78,7 @@ NON_DEFAULT = {
     "mapping.reflector_sigma_m": 3.0,
     "mapping.min_elements": 100000,
     "mapping.l_alpha": 0.05,
-    "mapping.l_alpha_offset": None,
+    "mapping.l_alpha_offset": "normalised",
     "mapping.l_beta": 0.1,
     "mapping.lambda_ref_factor": 1000.0,
     "mapping.f0": 0.1,

@@ -149,7 +149,6 @@ def test_cvt_map_add_keep_reset_keep_moments_and_ids():
     for name in ("x", "logw", "mean", "cov"):
         assert len(getattr(cvts, name)) == 2, name
     np.testing.assert_allclose(cvts.mean, pts[[0, 2]], atol=0.05)
-    assert cvts.rows_of_ids([2, 1]).tolist() == [1]  # id 1 is gone
     # ids are never reused
     cvts.add(pts[1] + 0.1 * rng.standard_normal((80, 3)), step=20, owner=None, n_obs=0)
     assert cvts.ids.tolist() == [0, 2, 3]

@@ -13,10 +13,10 @@ A sweep TOML::
 
     [base]                             # applied to every run
     "gnss.until_s" = 450               # any scenario key, dotted ([section].key)
-    "estimator.tcse.n_cvt_particles" = 200
+    "estimator.tcse.wakeup.min_paths" = 3   # estimator options: only with that method
 
     [vary]                             # the product of these lists
-    method = ["coop-slam", "tcse"]
+    method = ["tcse"]
     seed = { start = 1, count = 10 }   # or a list of ints
     "clutter.false_alarm_mean" = [0, 0.5, 1]
 

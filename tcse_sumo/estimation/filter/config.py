@@ -194,4 +194,4 @@ class CoopSlamConfig:
     recovery: RecoveryConfig = field(default_factory=RecoveryConfig)
 
     def __post_init__(self) -> None:
-        check_min_int(self, 1, "n_vehicle_particles", "n_cvt_particles")
+        check_min_int(self, 2, "n_vehicle_particles", "n_cvt_particles")

@@ -24,6 +24,7 @@ leaves; only the base station (known) is common.
 
 from __future__ import annotations
 
+import dataclasses
 from collections import Counter
 from collections.abc import Sequence
 from typing import Protocol
@@ -250,8 +251,12 @@ class CoopSlam(Estimator):
     def __init__(self, info: RunInfo, rng: np.random.Generator,
                  config: CoopSlamConfig | None = None) -> None:
         super().__init__(info, rng)
-        self.config = config or CoopSlamConfig()
-        self.filter = CoopSlamFilter(info, rng, self.config, share=self.share)
+        config = config or CoopSlamConfig()
+        if not self.share:  # one vehicle's VTs make a CVT: record the setting that is used
+            config = dataclasses.replace(config, initiation=dataclasses.replace(
+                config.initiation, min_cluster_vehicles=1))
+        self.config = config
+        self.filter = CoopSlamFilter(info, rng, config, share=self.share)
 
     def step(self, inp: StepInput) -> StepEstimate:
         return self.filter.step(inp)

@@ -22,7 +22,7 @@ class Prediction:
     odometry_row_of : (N,) int, bank row of each odometry row's vehicle (-1: not tracked)
     rows : (T,) int, bank rows of the tracked vehicles present, in odometry order
     mean, cov : (M, 3), (M, 3, 3) the Gaussian marginals of every bank row after prediction
-        (the moments used by eqs. (11) and (27))
+        and any GNSS fix of this step (the moments used by eqs. (11) and (27))
     """
 
     step: int
@@ -30,11 +30,6 @@ class Prediction:
     rows: np.ndarray
     mean: np.ndarray
     cov: np.ndarray
-
-    @property
-    def tracked(self) -> np.ndarray:
-        """(N,) bool over the odometry rows: the vehicle has a state."""
-        return self.odometry_row_of >= 0
 
     def with_moments(self, rows: np.ndarray, mean: np.ndarray, cov: np.ndarray) -> "Prediction":
         """A copy whose moments at bank ``rows`` are replaced (e.g. conditioned on the LoS)."""

@@ -100,7 +100,7 @@ class CvtMap:
     owner : (C,) object, None for a shared CVT, else the id of the one vehicle that owns it
     mean, cov : (C, 3), (C, 3, 3) the particles' moments (``refresh`` keeps them current)
     version : int, bumped whenever the rows or their moments change (a key for caches of
-        views of the map)
+        views of the map; ``n_obs`` and ``last_seen`` changes do not bump it)
     """
 
     _FIELDS = ("ids", "x", "logw", "n_obs", "last_seen", "owner", "mean", "cov")
@@ -162,9 +162,6 @@ class CvtMap:
         self.logw[row] = -np.log(self.n_particles)
         self.refresh(np.array([row]))
 
-    def rows_of_ids(self, ids) -> np.ndarray:
-        """(K,) int rows of the CVT ids that still exist (in row order)."""
-        return np.flatnonzero(np.isin(self.ids, list(ids)))
 
 
 class VtBuffer:

@@ -37,15 +37,15 @@ class TeamUpdater:
         self.config, self.geometry, self.rng = config, geometry, rng
 
     def _loglik(self, z, other, other_logw, vehicle_side: bool):
-        if self.config.integration != "batch":
-            return None
         return batch_loglik(self.geometry, z, other, other_logw, vehicle_side,
                             self.config.batch_size, self.rng)
 
     def update(self, bank: VehicleBank, cvts: CvtMap, prediction: Prediction,
                assoc: Association, vt_view: VtView) -> None:
-        """Joint update from the associated measurements ``assoc`` (no UNASSOCIATED rows)."""
+        """Joint update from the step's associations (UNASSOCIATED rows are left out)."""
         cfg, geo = self.config, self.geometry
+        if not assoc.associated.all():
+            assoc = assoc.subset(assoc.associated)
         if len(assoc.row) == 0:
             return
         row, z, target = assoc.row, assoc.z, assoc.target

@@ -59,7 +59,7 @@ class ReflectorMap:
         self.reflectors: list[Reflector] = []
         self.rho: dict[int, int] = {}  # CVT id -> reflector index (the rho_n of eq. 22)
         self._version = 0  # bumped whenever reflectors, their planes, edges or rho change
-        self._view: tuple | None = None  # (version, CVT ids, MapView)
+        self._view: tuple | None = None  # ((version, CVT ids as bytes), MapView)
         self._moments: tuple | None = None  # (key, the VT view's means and covariances)
 
     # -- views -------------------------------------------------------------------------------

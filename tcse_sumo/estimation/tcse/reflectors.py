@@ -12,11 +12,13 @@ of eqs. (33)-(34) by ray crossing.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Literal
 
 import numpy as np
 
-from ...geometry import reflect_points, wrap_angle
 from ...configtools import check_min_int, check_positive, check_probability
+from ...errors import ConfigError
+from ...geometry import reflect_points, wrap_angle
 from ..gaussian import wrap_small
 
 __all__ = ["MappingConfig", "reflecting_elements", "plane_normal", "Reflector",
@@ -44,7 +46,7 @@ class MappingConfig:
     l_alpha_offset : l_alpha of the plane offset d [m]: with Table I's 1.98e-3 the
         AdaGrad-style step budget (~ l_alpha sqrt(T)) moves d by ~0.1 m in 3000 updates, so a
         plane started 0.6 m off stays off (measured in ``test_ftrl_recovers_a_known_plane``).
-        None: Table I's l_alpha times sigma_d / sigma_theta, i.e. FTRL run in the normalised
+        "normalised": Table I's l_alpha times sigma_d / sigma_theta, i.e. FTRL run in the normalised
         coordinates (theta / sigma_theta, phi / sigma_theta, d / sigma_d) in which eq. (29)'s
         lambda_ref = 20 (sigma_d / sigma_theta)^2 already makes the terms commensurate
     lambda_ref_factor : lambda_ref = factor x (sigma_d / sigma_theta)^2 (Table I: 20)
@@ -63,7 +65,7 @@ class MappingConfig:
     reflector_sigma_m: float = 0.3
     min_elements: int = 0
     l_alpha: float = 1.98e-3
-    l_alpha_offset: float | None = 0.05
+    l_alpha_offset: float | Literal["normalised"] = 0.05
     l_beta: float = 0.99
     lambda_ref_factor: float = 20.0
     f0: float = 0.5
@@ -79,7 +81,10 @@ class MappingConfig:
         check_min_int(self, 1, "edge_every_steps")
         check_positive(self, "reflector_sigma_m", "l_alpha", "l_beta", "lambda_ref_factor",
                        "h_scale", "element_gate_m")
-        if self.l_alpha_offset is not None:
+        if self.l_alpha_offset != "normalised":
+            if isinstance(self.l_alpha_offset, str):
+                raise ConfigError("l_alpha_offset must be a number > 0 or 'normalised', got "
+                                  f"{self.l_alpha_offset!r}")
             check_positive(self, "l_alpha_offset")
         check_probability(self, "f0", "edge_quantile")
 
@@ -286,7 +291,8 @@ class Reflector:
     def _alpha(self) -> np.ndarray:
         """Per-coordinate l_alpha for (theta, phi, d)."""
         cfg = self.config
-        a_d = cfg.l_alpha * self.offset_scale if cfg.l_alpha_offset is None else cfg.l_alpha_offset
+        a_d = (cfg.l_alpha * self.offset_scale if cfg.l_alpha_offset == "normalised"
+               else cfg.l_alpha_offset)
         return np.array([cfg.l_alpha, cfg.l_alpha, a_d])
 
     @classmethod
