@@ -185,6 +185,9 @@ def _cmd(args: argparse.Namespace) -> int:
             from .estimation import method_options
 
             doc = load_toml(args.config)
+            if "estimator" in doc and set(doc) != {"estimator"}:
+                raise ConfigError(f"{args.config}: keys outside [estimator] would be ignored: "
+                                  f"{', '.join(sorted(set(doc) - {'estimator'}))}")
             options = (method_options(doc["estimator"], args.method, f"{args.config}: [estimator]")
                        if "estimator" in doc else doc)
         res = pipeline.estimate(

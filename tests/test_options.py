@@ -262,6 +262,10 @@ def test_a_table_of_another_or_an_unknown_method_is_an_error(paper_config, paper
                      str(tmp_path / "est"), "--config", str(toml)])
     err = capsys.readouterr().err
     assert code == 2 and "[estimator.coop-slam] sets options" in err and "'tcse'" in err
+    toml.write_text("n_cvt_particles = 50\n[estimator.tcse.wakeup]\nmin_paths = 3\n")
+    assert cli.main(["estimate", str(paper_run.run_dir), "--method", "tcse", "--out",
+                     str(tmp_path / "est"), "--config", str(toml)]) == 2
+    assert "outside [estimator] would be ignored: n_cvt_particles" in capsys.readouterr().err
     toml.write_text("[estimator.tcse.wakeup]\nmin_paths = 3\n")
     assert cli.main(["estimate", str(paper_run.run_dir), "--method", "tcse", "--out",
                      str(tmp_path / "est"), "--config", str(toml)]) == 0
