@@ -52,7 +52,7 @@ class Snapshot:
     point_cov : (P, 3, 3) float [m^2], their covariances
     start : (3,) float, the snapshot's own solution (x m, y m, b m) at its time
     offset_m : (2,) float [m], the odometry displacement from the snapshot's time to now
-        (moved every step by :func:`move_snapshots`)
+        (moved every step by :func:`carry_snapshots`)
     """
 
     z: np.ndarray
@@ -85,19 +85,19 @@ class RadioFix:
                         np.array([sol.position[0], sol.position[1], sol.bias_m]), np.zeros(2))
 
 
-def move_snapshots(stored: dict[str, list[Snapshot]], odo: OdometryStep, slot_s: float) -> None:
-    """Carry stored snapshots forward by one slot of each vehicle's odometry."""
-    if not stored:
-        return
+def carry_snapshots(stored: dict[str, list[Snapshot]], odo: OdometryStep, slot_s: float
+                    ) -> dict[str, list[Snapshot]]:
+    """The stored snapshots of the vehicles still present, carried forward by one slot of each
+    vehicle's odometry (those of vehicles that left are forgotten)."""
     index = {v: i for i, v in enumerate(odo.vehicles.tolist())}
+    stored = {v: snaps for v, snaps in stored.items() if v in index}
     for v, snaps in stored.items():
-        i = index.get(v)
-        if i is None or not snaps:
-            continue
+        i = index[v]
         move = slot_s * odo.speed_mps[i] * np.array(
             [np.cos(odo.heading_rad[i]), np.sin(odo.heading_rad[i])])
         for snap in snaps:
             snap.offset_m += move
+    return stored
 
 
 class RadioPositioner:
@@ -234,10 +234,8 @@ class WakeupInitiator:
         odo, meas = inp.odometry, inp.measurements
         known = set(filt.bank.ids)
         waiting = [i for i, v in enumerate(odo.vehicles.tolist()) if v not in known]
-        # forget vehicles that left while waiting; move the stored snapshots with the odometry
-        present = set(odo.vehicles.tolist())
-        self.pending = {v: s for v, s in self.pending.items() if v in present}
-        move_snapshots(self.pending, odo, filt.info.slot_s)
+        # forget vehicles that left while waiting; carry the stored snapshots with the odometry
+        self.pending = carry_snapshots(self.pending, odo, filt.info.slot_s)
         woken: set[str] = set()
         if not waiting or len(meas) == 0 or not pos.map_ready(filt):
             return woken
@@ -276,10 +274,8 @@ class RelockCheck:
         """One step of the check for every tracked vehicle not checked yet (after the step)."""
         pos, cfg = self.positioner, self.config
         odo, meas = inp.odometry, inp.measurements
-        present = set(odo.vehicles.tolist())
-        self.checks = {v: s for v, s in self.checks.items() if v in present}
-        self.checked &= present
-        move_snapshots(self.checks, odo, filt.info.slot_s)
+        self.checks = carry_snapshots(self.checks, odo, filt.info.slot_s)
+        self.checked &= set(odo.vehicles.tolist())
         if len(meas) == 0 or not pos.map_ready(filt):
             return
         bank = filt.bank
