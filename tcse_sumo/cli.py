@@ -150,6 +150,11 @@ def _print_simulation(sim) -> None:
     total = max(sum(sim.paths_per_position.values()), 1)
     dist = ", ".join(f"{k}: {100 * v / total:.1f}%" for k, v in sorted(sim.paths_per_position.items()))
     print(f"paths per position: {dist}")
+    if len(sim.covered_by_station) > 1:
+        steps = max(sim.vehicle_steps, 1)
+        print("heard from: " + ", ".join(f"{b} {100 * c / steps:.1f}%"
+                                         for b, c in sim.covered_by_station.items())
+              + " of vehicle-steps")
 
 
 def _cmd(args: argparse.Namespace) -> int:

@@ -51,6 +51,7 @@ __all__ = [
     "WorldMeasurements",
     "StepInput",
     "build_step_input",
+    "parse_base_stations",
     "readonly_array",
 ]
 
@@ -204,6 +205,47 @@ class RunInfo:
             raise ConfigError(f"clutter must be a ClutterConfig, got {type(self.clutter).__name__}")
 
     @property
+    def station_positions(self) -> np.ndarray:
+        """(B, 3) float [m], the base stations' antenna positions in :attr:`base_stations`
+        order (world frame)."""
+        return np.array([b.position for b in self.base_stations], dtype=np.float64)
+
+    @property
+    def station_ids(self) -> tuple[str, ...]:
+        """The base stations' ids, in :attr:`base_stations` order."""
+        return tuple(b.id for b in self.base_stations)
+
+    def station_index(self, ids: Any, where: str = "base_station") -> np.ndarray:
+        """The index into :attr:`base_stations` of every id of a ``base_station`` column.
+
+        Parameters
+        ----------
+        ids : (M,) str, base-station ids
+        where : the column, for messages (``".../measurements.csv: column 'base_station'"``)
+
+        Returns
+        -------
+        (M,) int64
+
+        Raises
+        ------
+        RunFormatError
+            an id that is not one of :attr:`station_ids` (naming it and its first row)
+        """
+        ids = np.asarray(ids, dtype=object).reshape(-1)
+        if not len(ids):
+            return np.zeros(0, np.int64)
+        uniq, inverse = np.unique(ids.astype(str), return_inverse=True)
+        known = {b: i for i, b in enumerate(self.station_ids)}
+        bad = [u for u in uniq.tolist() if u not in known]
+        if bad:
+            row = int(np.flatnonzero(ids.astype(str) == bad[0])[0])
+            raise RunFormatError(
+                f"{where}: unknown base station {bad[0]!r} at data row {row} (0-based, first "
+                f"offending row); scenario.toml lists {list(self.station_ids)}")
+        return np.array([known[u] for u in uniq.tolist()], np.int64)[inverse.reshape(-1)]
+
+    @property
     def single_form(self) -> bool:
         """True when scenario.toml gives the station as ``[base_station]`` (one station with
         id :data:`SINGLE_BASE_STATION_ID`)."""
@@ -276,7 +318,7 @@ class RunInfo:
                 raise RunFormatError(
                     f"{where}: both [base_station] and [[base_stations]] are given; "
                     "use one of the two forms")
-            position, stations = None, _base_stations(data["base_stations"], where)
+            position, stations = None, parse_base_stations(data["base_stations"], where)
         else:
             position, stations = _vector3(required("base_station", "position"),
                                           f"{where}: [base_station].position"), ()
@@ -318,7 +360,7 @@ def _vector3(value: Any, where: str) -> tuple[float, float, float]:
     return tuple(_number(v, f"{where}[{i}]") for i, v in enumerate(value))
 
 
-def _base_stations(value: Any, where: str) -> tuple[BaseStation, ...]:
+def parse_base_stations(value: Any, where: str) -> tuple[BaseStation, ...]:
     """The ``[[base_stations]]`` array of tables of scenario.toml."""
     if not isinstance(value, list) or not value:
         raise RunFormatError(
@@ -416,19 +458,25 @@ class MeasurementStep:
     toa_m : (P,) float [m], ToA times c, clock bias and noise included
     azimuth_rad : (P,) float [rad], AoA azimuth in the vehicle body frame
     polar_rad : (P,) float [rad], AoA polar angle (pi/2 horizontal)
+    base_station : (P,) int64, index into :attr:`RunInfo.base_stations` of the base station
+        each row was detected from (the ``base_station`` column); all 0 when omitted
     """
 
     vehicles: np.ndarray
     toa_m: np.ndarray
     azimuth_rad: np.ndarray
     polar_rad: np.ndarray
+    base_station: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "vehicles", readonly_array(self.vehicles, object))
         for name in ("toa_m", "azimuth_rad", "polar_rad"):
             object.__setattr__(self, name, readonly_array(getattr(self, name), np.float64))
         n = len(self.vehicles)
-        if not (len(self.toa_m) == len(self.azimuth_rad) == len(self.polar_rad) == n):
+        station = np.zeros(n, np.int64) if self.base_station is None else self.base_station
+        object.__setattr__(self, "base_station", readonly_array(station, np.int64))
+        if not (len(self.toa_m) == len(self.azimuth_rad) == len(self.polar_rad)
+                == len(self.base_station) == n):
             raise ValueError("MeasurementStep arrays must all have P rows")
 
     def __len__(self) -> int:
@@ -445,15 +493,21 @@ class WorldMeasurements:
     z : (P, 3) float, ``[toa_m [m], azimuth_world_rad [rad], polar_rad [rad]]`` per
         measurement, in measurement order; ``azimuth_world = wrap(azimuth_rad +
         heading_rad[odometry_row])`` with the measured (odometry) heading
+    base_station : (P,) int64, index of each row's base station (as
+        :attr:`MeasurementStep.base_station`)
     """
 
     odometry_row: np.ndarray
     z: np.ndarray
+    base_station: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "odometry_row", readonly_array(self.odometry_row, np.int64))
         object.__setattr__(self, "z", readonly_array(self.z, np.float64, (3,)))
-        if len(self.z) != len(self.odometry_row):
+        station = (np.zeros(len(self.odometry_row), np.int64) if self.base_station is None
+                   else self.base_station)
+        object.__setattr__(self, "base_station", readonly_array(station, np.int64))
+        if not (len(self.z) == len(self.odometry_row) == len(self.base_station)):
             raise ValueError("WorldMeasurements arrays must all have P rows")
 
     def __len__(self) -> int:
@@ -518,7 +572,7 @@ class StepInput:
         z = np.stack([meas.toa_m,
                       wrap_angle(meas.azimuth_rad + odo.heading_rad[odometry_row]),
                       meas.polar_rad], axis=1)
-        return WorldMeasurements(odometry_row, z)
+        return WorldMeasurements(odometry_row, z, meas.base_station)
 
 
 def build_step_input(
@@ -528,6 +582,7 @@ def build_step_input(
     measurements: Mapping[str, np.ndarray],
     odometry_rows: slice = slice(None),
     measurement_rows: slice = slice(None),
+    measurement_station: np.ndarray | None = None,
 ) -> StepInput:
     """One step's estimator input from the columns of the contract tables.
 
@@ -543,6 +598,8 @@ def build_step_input(
     measurements : column -> (M,) array with at least the ``measurements`` columns
         ``vehicle``, ``toa_m`` [m], ``azimuth_rad``, ``polar_rad`` [rad]
     odometry_rows, measurement_rows : slice, the rows of the step (default: all)
+    measurement_station : (M,) int, index into ``RunInfo.base_stations`` of every
+        measurement row (the ``base_station`` column decoded); None: all rows from the first
 
     Returns
     -------
@@ -563,5 +620,6 @@ def build_step_input(
             toa_m=measurements["toa_m"][m],
             azimuth_rad=measurements["azimuth_rad"][m],
             polar_rad=measurements["polar_rad"][m],
+            base_station=None if measurement_station is None else measurement_station[m],
         ),
     )

@@ -28,7 +28,7 @@ from .estimation import Estimator, make_estimator
 from .evaluation import Metrics, compute_metrics, match_estimates, write_errors, write_metrics
 from .evaluation.map_metrics import map_metrics
 from .measurements import MeasurementModel
-from .raytrace import KIND_NAMES, ImageSourceTracer
+from .raytrace import KIND_NAMES, StationTracers
 from .rundir import (
     MAP_HISTORY_FILE,
     ESTIMATES_STEM,
@@ -63,6 +63,7 @@ __all__ = [
     "estimate",
     "evaluate",
     "run_scenario",
+    "coverage_shares",
 ]
 
 log = logging.getLogger(__name__)
@@ -108,6 +109,7 @@ class SimulationResult:
     vehicle_steps : vehicle-step rows
     paths_per_position : {number of traced (detectable) paths: vehicle-steps with that many}
     paths_by_kind : {kind: traced paths}
+    covered_by_station : {base-station id: vehicle-steps with at least one path from it}
     stage_s : seconds per stage (sumo, raytrace, measurements, estimator, io)
     """
 
@@ -119,6 +121,7 @@ class SimulationResult:
     vehicle_steps: int
     paths_per_position: dict[int, int]
     paths_by_kind: dict[str, int]
+    covered_by_station: dict[str, int]
     stage_s: dict[str, float]
 
     @property
@@ -136,6 +139,8 @@ class SimulationResult:
             "vehicle_steps": self.vehicle_steps,
             "paths_per_position": {str(k): v for k, v in sorted(self.paths_per_position.items())},
             "paths_by_kind": self.paths_by_kind,
+            "coverage": coverage_shares(self.paths_per_position, self.vehicle_steps),
+            "covered_by_station": self.covered_by_station,
             "stage_s": self.stage_s,
             "ms_per_step": {k: 1e3 * v / max(self.steps, 1) for k, v in self.stage_s.items()},
         }
@@ -252,11 +257,11 @@ def simulate(
     (out_dir / "truth").mkdir(parents=True, exist_ok=True)
 
     scene = build_scene(config)
-    tracer = ImageSourceTracer(scene, np.asarray(config.base_station.position), config.radio)
-    model = MeasurementModel(config.noise, config.clutter, config.gnss, config.time.slot_s, meas_rng)
     info = config.run_info()
+    tracer = StationTracers(scene, info.station_positions, config.radio, info.station_ids)
+    model = MeasurementModel.from_run_info(info, config.gnss, meas_rng)
     extra = config.to_dict()
-    for key in ("base_station", "time", "vehicles", "noise", "clutter"):
+    for key in ("base_station", "base_stations", "time", "vehicles", "noise", "clutter"):
         extra.pop(key, None)
     extra["scenario"]["seed"] = seed
     extra["scenario"]["duration_s"] = seconds
@@ -264,7 +269,8 @@ def simulate(
     write_surfaces_json(out_dir, scene.surfaces.to_json())
 
     rows = config.output.flush_rows
-    tables = RunTablesWriter(out_dir, fmt, flush_rows=rows)
+    tables = RunTablesWriter(out_dir, fmt, flush_rows=rows,
+                             several_stations=len(info.base_stations) > 1)
     sink = None
     if method is not None:
         estimator = make_estimator(method, info, est_rng, config.estimator_options(method))
@@ -274,6 +280,8 @@ def simulate(
 
     timer = StageTimer()
     per_position: Counter[int] = Counter()
+    n_bs = len(info.base_stations)
+    per_station = np.zeros(n_bs, dtype=np.int64)  # vehicle-steps with >= 1 path of station b
     by_kind: Counter[str] = Counter()
     vehicles: set[str] = set()
     vehicle_steps = steps_done = 0
@@ -318,6 +326,9 @@ def simulate(
                 vehicle_steps += len(positions)
                 hist = np.bincount(np.bincount(paths.rx_index, minlength=len(positions)))
                 per_position.update({i: int(c) for i, c in enumerate(hist) if c})
+                heard = np.zeros((len(positions), n_bs), dtype=bool)
+                heard[paths.rx_index, paths.tx_index] = True
+                per_station += heard.sum(axis=0)
                 kinds, counts = np.unique(paths.kind, return_counts=True)
                 by_kind.update({KIND_NAMES[k]: int(c) for k, c in zip(kinds, counts)})
                 if bar is not None:
@@ -342,6 +353,7 @@ def simulate(
         vehicle_steps=vehicle_steps,
         paths_per_position=dict(per_position),
         paths_by_kind=dict(by_kind),
+        covered_by_station=dict(zip(info.station_ids, per_station.tolist())),
         stage_s=dict(timer.seconds),
     )
     (out_dir / "simulation.json").write_text(json.dumps(result.to_dict(), indent=2) + "\n")
@@ -349,6 +361,25 @@ def simulate(
     if sink is not None:
         est_result = EstimateResult(sink.out_dir, method, sink.steps, timer.seconds["estimator"])
     return result, est_result
+
+
+def coverage_shares(paths_per_position: dict[int, int], vehicle_steps: int) -> dict[str, float]:
+    """Share of vehicle-steps with 0, 1, 2, 3 and 4 or more traced paths (all base stations).
+
+    Parameters
+    ----------
+    paths_per_position : {number of paths: vehicle-steps with that many}
+    vehicle_steps : total vehicle-steps
+
+    Returns
+    -------
+    {"0", "1", "2", "3", "4+"} -> share in [0, 1] (all 0 without vehicle-steps)
+    """
+    total = max(int(vehicle_steps), 1) if vehicle_steps else 0
+    out = {str(k): paths_per_position.get(k, 0) / total if total else 0.0 for k in range(4)}
+    more = sum(c for k, c in paths_per_position.items() if k >= 4)
+    out["4+"] = more / total if total else 0.0
+    return out
 
 
 def _map_every_steps(map_history_s: float, slot_s: float) -> int:
@@ -429,8 +460,11 @@ def _map_judge(run_dir: Path, est_dir: Path):
         return None
     sel = (paths["kind"] != "los") & (paths["kind"] != "clutter") & (paths["detected"] == 1)
     vts = np.unique(np.round(np.c_[paths["vt_x"], paths["vt_y"], paths["vt_z"]][sel], 6), axis=0)
+    info = read_run_info(run_dir)
+    if info.base_station is None:  # the estimators' maps are of one base station (yet)
+        return None
     surfaces = read_surfaces_json(run_dir)
-    bs = np.asarray(read_run_info(run_dir).base_station)
+    bs = np.asarray(info.base_station)
     return lambda doc: map_metrics(doc, surfaces, vts, bs)
 
 

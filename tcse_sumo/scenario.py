@@ -5,7 +5,8 @@ A scenario TOML has these tables (every key optional unless stated; unknown keys
     [scenario]      name, description, seed (int), duration_s (default run length)
     [sumo]          config (a .sumocfg) or net + routes (+ additional, extra_args)   [required]
     [buildings]     sources = [files]: meshes, .poly.xml, .geojson (+ height defaults)
-    [base_station]  position = [x, y, z]                                            [required]
+    [base_station]  position = [x, y, z]       (one base station, id "bs0")         [required:
+    [[base_stations]] id = "...", position = [x, y, z], one table per base station   one form]
     [time]          slot_s
     [vehicles]      antenna_height_m
     [radio]         ray tracer: max_order, ground, carrier_hz, losses, ...
@@ -34,7 +35,7 @@ from .errors import ConfigError, InputFileError
 from .estimation import check_method, method_options
 from .measurements import GnssConfig
 from .raytrace import RadioConfig
-from .contract import ClutterConfig, NoiseConfig, RunInfo
+from .contract import BaseStation, ClutterConfig, NoiseConfig, RunInfo
 from .scene import BuildingsConfig
 from .traffic import SumoConfig
 
@@ -135,7 +136,8 @@ class ScenarioConfig:
     """A whole scenario. Build with :func:`load_scenario` or :meth:`from_dict`."""
 
     sumo: SumoConfig
-    base_station: BaseStationConfig
+    base_station: BaseStationConfig | None = None
+    base_stations: tuple[BaseStation, ...] = ()
     scenario: ScenarioMeta = field(default_factory=ScenarioMeta)
     buildings: BuildingsConfig = field(default_factory=BuildingsConfig)
     time: TimeConfig = field(default_factory=TimeConfig)
@@ -149,9 +151,26 @@ class ScenarioConfig:
     estimator: dict[str, Any] = field(default_factory=dict)
     path: Path | None = None
 
+    def __post_init__(self) -> None:
+        if self.base_station is not None and self.base_stations:
+            raise ConfigError("base_station: both [base_station] and [[base_stations]] are "
+                              "given; use one of the two forms")
+        if self.base_station is None and not self.base_stations:
+            raise ConfigError("base_station: missing; give [base_station] position = [x, y, z], "
+                              "or one [[base_stations]] table (id, position) per base station")
+        ids = [b.id for b in self.base_stations]
+        dup = next((i for n, i in enumerate(ids) if i in ids[:n]), None)
+        if dup is not None:
+            raise ConfigError(f"base_stations: id {dup!r} is duplicated")
+
     @property
     def name(self) -> str:
         return self.scenario.name
+
+    @property
+    def stations(self) -> tuple[BaseStation, ...]:
+        """Every base station (the single ``[base_station]`` form is one with id ``bs0``)."""
+        return self.run_info().base_stations
 
     @classmethod
     def from_dict(cls, data: dict[str, Any], base_dir: Path, where: str = "scenario") -> "ScenarioConfig":
@@ -182,7 +201,8 @@ class ScenarioConfig:
     def run_info(self) -> RunInfo:
         """The contract part seen by estimators."""
         return RunInfo(
-            base_station=tuple(self.base_station.position),
+            base_station=None if self.base_station is None else tuple(self.base_station.position),
+            base_stations=self.base_stations,
             slot_s=self.time.slot_s,
             antenna_height_m=self.vehicles.antenna_height_m,
             noise=self.noise,
@@ -193,6 +213,8 @@ class ScenarioConfig:
         """TOML-ready mapping with absolute paths (the resolved config of a run)."""
         out = to_mapping(self)
         out.pop("path", None)
+        if not self.base_stations:
+            out.pop("base_stations", None)
         return out
 
 

@@ -25,6 +25,7 @@ from tcse_sumo.contract import (
     build_step_input,
 )
 from tcse_sumo.errors import ConfigError, RunFormatError
+from tcse_sumo.estimation import make_estimator
 from tcse_sumo.geometry import wrap_angle
 from tcse_sumo.raytrace import KIND_NAMES
 from tcse_sumo.rundir import (
@@ -290,11 +291,17 @@ def test_several_base_stations(tmp_path):
     assert [b.id for b in info.base_stations] == ["bs0", "north"]
     assert info.base_station is None
     assert RunInfo.from_toml_dict(info.to_toml_dict(), "x") == info
-    with pytest.raises(ConfigError, match=r"scenario.toml: .*2 base stations.*take one base "
-                                          r"station"):
-        read_run_info(tmp_path)
-    with pytest.raises(ConfigError, match="take one base station"):
-        load_run(tmp_path)
+    assert read_run_info(tmp_path) == info
+    assert info.station_ids == ("bs0", "north")
+    assert info.station_positions.shape == (2, 3)
+    np.testing.assert_array_equal(info.station_index(["north", "bs0", "north"]), [1, 0, 1])
+    with pytest.raises(RunFormatError, match=r"col: unknown base station 'south' at data row 1"):
+        info.station_index(["bs0", "south"], "col")
+    for method in ("coop-slam", "channel-slam", "tcse"):  # the radio estimators take one (yet)
+        with pytest.raises(ConfigError, match=rf"{method}' takes one base station; the run "
+                                              r"lists 2 \(bs0, north\)"):
+            make_estimator(method, info, np.random.default_rng(0))
+    make_estimator("dead-reckoning", info, np.random.default_rng(0))
     write_scenario_toml(tmp_path / "w", info)
     assert tomllib.loads((tmp_path / "w" / "scenario.toml").read_text()) == {
         **info.to_toml_dict()}

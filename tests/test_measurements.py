@@ -171,7 +171,8 @@ def test_polar_reflected_into_range():
     m = model(noise)
     p = 2000
     paths = make_paths(1, 0)
-    paths = PathTable(**{**{k: getattr(paths, k) for k in PathTable.__dataclass_fields__},
+    paths = PathTable(**{**{k: getattr(paths, k) for k in PathTable.__dataclass_fields__
+                            if k != "tx_index"},
                          "rx_index": np.zeros(p, dtype=np.int64),
                          "kind": np.zeros(p, dtype=np.int64),
                          "surfaces": np.array([""] * p, dtype=object),

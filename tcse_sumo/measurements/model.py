@@ -8,8 +8,11 @@ For every vehicle present at a step and every path the ray tracer found for it:
 - ``azimuth_rad = wrap(global arrival azimuth - true heading + N(0, sigma_aoa))`` (body frame);
 - ``polar_rad = polar + N(0, sigma_aoa)``, kept in [0, pi] by reflection at the bounds;
 
-plus ``Poisson(false_alarm_mean)`` false alarms per vehicle with ``toa ~ U[0, toa_max_m]``,
-``azimuth ~ U[-pi, pi)``, ``polar ~ U[0, pi]``. The measurement rows of a step are shuffled.
+plus ``Poisson(false_alarm_mean)`` false alarms per vehicle and base station with ``toa ~
+U[0, toa_max_m]``, ``azimuth ~ U[-pi, pi)``, ``polar ~ U[0, pi]``. With several base stations
+every row names the base station whose signal it was detected in (a false alarm too); the
+vehicle has one clock bias for all of them (the network is synchronised). The measurement rows
+of a step are shuffled.
 Odometry: ``speed + N(0, sigma_speed_mps)``, ``wrap(heading + N(0, sigma_heading))`` and a GNSS
 fix ``x, y + N(0, sigma_gnss_m)`` per axis as selected by :class:`GnssConfig`.
 
@@ -24,7 +27,7 @@ other noise (R vehicle rows, P paths, F false alarms in the chunk):
 1. clock biases of newly seen vehicles, in row order
 2. speed noise (R,), heading noise (R,), GNSS noise (R, 2)
 3. detection uniforms (P,), ToA noise (P,), azimuth noise (P,), polar noise (P,)
-4. false-alarm counts (R,), then their ToA (F,), azimuth (F,), polar (F,)
+4. false-alarm counts (R, B) for B base stations, then their ToA (F,), azimuth (F,), polar (F,)
 5. sort keys (M,) that shuffle the measurement rows within each step
 """
 
@@ -42,6 +45,7 @@ from ..errors import ConfigError, TcseError
 from ..geometry import wrap_angle
 from ..contract import (
     TRACED_PATH_KINDS,
+    SINGLE_BASE_STATION_ID,
     ClutterConfig,
     NoiseConfig,
     RunInfo,
@@ -121,6 +125,8 @@ class MeasurementModel:
     gnss : GnssConfig
     slot_s : float [s], step duration (``time_s = step * slot_s``)
     rng : numpy.random.Generator, the only source of randomness
+    station_ids : the B base stations' ids, index = ``PathTable.tx_index``; with B > 1 the
+        ``measurements`` and ``truth/paths`` records get a ``base_station`` column
 
     Notes
     -----
@@ -131,7 +137,8 @@ class MeasurementModel:
     """
 
     def __init__(self, noise: NoiseConfig, clutter: ClutterConfig, gnss: GnssConfig,
-                 slot_s: float, rng: np.random.Generator) -> None:
+                 slot_s: float, rng: np.random.Generator,
+                 station_ids: Sequence[str] = (SINGLE_BASE_STATION_ID,)) -> None:
         if not isinstance(rng, np.random.Generator):
             raise ConfigError(f"rng must be a numpy.random.Generator, got {type(rng).__name__}")
         if not (isinstance(slot_s, (int, float)) and slot_s > 0 and math.isfinite(slot_s)):
@@ -141,6 +148,10 @@ class MeasurementModel:
         self.gnss = gnss
         self.slot_s = float(slot_s)
         self.rng = rng
+        self.station_ids = tuple(str(b) for b in station_ids)
+        if not self.station_ids or len(set(self.station_ids)) != len(self.station_ids):
+            raise ConfigError(f"station_ids must be unique and at least one, got {station_ids!r}")
+        self._station_names = np.array(self.station_ids, dtype=object)
         self._bias_m: dict[str, float] = {}
         self._next_path_id = 0
         self._last_step: int | None = None
@@ -148,8 +159,8 @@ class MeasurementModel:
     @classmethod
     def from_run_info(cls, info: RunInfo, gnss: GnssConfig,
                       rng: np.random.Generator) -> "MeasurementModel":
-        """A model with the noise, clutter and slot of ``info``."""
-        return cls(info.noise, info.clutter, gnss, info.slot_s, rng)
+        """A model with the noise, clutter, slot and base stations of ``info``."""
+        return cls(info.noise, info.clutter, gnss, info.slot_s, rng, info.station_ids)
 
     @property
     def clock_bias_m(self) -> dict[str, float]:
@@ -177,8 +188,7 @@ class MeasurementModel:
             raise MeasurementInputError(
                 f"step {k}: steps must increase (previous step {last_step})")
 
-    @staticmethod
-    def _validate_rows(row_step, ids, pos, speed, heading, paths: PathTable) -> np.ndarray:
+    def _validate_rows(self, row_step, ids, pos, speed, heading, paths: PathTable) -> np.ndarray:
         """Finite states and sane paths over the whole chunk; returns rx_index as int64."""
         n = len(ids)
         for name, arr in (("position", pos), ("speed_mps", speed), ("heading_rad", heading)):
@@ -196,6 +206,14 @@ class MeasurementModel:
             i = int(np.flatnonzero((rx < 0) | (rx >= n))[0])
             raise MeasurementInputError(
                 f"path {i} has rx_index {int(rx[i])} outside the {n} vehicle rows")
+        tx = np.asarray(paths.tx_index)
+        n_bs = len(self.station_ids)
+        if len(tx) != p:
+            raise MeasurementInputError(f"paths.tx_index has {len(tx)} rows for {p} paths")
+        if p and (tx.dtype.kind not in "iu" or tx.min() < 0 or tx.max() >= n_bs):
+            i = int(np.flatnonzero((tx < 0) | (tx >= n_bs))[0]) if tx.dtype.kind in "iu" else 0
+            raise MeasurementInputError(
+                f"path {i} has tx_index {tx[i]!r} outside the {n_bs} base stations")
         kind = np.asarray(paths.kind)
         if p and (kind.min() < 0 or kind.max() >= len(TRACED_PATH_KINDS)):
             i = int(np.flatnonzero((kind < 0) | (kind >= len(TRACED_PATH_KINDS)))[0])
@@ -320,10 +338,14 @@ class MeasurementModel:
         meas_az = wrap_angle(az_global - heading[rx] + az_noise)
         meas_pol = _reflect_polar(polar + pol_noise)
 
-        # false alarms (4.)
-        fa_count = rng.poisson(clutter.false_alarm_mean, n) if n else np.zeros(0, dtype=np.int64)
+        # false alarms (4.): per vehicle row and base station
+        n_bs = len(self.station_ids)
+        fa_count = (rng.poisson(clutter.false_alarm_mean, (n, n_bs)) if n
+                    else np.zeros((0, n_bs), dtype=np.int64)).reshape(-1)
         f = int(fa_count.sum())
-        fa_rx = np.repeat(np.arange(n), fa_count)
+        fa_rx = np.repeat(np.repeat(np.arange(n), n_bs), fa_count)
+        fa_bs = np.repeat(np.tile(np.arange(n_bs), n), fa_count)
+        path_bs = np.asarray(paths.tx_index, dtype=np.int64)
         fa_toa = rng.uniform(0.0, clutter.toa_max_m, f)
         fa_az = rng.uniform(-np.pi, np.pi, f)
         fa_pol = rng.uniform(0.0, np.pi, f)
@@ -344,9 +366,11 @@ class MeasurementModel:
         m_az = np.concatenate([meas_az[det_idx], fa_az])
         m_pol = np.concatenate([meas_pol[det_idx], fa_pol])
         m_pid = np.concatenate([pid_of[det_idx], pid_of[p:]])
+        m_bs = np.concatenate([path_bs[det_idx], fa_bs]).astype(np.int64)
         keys = rng.random(len(m_rx))
         perm = np.lexsort((keys, row_step[m_rx]))
-        m_rx, m_toa, m_az, m_pol, m_pid = (a[perm] for a in (m_rx, m_toa, m_az, m_pol, m_pid))
+        m_rx, m_toa, m_az, m_pol, m_pid, m_bs = (
+            a[perm] for a in (m_rx, m_toa, m_az, m_pol, m_pid, m_bs))
         m_step = row_step[m_rx]
 
         measurements = {
@@ -358,6 +382,8 @@ class MeasurementModel:
             "polar_rad": m_pol,
             "path_id": m_pid,
         }
+        if n_bs > 1:
+            measurements["base_station"] = self._station_names[m_bs]
         odometry = {
             "step": row_step,
             "time_s": row_time,
@@ -401,6 +427,9 @@ class MeasurementModel:
                                         np.ones(f, dtype=np.int64)])[t_order],
             "path_id": path_id,
         }
+        if n_bs > 1:
+            truth_paths["base_station"] = self._station_names[
+                np.concatenate([path_bs, fa_bs])[t_order]]
         if len(chunk):
             self._last_step = int(steps[-1])
         return ChunkRecords(
@@ -410,6 +439,7 @@ class MeasurementModel:
             odometry=odometry,
             truth_vehicles=truth_vehicles,
             truth_paths=truth_paths,
+            measurement_station=m_bs,
             row_offsets=row_offsets,
             measurement_offsets=np.searchsorted(m_step, steps, side="left").tolist() + [len(m_step)],
             truth_path_offsets=np.searchsorted(row_step[t_rx], steps, side="left").tolist()
@@ -431,6 +461,7 @@ class ChunkRecords:
     slot_s : float [s]
     measurements, odometry, truth_vehicles, truth_paths : column dicts as in
         :class:`StepRecords`, over the whole chunk, rows of step ``steps[s]`` contiguous
+    measurement_station : (M,) int, base-station index of every measurement row
     row_offsets : (S + 1,) int, rows of step s in odometry / truth_vehicles
     measurement_offsets, truth_path_offsets : (S + 1,) int, rows of step s in those tables
     """
@@ -441,6 +472,7 @@ class ChunkRecords:
     odometry: dict[str, np.ndarray]
     truth_vehicles: dict[str, np.ndarray]
     truth_paths: dict[str, np.ndarray]
+    measurement_station: np.ndarray
     row_offsets: np.ndarray
     measurement_offsets: list[int]
     truth_path_offsets: list[int]
@@ -453,7 +485,8 @@ class ChunkRecords:
         a, b = int(self.row_offsets[s]), int(self.row_offsets[s + 1])
         c, d = self.measurement_offsets[s], self.measurement_offsets[s + 1]
         return build_step_input(self.steps[s], self.steps[s] * self.slot_s, self.odometry,
-                                self.measurements, slice(a, b), slice(c, d))
+                                self.measurements, slice(a, b), slice(c, d),
+                                self.measurement_station)
 
     def step_inputs(self) -> Iterator[StepInput]:
         """One :class:`StepInput` per step, in order."""

@@ -2,12 +2,15 @@
 
 from .image_source import ImageSourceTracer, RadioConfig, free_space_gain_db
 from .paths import KIND_CODES, KIND_NAMES, PathTable
+from .stations import StationTracers, trace_stations
 
 __all__ = [
     "ImageSourceTracer",
     "RadioConfig",
     "free_space_gain_db",
     "PathTable",
+    "StationTracers",
+    "trace_stations",
     "KIND_NAMES",
     "KIND_CODES",
 ]

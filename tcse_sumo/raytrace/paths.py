@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -34,6 +35,8 @@ class PathTable:
     departure_azimuth_rad, departure_polar_rad : (P,) float, world-frame direction in which
         the wave leaves the transmitter
     gain_db : (P,) float [dB], free-space loss plus reflection losses (negative)
+    tx_index : (P,) int, index of the transmitter (base station) of each path; all 0 for the
+        table of one tracer (see :func:`~tcse_sumo.raytrace.trace_stations`)
     """
 
     rx_index: np.ndarray
@@ -47,6 +50,11 @@ class PathTable:
     departure_azimuth_rad: np.ndarray
     departure_polar_rad: np.ndarray
     gain_db: np.ndarray
+    tx_index: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        if self.tx_index is None:
+            object.__setattr__(self, "tx_index", np.zeros(len(self.rx_index), dtype=np.int64))
 
     def __len__(self) -> int:
         return int(self.rx_index.shape[0])
@@ -71,7 +79,8 @@ class PathTable:
 
     @classmethod
     def concatenate(cls, tables: "list[PathTable]") -> "PathTable":
-        """Stack tables (same receiver numbering), then sort by receiver, kind and length."""
+        """Stack tables (same receiver numbering), then sort by receiver, transmitter, kind and
+        length."""
         tables = [t for t in tables if len(t)]
         if not tables:
             return cls.empty()
@@ -79,8 +88,13 @@ class PathTable:
             name: np.concatenate([getattr(t, name) for t in tables])
             for name in cls.__dataclass_fields__
         }
-        order = np.lexsort((merged["length_m"], merged["kind"], merged["rx_index"]))
+        order = np.lexsort((merged["length_m"], merged["kind"], merged["tx_index"],
+                            merged["rx_index"]))
         return cls(**{name: value[order] for name, value in merged.items()})
+
+    def with_tx_index(self, tx: int) -> "PathTable":
+        """The same paths, all from transmitter ``tx``."""
+        return dataclasses.replace(self, tx_index=np.full(len(self), int(tx), dtype=np.int64))
 
     def select(self, mask: np.ndarray) -> "PathTable":
         """Rows where ``mask`` (bool (P,) or index array) holds."""

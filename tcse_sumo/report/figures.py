@@ -284,12 +284,13 @@ def _draw_scene(ax, scene: MapScene, overlay: MapOverlay, handles: dict) -> None
         handles["newcomer: wake-up estimate"] = Line2D(
             [], [], marker="s", markerfacecolor=_C["est"], markeredgecolor="k",
             linestyle="none", markersize=6)
-    handles["base station"] = ax.scatter(*scene.base_station[:2], marker="^", s=110,
-                                         color=_C["bs"], zorder=10)
+    label = "base station" if len(scene.base_stations) == 1 else "base stations"
+    handles[label] = ax.scatter(scene.base_stations[:, 0], scene.base_stations[:, 1],
+                                marker="^", s=110, color=_C["bs"], zorder=10)
 
 
 def _extent(scene: MapScene, overlay: MapOverlay) -> tuple[float, float, float, float]:
-    pts = [scene.base_station[None, :2]]
+    pts = [scene.base_stations[:, :2]]
     pts += [lane for lane in scene.lanes] + [fp for fp in scene.buildings]
     pts += [scene.true_vts[:, :2], overlay.cvts[:, :2]]
     pts += [t.true_xy for t in overlay.trajectories]

@@ -58,7 +58,8 @@ class MapScene:
 
     Attributes
     ----------
-    base_station : (3,) float [m]
+    base_stations : (B, 3) float [m], every base station
+    station_ids : B str, their ids (the ``base_station`` column of ``truth/paths``)
     antenna_height_m : float [m]
     lanes : list of (K, 2) float [m], lane centre lines (empty without a network)
     road : shapely geometry or None, the paved area
@@ -73,7 +74,8 @@ class MapScene:
     notes : list of str, what could not be drawn and why
     """
 
-    base_station: np.ndarray
+    base_stations: np.ndarray
+    station_ids: tuple[str, ...]
     antenna_height_m: float
     lanes: list[np.ndarray]
     road: Any
@@ -84,6 +86,18 @@ class MapScene:
     planes: dict[str, tuple[np.ndarray, float]]
     paths: dict[str, np.ndarray] | None = field(repr=False)
     notes: list[str] = field(default_factory=list)
+
+    @property
+    def base_station(self) -> np.ndarray:
+        """(3,) float [m], the first base station (the one of single-station estimators)."""
+        return self.base_stations[0]
+
+    def station_of(self, ident: str) -> np.ndarray:
+        """(3,) float [m], the base station of id ``ident`` (the first when unknown)."""
+        try:
+            return self.base_stations[self.station_ids.index(str(ident))]
+        except ValueError:
+            return self.base_stations[0]
 
 
 @dataclass(frozen=True)
@@ -341,7 +355,7 @@ def load_scene(run_dir: str | Path, matched_surfaces: Sequence[str] = ()) -> Map
         notes.append("true virtual transmitters and radio paths not drawn: no truth/paths "
                      "table (the batch may have dropped it)")
     return MapScene(
-        base_station=np.asarray(info.base_station, dtype=float),
+        base_stations=info.station_positions, station_ids=info.station_ids,
         antenna_height_m=info.antenna_height_m,
         lanes=list(lanes), road=road, buildings=footprints, facades=facades,
         reflecting=frozenset(r for r in reflecting if r in facades), true_vts=vts,
@@ -357,8 +371,9 @@ def _true_paths(scene: MapScene, vehicle: str, step: int, pos: np.ndarray) -> li
     rows = np.flatnonzero((p["step"] == step) & (p["vehicle"] == vehicle))
     out = []
     for i in rows:
+        bs = scene.station_of(p["base_station"][i]) if "base_station" in p else scene.base_station
         if p["kind"][i] == "los":
-            out.append(np.stack([pos, scene.base_station]))
+            out.append(np.stack([pos, bs]))
             continue
         plane = scene.planes.get(str(p["surface"][i]))
         vt = np.array([p["vt_x"][i], p["vt_y"][i], p["vt_z"][i]])
@@ -366,7 +381,7 @@ def _true_paths(scene: MapScene, vehicle: str, step: int, pos: np.ndarray) -> li
             continue
         point, t = segment_plane_intersection(pos, vt, plane[0], np.float64(plane[1]))
         if np.isfinite(t):
-            out.append(np.stack([pos, point, scene.base_station]))
+            out.append(np.stack([pos, point, bs]))
     return out
 
 

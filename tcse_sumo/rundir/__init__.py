@@ -43,6 +43,7 @@ from .run import (
 from .schema import (
     ESTIMATES,
     ESTIMATES_STEM,
+    BASE_STATION_COLUMN,
     EXTRA_COLUMN_KINDS,
     MAP_FILE,
     MAP_HISTORY_FILE,
@@ -80,6 +81,7 @@ __all__ = [
     "TRUTH_VEHICLES",
     "TRUTH_PATHS",
     "ESTIMATES",
+    "BASE_STATION_COLUMN",
     "EXTRA_COLUMN_KINDS",
     # tables
     "TableWriter",

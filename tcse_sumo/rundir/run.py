@@ -18,12 +18,12 @@ from typing import Any, NamedTuple
 import numpy as np
 import tomli_w
 
-from .. import __version__
 from ..configtools import load_json, load_toml, to_mapping
 from ..contract import PATH_KINDS, RunInfo, StepInput, build_step_input, readonly_array
 from ..errors import ConfigError, RunFormatError
 from .jsonfields import entry_id, points
 from .schema import (
+    BASE_STATION_COLUMN,
     MEASUREMENTS,
     MEASUREMENTS_STEM,
     ODOMETRY,
@@ -77,18 +77,10 @@ def read_run_info(run_dir: str | Path) -> RunInfo:
         ``[vehicles].antenna_height_m``) or section is missing or is not a table, or both
         ``[base_station]`` and ``[[base_stations]]`` are given
     ConfigError
-        a value has the wrong type or range (the message names file and key), or the run has
-        several base stations (the estimators of this version take one)
+        a value has the wrong type or range (the message names file and key)
     """
     path = Path(run_dir) / SCENARIO_FILE
-    info = RunInfo.from_toml_dict(load_toml(path), str(path))
-    if info.base_station is None:
-        ids = [b.id for b in info.base_stations]
-        raise ConfigError(
-            f"{path}: [[base_stations]] lists {len(ids)} base stations {ids}; the estimators "
-            f"of tcse_sumo {__version__} take one base station"
-        )
-    return info
+    return RunInfo.from_toml_dict(load_toml(path), str(path))
 
 
 #: The two forms of the base station section(s) of scenario.toml.
@@ -150,12 +142,15 @@ def write_scenario_toml(
 class RunTablesWriter:
     """The four simulator tables of a run directory, written step by step.
 
-    ``measurements`` and ``truth/paths`` get the declared extra int column ``path_id``.
+    ``measurements`` and ``truth/paths`` get the declared extra int column ``path_id``, and
+    with several base stations the contract column ``base_station``.
 
     Parameters
     ----------
     run_dir : the run directory
     fmt : ``"parquet"`` or ``"csv"``
+    several_stations : the run has more than one base station (every ``measurements`` and
+        ``truth/paths`` batch must then carry a ``base_station`` column)
 
     Examples
     --------
@@ -165,9 +160,9 @@ class RunTablesWriter:
     """
 
     def __init__(self, run_dir: str | Path, fmt: str = "parquet",
-                 flush_rows: int = 100_000) -> None:
+                 flush_rows: int = 100_000, several_stations: bool = False) -> None:
         run_dir = Path(run_dir)
-        pid = {"path_id": "int"}
+        pid = {**({BASE_STATION_COLUMN: "str"} if several_stations else {}), "path_id": "int"}
         self.measurements = TableWriter(run_dir / MEASUREMENTS_STEM, MEASUREMENTS, fmt,
                                         extra_schema=pid, flush_rows=flush_rows)
         self.odometry = TableWriter(run_dir / ODOMETRY_STEM, ODOMETRY, fmt,
@@ -210,6 +205,8 @@ class RunData:
     run_dir : Path
     info : RunInfo
     measurements : dict column -> (M,) array (contract columns), stably sorted by step
+    measurement_station : (M,) int, the base-station index (into ``info.base_stations``) of
+        every measurement row, in the order of ``measurements``
     odometry : dict column -> (R,) array (contract columns), stably sorted by step
     steps : (S,) int, the steps present in odometry, increasing
     odometry_offsets, measurement_offsets : (S + 1,) int, step s occupies rows
@@ -220,6 +217,7 @@ class RunData:
     info: RunInfo
     measurements: dict[str, np.ndarray]
     odometry: dict[str, np.ndarray]
+    measurement_station: np.ndarray
     steps: np.ndarray
     odometry_offsets: np.ndarray
     measurement_offsets: np.ndarray
@@ -239,7 +237,8 @@ class RunData:
         for s, step in enumerate(self.steps):
             a, b = int(self.odometry_offsets[s]), int(self.odometry_offsets[s + 1])
             c, d = int(self.measurement_offsets[s]), int(self.measurement_offsets[s + 1])
-            yield build_step_input(step, odo["time_s"][a], odo, meas, slice(a, b), slice(c, d))
+            yield build_step_input(step, odo["time_s"][a], odo, meas, slice(a, b), slice(c, d),
+                                   self.measurement_station)
 
 
 def _check_steps(table: Mapping[str, np.ndarray], path: Path, slot_s: float) -> None:
@@ -264,20 +263,31 @@ def load_run(run_dir: str | Path) -> RunData:
 
     Checks (besides :func:`~tcse_sumo.rundir.read_table`'s): steps >= 0 and ``time_s == step
     * slot_s`` (1e-6 relative); (step, vehicle) unique in odometry; GNSS x and y both present
-    or both NaN; every measurement row's (step, vehicle) has an odometry row.
+    or both NaN; every measurement row's (step, vehicle) has an odometry row; the
+    ``base_station`` column is present when scenario.toml lists several base stations, and
+    names one of them.
 
     Raises
     ------
     RunFormatError
         naming the file, column and first offending data row
     ConfigError
-        a bad value in scenario.toml, or several base stations (see :func:`read_run_info`)
+        a bad value in scenario.toml (see :func:`read_run_info`)
     """
     run_dir = Path(run_dir)
     info = read_run_info(run_dir)
     meas_path = resolve_table(run_dir / MEASUREMENTS_STEM)
     odo_path = resolve_table(run_dir / ODOMETRY_STEM)
-    meas = read_table(meas_path, MEASUREMENTS)
+    has_station = BASE_STATION_COLUMN in table_columns(meas_path)
+    if len(info.base_stations) > 1 and not has_station:
+        raise RunFormatError(
+            f"{meas_path}: missing column {BASE_STATION_COLUMN!r}, required because "
+            f"{run_dir / SCENARIO_FILE} lists {len(info.base_stations)} base stations "
+            f"{list(info.station_ids)}")
+    meas = read_table(meas_path, MEASUREMENTS, (BASE_STATION_COLUMN,) if has_station else ())
+    station = (info.station_index(meas.pop(BASE_STATION_COLUMN),
+                                  f"{meas_path}: column {BASE_STATION_COLUMN!r}")
+               if has_station else np.zeros(len(meas["step"]), np.int64))
     odo = read_table(odo_path, ODOMETRY)
     _check_steps(odo, odo_path, info.slot_s)
     _check_steps(meas, meas_path, info.slot_s)
@@ -306,13 +316,14 @@ def load_run(run_dir: str | Path) -> RunData:
     meas_order = np.argsort(meas["step"], kind="stable")
     odo = {k: readonly_array(v[odo_order], v.dtype) for k, v in odo.items()}
     meas = {k: readonly_array(v[meas_order], v.dtype) for k, v in meas.items()}
+    station = readonly_array(station[meas_order], np.int64)
     steps, first = np.unique(odo["step"], return_index=True)
     odo_offsets = np.append(first, len(odo["step"])).astype(np.int64)
     meas_offsets = np.append(
         np.searchsorted(meas["step"], steps, side="left"), len(meas["step"])
     ).astype(np.int64)
-    return RunData(run_dir, info, meas, odo, readonly_array(steps, np.int64), odo_offsets,
-                   meas_offsets)
+    return RunData(run_dir, info, meas, odo, station, readonly_array(steps, np.int64),
+                   odo_offsets, meas_offsets)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -342,7 +353,8 @@ def read_truth(run_dir: str | Path) -> TruthTables:
     run_dir = Path(run_dir)
     veh = read_truth_vehicles(run_dir)
     paths_stem = run_dir / TRUTH_PATHS_STEM
-    extra = ("path_id",) if "path_id" in table_columns(paths_stem) else ()
+    present = table_columns(paths_stem)
+    extra = tuple(c for c in ("path_id", BASE_STATION_COLUMN) if c in present)
     paths = read_table(paths_stem, TRUTH_PATHS, extra)
     path = resolve_table(paths_stem)
     bad_kind = ~np.isin(paths["kind"].astype(str), np.array(PATH_KINDS))

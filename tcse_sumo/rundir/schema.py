@@ -40,6 +40,7 @@ __all__ = [
     "TABLE_FORMATS",
     "KINDS",
     "MEASUREMENTS",
+    "BASE_STATION_COLUMN",
     "ODOMETRY",
     "TRUTH_VEHICLES",
     "TRUTH_PATHS",
@@ -104,8 +105,13 @@ ESTIMATES: Mapping[str, str] = MappingProxyType({
     "x": "float_or_nan", "y": "float_or_nan", "clock_bias_m": "float_or_nan",
     "source": "str",
 })
-#: Kinds of known extra (non-contract) columns; used to validate them when requested.
-EXTRA_COLUMN_KINDS: Mapping[str, str] = MappingProxyType({"path_id": "int"})
+#: The contract column naming a row's base station (``measurements``, ``truth/paths``):
+#: required with several base stations, optional with one.
+BASE_STATION_COLUMN = "base_station"
+#: Kinds of known extra (non-contract, or optional) columns; used to validate them when
+#: requested.
+EXTRA_COLUMN_KINDS: Mapping[str, str] = MappingProxyType({"path_id": "int",
+                                                          BASE_STATION_COLUMN: "str"})
 
 #: String columns that must not hold the empty string.
 _NONEMPTY_STR = frozenset({"vehicle"})

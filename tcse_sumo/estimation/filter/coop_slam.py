@@ -32,7 +32,7 @@ from typing import Protocol
 import numpy as np
 
 from ...contract import RunInfo, StepInput
-from ..base import Estimator, MapEstimate, StepEstimate
+from ..base import Estimator, MapEstimate, StepEstimate, single_base_station
 from .associator import (
     Association, BpAssociator, MemoryVisibility, VisibilityModel, VtView, cvt_moments,
 )
@@ -251,6 +251,7 @@ class CoopSlam(Estimator):
     def __init__(self, info: RunInfo, rng: np.random.Generator,
                  config: CoopSlamConfig | None = None) -> None:
         super().__init__(info, rng)
+        single_base_station(info, self.name)
         config = config or CoopSlamConfig()
         if not self.share:  # one vehicle's VTs make a CVT: record the setting that is used
             config = dataclasses.replace(config, initiation=dataclasses.replace(

@@ -18,6 +18,7 @@ from collections.abc import Callable
 import numpy as np
 
 from ...contract import RunInfo
+from ..base import single_base_station
 from ..gaussian import (
     chol3, inv3, predict_measurement, quad_form_sym, vehicle_jacobian, wrap_residual, wrap_small,
 )
@@ -45,7 +46,7 @@ class RadioGeometry:
         self.noise = NoiseModel.from_noise(info.noise)
         self.R = np.diag([self.noise.sigma_toa_m, self.noise.sigma_azimuth_rad,
                           self.noise.sigma_polar_rad]) ** 2  # eq. (8)
-        self.bs = np.asarray(info.base_station, dtype=float)
+        self.bs = single_base_station(info, "radio geometry")
         self.antenna_height_m = float(info.antenna_height_m)
 
     def antenna(self, xyb: np.ndarray) -> np.ndarray:
