@@ -188,8 +188,7 @@ class _EstimatorSink:
         }, indent=1) + "\n")
         self.writer = EstimatesWriter(self.out_dir, fmt, flush_rows=flush_rows)
         self.steps = 0
-        has_map = type(estimator).current_map is not Estimator.current_map
-        self.map_every_steps = map_every_steps if has_map else 0
+        self.map_every_steps = map_every_steps if estimator.has_map else 0
         (self.out_dir / MAP_HISTORY_FILE).unlink(missing_ok=True)
         self._seen: set[str] = set()
 

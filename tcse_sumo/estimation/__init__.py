@@ -12,6 +12,7 @@ from ..errors import ConfigError
 from ..contract import SOURCES, RunInfo
 from .base import Estimator, MapEstimate, StepEstimate
 from .dead_reckoning import DeadReckoning
+from .frame import LocalFrame, LocalFrameEstimator, local_origin
 from .filter import ChannelSlam, CoopSlam, CoopSlamConfig
 from .tcse import Tcse, TcseConfig
 
@@ -65,7 +66,8 @@ def method_options(tables: Mapping[str, Any], method: str, where: str = "[estima
 
 def make_estimator(method: str, info: RunInfo, rng: np.random.Generator,
                    options: Mapping[str, Any] | None = None) -> Estimator:
-    """Instantiate the estimator registered as ``method``.
+    """Instantiate the estimator registered as ``method``, in the run's local frame
+    (:mod:`~tcse_sumo.estimation.frame`: inputs and outputs stay in the world frame).
 
     Parameters
     ----------
@@ -77,9 +79,14 @@ def make_estimator(method: str, info: RunInfo, rng: np.random.Generator,
     """
     cls = check_method(method, "--method")
     options = dict(options or {})
+    frame = LocalFrame(local_origin(info))
+    local = frame.info(info)
     if cls.config_class is None:
         if options:
             raise ConfigError(f"[estimator.{method}]: method {method!r} takes no options, "
                               f"got {', '.join(sorted(options))}")
-        return cls(info, rng)
-    return cls(info, rng, from_mapping(cls.config_class, options, f"[estimator.{method}]"))
+        inner = cls(local, rng)
+    else:
+        inner = cls(local, rng, from_mapping(cls.config_class, options, f"[estimator.{method}]"))
+    # every estimator runs in the local frame (frame.py); at origin 0 it is the estimator itself
+    return inner if frame.is_identity else LocalFrameEstimator(inner, info, frame)

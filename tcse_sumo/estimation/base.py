@@ -102,6 +102,11 @@ class Estimator(ABC):
     def step(self, inp: StepInput) -> StepEstimate:
         """Consume one step of odometry and measurements; return the estimates of that step."""
 
+    @property
+    def has_map(self) -> bool:
+        """Whether the method estimates a map (it overrides :meth:`current_map`)."""
+        return type(self).current_map is not Estimator.current_map
+
     def current_map(self) -> MapEstimate:
         """The map estimated so far (a snapshot; the run goes on). Methods without a map return
         an empty one."""

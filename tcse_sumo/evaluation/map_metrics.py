@@ -77,7 +77,8 @@ def map_metrics(map_doc: dict, surfaces: list[dict], true_vts: np.ndarray, bs: n
     Returns
     -------
     dict with per-reflector and mean image-point, normal-angle, offset and edge errors (each
-    reflector matched to the true surface whose image point is nearest) and the GOSPA of the
+    reflector matched to the true surface whose image point is nearest; the offset error is
+    the distance of the true surface's centre from the estimated plane) and the GOSPA of the
     CVT map (c and p stated)
     """
     truth = []
@@ -101,7 +102,9 @@ def map_metrics(map_doc: dict, surfaces: list[dict], true_vts: np.ndarray, bs: n
         reflectors.append({
             "id": s["id"], "surface": tid, "image_point_error_m": float(dist[j]),
             "normal_error_deg": float(np.degrees(np.arccos(np.clip(n @ tn, -1.0, 1.0)))),
-            "offset_error_m": float(abs(d - td)),
+            # the estimated plane's distance from the true facade's centre: |d - d_true| when
+            # the normals agree, and independent of where the world origin is
+            "offset_error_m": float(abs(n @ poly.mean(axis=0) + d)),
             "edge_error_m": _edge_error(edge, poly, tn, td) if len(edge) else float("nan"),
         })
 
