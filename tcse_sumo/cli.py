@@ -131,6 +131,10 @@ def _print_metrics(metrics) -> None:
     for src, s in metrics.position_error_by_source_m.items():
         print(f"{'  position, ' + src:<26}{s.median:>10.3f}{s.mean:>10.3f}{s.p90:>10.3f}"
               f"{s.rmse:>10.3f}{s.count:>10d}")
+    s = metrics.position_error_covered_m
+    if s is not None and s.count:
+        print(f"{'  position, with paths':<26}{s.median:>10.3f}{s.mean:>10.3f}{s.p90:>10.3f}"
+              f"{s.rmse:>10.3f}{s.count:>10d}")
     wake = metrics.wakeup
     if wake.get("newcomers_without_fix"):
         sync = metrics.clock_bias_error_by_source_m.get("wakeup")
@@ -139,6 +143,12 @@ def _print_metrics(metrics) -> None:
               + (f"; sync error median {sync.median:.3f} m" if sync else ""))
     print(f"coverage {metrics.coverage:.3f} of vehicle-steps, {metrics.vehicles} vehicles"
           + (f" (first {metrics.skip_vehicles} skipped)" if metrics.skip_vehicles else ""))
+    radio = metrics.radio_coverage
+    if radio:
+        stations = radio.get("by_station", {})
+        print(f"radio coverage {radio['covered_share']:.3f} of vehicle-steps have a detected path"
+              + (" (" + ", ".join(f"{b} {v:.3f}" for b, v in stations.items()) + ")"
+                 if len(stations) > 1 else ""))
 
 
 def _print_simulation(sim) -> None:

@@ -25,7 +25,14 @@ import numpy as np
 from .configtools import to_mapping
 from .errors import ConfigError, InputFileError
 from .estimation import Estimator, make_estimator
-from .evaluation import Metrics, compute_metrics, match_estimates, write_errors, write_metrics
+from .evaluation import (
+    Metrics,
+    compute_metrics,
+    match_estimates,
+    path_coverage,
+    write_errors,
+    write_metrics,
+)
 from .evaluation.map_metrics import map_metrics
 from .measurements import MeasurementModel
 from .raytrace import KIND_NAMES, StationTracers
@@ -426,11 +433,21 @@ def evaluate(run_dir: str | Path, est_dir: str | Path, skip_vehicles: int = 0) -
     run_dir, est_dir = Path(run_dir), Path(est_dir)
     truth_vehicles = read_truth_vehicles(run_dir)
     est = read_estimates(est_dir)
+    info = read_run_info(run_dir)
+    truth_paths = _truth_paths(run_dir)
+    covered = by_station = None
+    if truth_paths is not None:
+        covered, by_station = path_coverage(truth_vehicles, truth_paths, info.station_ids)
+        for b, heard in by_station.items():
+            if len(heard) and not heard.any():
+                log.warning("%s: base station %r covers no vehicle-step (no detected path from "
+                            "it in truth/paths)", run_dir, b)
     matched = match_estimates(truth_vehicles, est)
-    metrics = compute_metrics(truth_vehicles, est, skip_vehicles=skip_vehicles, matched=matched)
+    metrics = compute_metrics(truth_vehicles, est, skip_vehicles=skip_vehicles, matched=matched,
+                              covered=covered, covered_by_station=by_station)
     write_errors(est_dir, matched, fmt=resolve_table(est_dir / ESTIMATES_STEM).suffix[1:])
     extra = dict(metrics.extra)
-    judge = _map_judge(run_dir, est_dir)
+    judge = _map_judge(run_dir, info, truth_paths)
     if judge is not None:
         if (est_dir / "map.json").is_file():
             doc = read_map_json(est_dir / "map.json")
@@ -449,19 +466,22 @@ def evaluate(run_dir: str | Path, est_dir: str | Path, skip_vehicles: int = 0) -
     return metrics
 
 
-def _map_judge(run_dir: Path, est_dir: Path):
-    """A function map document -> map metrics, or None when the run lacks the truth to judge."""
-    if not (run_dir / "truth" / "surfaces.json").is_file():
-        return None
+def _truth_paths(run_dir: Path) -> dict[str, np.ndarray] | None:
+    """``truth/paths`` of a run, or None when the run has none (a batch may drop it)."""
     try:
-        _, paths = read_truth(run_dir)
+        return read_truth(run_dir).paths
     except InputFileError:
+        return None
+
+
+def _map_judge(run_dir: Path, info, paths: dict[str, np.ndarray] | None):
+    """A function map document -> map metrics, or None when the run lacks the truth to judge."""
+    if paths is None or not (run_dir / "truth" / "surfaces.json").is_file():
+        return None
+    if info.base_station is None:  # the estimators' maps are of one base station (yet)
         return None
     sel = (paths["kind"] != "los") & (paths["kind"] != "clutter") & (paths["detected"] == 1)
     vts = np.unique(np.round(np.c_[paths["vt_x"], paths["vt_y"], paths["vt_z"]][sel], 6), axis=0)
-    info = read_run_info(run_dir)
-    if info.base_station is None:  # the estimators' maps are of one base station (yet)
-        return None
     surfaces = read_surfaces_json(run_dir)
     bs = np.asarray(info.base_station)
     return lambda doc: map_metrics(doc, surfaces, vts, bs)

@@ -251,3 +251,20 @@ def test_station_column_errors(tmp_path):
         """), "[base_station]\nposition = [0.0, 0.0, 10.0]\n")
     assert len(list(load_run(one).iter_steps())) == 2
     assert isinstance(load_run(one).info, RunInfo)
+
+
+def test_coverage_aware_evaluation(multi_run, tmp_path, caplog):
+    run_dir, sim = multi_run
+    estimate(run_dir, tmp_path / "dr", method="dead-reckoning")
+    with caplog.at_level("WARNING"):
+        metrics = evaluate(run_dir, tmp_path / "dr")
+    radio = metrics.radio_coverage
+    # the vehicle-steps with a detected path: the "west" and "east" ones (p_d = 1), never "far"
+    assert radio["by_station"]["far"] == 0.0
+    assert 0 < radio["by_station"]["east"] <= radio["covered_share"] <= 1.0
+    assert radio["covered_share"] >= max(radio["by_station"].values())
+    assert "base station 'far' covers no vehicle-step" in caplog.text
+    covered = metrics.position_error_covered_m
+    assert 0 < covered.count <= metrics.position_error_m.count
+    shares = sim.to_dict()["coverage"]
+    assert radio["covered_share"] == pytest.approx(1.0 - shares["0"])

@@ -6,6 +6,7 @@ from .metrics import (
     ErrorStats,
     Metrics,
     compute_metrics,
+    path_coverage,
     match_estimates,
     read_errors,
     summary_row,
@@ -13,5 +14,5 @@ from .metrics import (
     write_metrics,
 )
 
-__all__ = ["gospa", "map_metrics", "plane_of_polygon", "ErrorStats", "Metrics", "compute_metrics", "match_estimates",
+__all__ = ["gospa", "map_metrics", "plane_of_polygon", "ErrorStats", "Metrics", "compute_metrics", "path_coverage", "match_estimates",
            "write_metrics", "ERRORS", "write_errors", "read_errors", "summary_row"]

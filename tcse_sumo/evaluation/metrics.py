@@ -13,7 +13,7 @@ from ..rundir import TableWriter, read_table, resolve_table
 
 __all__ = [
     "ErrorStats", "Metrics", "match_estimates", "compute_metrics", "wakeup_summary", "write_metrics",
-    "ERRORS", "write_errors", "read_errors", "summary_row",
+    "ERRORS", "write_errors", "read_errors", "summary_row", "path_coverage",
 ]
 
 
@@ -62,6 +62,11 @@ class Metrics:
         how many, how many were woken up, the share woken within 1 s and the median latency
     skip_vehicles : vehicles entering first that were excluded (the paper's convergence point)
     vehicles : vehicles evaluated
+    radio_coverage : share of the evaluated vehicle-steps with at least one detected path
+        (from ``truth/paths``; NaN when the run has none), and ``by_station`` the share with
+        at least one detected path from each base station
+    position_error_covered_m, clock_bias_error_covered_m : the errors over those vehicle-steps
+        only (the radio estimators cannot do better than dead reckoning elsewhere)
     """
 
     position_error_m: ErrorStats
@@ -73,6 +78,9 @@ class Metrics:
     wakeup: dict = field(default_factory=dict)
     skip_vehicles: int = 0
     vehicles: int = 0
+    radio_coverage: dict = field(default_factory=dict)
+    position_error_covered_m: ErrorStats | None = None
+    clock_bias_error_covered_m: ErrorStats | None = None
     extra: dict = field(default_factory=dict)
 
     def to_dict(self) -> dict:
@@ -171,8 +179,39 @@ def wakeup_summary(m: dict[str, np.ndarray], keep: np.ndarray) -> dict:
     }
 
 
+def path_coverage(truth: dict, paths: dict, station_ids: tuple[str, ...]
+                  ) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    """Which vehicle-steps received a detected path, from any and from each base station.
+
+    Parameters
+    ----------
+    truth : columns of ``truth/vehicles`` (step, vehicle), R rows
+    paths : columns of ``truth/paths`` (step, vehicle, kind, detected, and ``base_station``
+        when the run has several)
+    station_ids : the run's base stations (``RunInfo.station_ids``)
+
+    Returns
+    -------
+    covered : (R,) bool, at least one detected traced path (false alarms do not count)
+    by_station : {id: (R,) bool}, at least one detected traced path from that base station
+    """
+    t_vehicle = np.asarray(truth["vehicle"]).astype(str)
+    p_vehicle = np.asarray(paths["vehicle"]).astype(str)
+    names, codes = np.unique(np.concatenate([t_vehicle, p_vehicle]), return_inverse=True)
+    n = max(names.size, 1)
+    t_key = np.asarray(truth["step"], np.int64) * n + codes[:t_vehicle.size]
+    p_key = np.asarray(paths["step"], np.int64) * n + codes[t_vehicle.size:]
+    real = (np.asarray(paths["detected"]) == 1) & (np.asarray(paths["kind"]).astype(str) != "clutter")
+    station = (np.asarray(paths["base_station"]).astype(str) if "base_station" in paths
+               else np.full(p_key.size, station_ids[0]))
+    covered = np.isin(t_key, p_key[real])
+    by_station = {b: np.isin(t_key, p_key[real & (station == b)]) for b in station_ids}
+    return covered, by_station
+
+
 def compute_metrics(truth: dict, est: dict, skip_vehicles: int = 0,
-                    matched: dict | None = None) -> Metrics:
+                    matched: dict | None = None, covered: np.ndarray | None = None,
+                    covered_by_station: dict[str, np.ndarray] | None = None) -> Metrics:
     """Position and clock-bias error statistics of ``est`` against ``truth``.
 
     Parameters
@@ -180,9 +219,21 @@ def compute_metrics(truth: dict, est: dict, skip_vehicles: int = 0,
     truth, est : column dicts (see :func:`match_estimates`)
     skip_vehicles : exclude the first vehicles to enter (e.g. 300, the paper's convergence point)
     matched : ``match_estimates(truth, est)`` when the caller already has it
+    covered, covered_by_station : :func:`path_coverage` of the truth rows (None: the run has
+        no ``truth/paths``; the covered statistics are left out)
     """
     m = match_estimates(truth, est) if matched is None else matched
     keep = m["vehicle_index"] >= skip_vehicles
+    radio: dict = {}
+    err_cov = bias_cov = None
+    if covered is not None:
+        cov = np.asarray(covered, dtype=bool)[keep]
+        radio = {"covered_share": float(cov.mean()) if cov.size else float("nan"),
+                 "by_station": {b: float(np.asarray(c, bool)[keep].mean()) if cov.size
+                                else float("nan")
+                                for b, c in (covered_by_station or {}).items()}}
+        err_cov = ErrorStats.of(m["error_m"][keep][cov])
+        bias_cov = ErrorStats.of(m["bias_error_m"][keep][cov])
     err = m["error_m"][keep]
     bias = m["bias_error_m"][keep]
     source = m["source"][keep]
@@ -202,6 +253,9 @@ def compute_metrics(truth: dict, est: dict, skip_vehicles: int = 0,
         wakeup=wakeup_summary(m, keep),
         skip_vehicles=int(skip_vehicles),
         vehicles=int(np.unique(m["vehicle"][keep]).size),
+        radio_coverage=radio,
+        position_error_covered_m=err_cov,
+        clock_bias_error_covered_m=bias_cov,
     )
 
 
@@ -250,6 +304,8 @@ def summary_row(metrics: dict, simulation: dict | None = None) -> dict[str, floa
     Columns
     -------
     position_{median,mean,p90,rmse}_m, bias_{median,mean,p90,rmse}_m : error statistics
+    position_covered_{median,mean,p90}_m, bias_covered_{median,mean,p90}_m : the same over the
+    vehicle-steps with at least one detected path; radio_coverage : their share
     coverage, vehicles, skip_vehicles
     wakeup_newcomers, wakeup_woken, wakeup_success_rate, wakeup_share_1s, wakeup_latency_s,
     wakeup_{position,sync}_{median,mean,p90}_m : wake-up of newcomers without GNSS
@@ -267,6 +323,12 @@ def summary_row(metrics: dict, simulation: dict | None = None) -> dict[str, floa
         stats = metrics.get(key) or {}
         for stat in ("median", "mean", "p90", "rmse"):
             row[f"{prefix}_{stat}_m"] = num(stats.get(stat))
+    for prefix, key in (("position_covered", "position_error_covered_m"),
+                        ("bias_covered", "clock_bias_error_covered_m")):
+        stats = metrics.get(key) or {}
+        for stat in ("median", "mean", "p90"):
+            row[f"{prefix}_{stat}_m"] = num(stats.get(stat))
+    row["radio_coverage"] = num((metrics.get("radio_coverage") or {}).get("covered_share"))
     row["coverage"] = num(metrics.get("coverage"))
     row["vehicles"] = num(metrics.get("vehicles"))
     row["skip_vehicles"] = num(metrics.get("skip_vehicles"))

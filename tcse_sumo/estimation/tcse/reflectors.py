@@ -16,7 +16,7 @@ from typing import Literal
 
 import numpy as np
 
-from ...configtools import check_min_int, check_positive, check_probability
+from ...configtools import check_choice, check_min_int, check_positive, check_probability
 from ...errors import ConfigError
 from ...geometry import reflect_points, wrap_angle
 from ..gaussian import wrap_small
@@ -58,6 +58,9 @@ class MappingConfig:
         criterion of eq. 32, whose literal form under-reaches in sectors spanning a corner)
     edge_every_steps : the edges (and the density factor) are re-estimated this often
     element_gate_m : reflecting elements farther than this from the current plane are ignored
+    plane_anchor : where a plane's offset is measured from: ``"facade"`` (the point where the
+        reflector was founded, on its facade: a step's effect is independent of the frame's
+        origin) or ``"origin"`` (the frame's origin, the paper's n.x + d = 0)
     """
 
     enabled: bool = True
@@ -74,8 +77,10 @@ class MappingConfig:
     edge_quantile: float = 0.98
     edge_every_steps: int = 50
     element_gate_m: float = 1.0
+    plane_anchor: Literal["facade", "origin"] = "origin"
 
     def __post_init__(self) -> None:
+        check_choice(self, "plane_anchor", ("facade", "origin"))
         check_min_int(self, 0, "reflector_min_observations", "min_elements")
         check_min_int(self, 3, "edge_directions")
         check_min_int(self, 1, "edge_every_steps")
@@ -156,7 +161,9 @@ def image_points(reflectors: list, bs: np.ndarray) -> np.ndarray:
     if not reflectors:
         return np.zeros((0, 3))
     w = np.array([r.w for r in reflectors])
-    return reflect_points(bs, plane_normal(w[:, 0], w[:, 1]), w[:, 2])
+    n = plane_normal(w[:, 0], w[:, 1])
+    anchor = np.array([r.anchor for r in reflectors])
+    return reflect_points(bs, n, w[:, 2] - np.einsum("ld,ld->l", n, anchor))
 
 
 def reflective_probabilities(reflectors: list, antenna: np.ndarray, bs: np.ndarray,
@@ -231,7 +238,10 @@ class Reflector:
 
     Attributes
     ----------
-    w : (3,) float, (theta, phi, d) of sin(phi)cos(theta) x + sin(phi)sin(theta) y + cos(phi) z + d = 0
+    w : (3,) float, (theta, phi, delta): the plane n . (x - anchor) + delta = 0 with n =
+        (sin(phi)cos(theta), sin(phi)sin(theta), cos(phi)); its offset d = delta - n . anchor
+    anchor : (3,) float [m], the point the offset is measured from (fixed; 0: the paper's
+        n.x + d = 0)
     z_ftrl, n_ftrl : FTRL state per coordinate (eq. 30)
     points : (H, 3) recent reflecting points (for the edge); count : H_l, elements seen
     edge : (V, 3) edge points Gamma_l (empty until estimated)
@@ -243,6 +253,7 @@ class Reflector:
     w: np.ndarray
     config: MappingConfig
     offset_scale: float = 0.2 / float(np.deg2rad(1.0))
+    anchor: np.ndarray = field(default_factory=lambda: np.zeros(3))
     z_ftrl: np.ndarray = field(default=None)
     n_ftrl: np.ndarray = field(default_factory=lambda: np.zeros(3))
     _points: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
@@ -298,11 +309,14 @@ class Reflector:
     @classmethod
     def from_cvt(cls, cvt: np.ndarray, bs: np.ndarray, config: MappingConfig,
                  offset_scale: float) -> "Reflector":
-        """Start from the perpendicular bisector of the base station and the CVT."""
+        """Start from the perpendicular bisector of the base station and the CVT (anchored at
+        their midpoint with ``plane_anchor = "facade"``)."""
         n = (bs - cvt) / np.linalg.norm(bs - cvt)
-        d = -float(n @ (0.5 * (bs + cvt)))
+        mid = 0.5 * (bs + cvt)
+        anchor = mid if config.plane_anchor == "facade" else np.zeros(3)
+        d = -float(n @ (mid - anchor))
         w = np.array([np.arctan2(n[1], n[0]), np.arccos(np.clip(n[2], -1, 1)), d])
-        return cls(w=w, config=config, offset_scale=offset_scale)
+        return cls(w=w, config=config, offset_scale=offset_scale, anchor=anchor)
 
     @property
     def normal(self) -> np.ndarray:
@@ -313,7 +327,8 @@ class Reflector:
 
     @property
     def offset(self) -> float:
-        return float(self.w[2])
+        """d of the plane n.x + d = 0 (frame coordinates)."""
+        return float(self.w[2] - self.normal @ self.anchor)
 
     def image_point(self, bs: np.ndarray) -> np.ndarray:
         """R_l, the base station mirrored about the plane (eq. 4); cached until w changes."""
@@ -416,13 +431,14 @@ def learn_many(reflectors: list, which: np.ndarray, points: np.ndarray, theta_ba
     n = np.stack([sp * ct, sp * st, cp], -1)  # (K, 3), plane_normal
     dn_dth = np.stack([-sp * st, sp * ct, np.zeros_like(th)], -1)
     dn_dph = np.stack([cp * ct, cp * st, -sp], -1)
-    r = np.einsum("ad,ad->a", points, n[pos]) + d[pos]  # point-to-plane residuals
+    rel = points - np.array([x.anchor for x in refl])[pos]  # elements relative to the anchors
+    r = np.einsum("ad,ad->a", rel, n[pos]) + d[pos]  # point-to-plane residuals
     gate = np.array([x.config.element_gate_m for x in refl])[pos]
     ok = np.all(np.isfinite(points), axis=1) & (np.abs(r) < gate)
     lam = np.array([x.lambda_ref for x in refl])
     # per-reflector sums over its elements in one product: sum r p (3), sum r, and the sums of
     # the angle residuals; d r / d theta = p . dn/dtheta, so sum r (p . dn) = (sum r p) . dn
-    feats = np.concatenate([r[:, None] * points, r[:, None], wrap_angle(th[pos] - theta_bar)[:, None],
+    feats = np.concatenate([r[:, None] * rel, r[:, None], wrap_angle(th[pos] - theta_bar)[:, None],
                             (ph[pos] - phi_bar)[:, None]], axis=1)  # (A, 6)
     feats = np.where(ok[:, None], feats, 0.0)
     onehot = (pos[None, :] == np.arange(len(ks))[:, None]) & ok[None, :]  # (K, A)
