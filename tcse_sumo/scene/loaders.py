@@ -12,9 +12,17 @@ Supported inputs (dispatch on the file name, case-insensitive):
   by +90 deg about x (glTF ``(x, y, z)`` -> world ``(x, -z, y)``) so that glTF's up becomes
   world z. The other formats carry no convention and are taken as z-up.
 * SUMO polygon files ``.poly.xml`` (polyconvert output): every ``<poly>`` whose ``type`` is
-  ``building`` or starts with ``building`` (``building.yes``, ...) is extruded from z = 0.
-* GeoJSON ``.geojson`` / ``.json``: Polygon / MultiPolygon features (holes supported) in the
-  network's Cartesian frame, extruded from z = 0.
+  ``building`` or starts with ``building`` (``building.yes``, ...) is extruded from z = 0. A
+  ``<poly geo="1">`` has lon/lat shape points, projected with the network's projection.
+* GeoJSON ``.geojson`` / ``.json``: Polygon / MultiPolygon features (holes supported),
+  extruded from z = 0, in the network's Cartesian frame or in lon/lat (WGS84), see
+  :func:`geojson_frame`; lon/lat is projected with the network's projection.
+
+Geo-referenced (lon/lat) inputs need a :class:`~tcse_sumo.scene.projection.NetProjection` (the
+``projection`` argument of :func:`load_buildings`); without one, or with a network that has
+no projection (``projParameter="!"``), they are an :class:`InputFileError` naming the file.
+Every coordinate stays float64 (projected UTM coordinates of 1e5 - 1e7 m are exact to the
+metre's 1e-9).
 
 Building heights of extruded footprints: the ``height_property`` attribute / param / property
 (a number, optionally followed by ``m``), else ``levels_property`` x ``level_height_m``, else
@@ -31,7 +39,7 @@ import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable, Literal
 
 import numpy as np
 import shapely
@@ -42,6 +50,7 @@ from shapely.geometry.polygon import orient
 
 from ..configtools import check_positive
 from ..errors import ConfigError, InputFileError
+from .projection import NetProjection
 
 __all__ = [
     "MESH_SUFFIXES",
@@ -51,6 +60,8 @@ __all__ = [
     "load_buildings",
     "load_buildings_all",
     "extrude_footprint",
+    "geojson_frame",
+    "GEOJSON_FRAMES",
 ]
 
 log = logging.getLogger(__name__)
@@ -62,6 +73,17 @@ SUPPORTED_SUFFIXES: tuple[str, ...] = MESH_SUFFIXES + (".poly.xml", ".geojson", 
 
 # glTF (y up) -> world (z up): +90 deg about x, (x, y, z) -> (x, -z, y)
 _GLTF_TO_Z_UP = trimesh.transformations.rotation_matrix(np.pi / 2.0, [1.0, 0.0, 0.0])
+
+#: values of ``BuildingsConfig.geojson_coordinates``
+GEOJSON_FRAMES: tuple[str, ...] = ("auto", "lonlat", "network")
+#: GeoJSON ``crs`` names meaning WGS84 longitude / latitude (compared case-insensitively)
+_LONLAT_CRS_NAMES = frozenset({
+    "urn:ogc:def:crs:ogc:1.3:crs84", "urn:ogc:def:crs:ogc::crs84", "crs84", "ogc:crs84",
+    "epsg:4326", "urn:ogc:def:crs:epsg::4326", "urn:ogc:def:crs:epsg:6.6:4326",
+    "http://www.opengis.net/def/crs/ogc/1.3/crs84", "http://www.opengis.net/def/crs/epsg/0/4326",
+})
+#: largest footprint extent [coordinate units] of a GeoJSON without crs read as lon/lat
+LONLAT_MAX_EXTENT = 1.0
 
 _NUMBER_RE = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(?:m)?\s*$")
 
@@ -80,6 +102,8 @@ class BuildingsConfig:
     min_triangle_area_m2 : float [m^2], triangles smaller than this are dropped (with a warning)
     coplanar_tolerance_deg : float [deg], max normal angle between triangles merged into one
         reflecting surface
+    geojson_coordinates : "auto", "lonlat" or "network", the frame of GeoJSON coordinates
+        (:func:`geojson_frame`; "auto" decides per file)
     """
 
     sources: tuple[Path, ...] = ()
@@ -89,6 +113,7 @@ class BuildingsConfig:
     levels_property: str = "building:levels"
     min_triangle_area_m2: float = 1e-6
     coplanar_tolerance_deg: float = 0.5
+    geojson_coordinates: Literal["auto", "lonlat", "network"] = "auto"
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "sources", tuple(Path(s) for s in self.sources))
@@ -103,6 +128,9 @@ class BuildingsConfig:
         for name in ("height_property", "levels_property"):
             if not getattr(self, name):
                 raise ConfigError(f"{name} must be a non-empty string")
+        if self.geojson_coordinates not in GEOJSON_FRAMES:
+            raise ConfigError(f"geojson_coordinates must be one of {', '.join(GEOJSON_FRAMES)}, "
+                              f"got {self.geojson_coordinates!r}")
 
 
 @dataclass(frozen=True)
@@ -254,6 +282,40 @@ def _drop_degenerate(mesh: trimesh.Trimesh, min_area: float) -> int:
     return dropped
 
 
+XY = Callable[[np.ndarray], np.ndarray]
+
+
+def _lonlat_projector(path: Path, projection: NetProjection | None, what: str) -> XY:
+    """A function (N, 2) lon/lat [deg] -> (N, 2) network x/y [m] for the lon/lat ``what`` of
+    ``path``; raises InputFileError naming ``path`` when there is no usable projection."""
+    if projection is None:
+        raise InputFileError(
+            f"{path}: {what} in lon/lat need the SUMO network's projection, and no network is "
+            "given: name it in the scenario's [sumo] (net, or a config with a net-file), or "
+            "pass --net to tcse-sumo paths"
+        )
+    if projection.problem:
+        raise InputFileError(f"{path}: {what} in lon/lat cannot be projected: "
+                             f"{projection.problem}")
+    if not projection.usable:
+        raise InputFileError(
+            f"{path}: {what} in lon/lat cannot be projected: network {projection.net} has no "
+            f"geo projection (projParameter={projection.proj_parameter!r})"
+        )
+
+    def to_xy(lonlat: np.ndarray) -> np.ndarray:
+        bad = (np.abs(lonlat[:, 0]) > 180.0) | (np.abs(lonlat[:, 1]) > 90.0)
+        if bad.any():
+            raise InputFileError(f"{path}: {what}: ({lonlat[bad][0, 0]!r}, {lonlat[bad][0, 1]!r}) "
+                                 "is not a longitude, latitude in degrees")
+        try:
+            return projection.lonlat_to_xy(lonlat)
+        except InputFileError as exc:
+            raise InputFileError(f"{path}: {what}: {exc}") from None
+
+    return to_xy
+
+
 # -- per-format readers ----------------------------------------------------------------------
 
 
@@ -313,7 +375,9 @@ def _read_mesh(path: Path, min_area: float) -> tuple[list[tuple[str, trimesh.Tri
     return [(f"{stem}_{i}", m) for i, m in enumerate(_components(single))], dropped
 
 
-def _read_poly_xml(path: Path, config: BuildingsConfig) -> list[tuple[str, trimesh.Trimesh]]:
+def _read_poly_xml(
+    path: Path, config: BuildingsConfig, projection: NetProjection | None
+) -> list[tuple[str, trimesh.Trimesh]]:
     try:
         root = ET.parse(path).getroot()
     except ET.ParseError as exc:
@@ -322,6 +386,7 @@ def _read_poly_xml(path: Path, config: BuildingsConfig) -> list[tuple[str, trime
         raise InputFileError(f"{path}: cannot read: {exc}") from None
     out = []
     n_poly = 0
+    to_xy: XY | None = None
     for el in root.iter("poly"):
         n_poly += 1
         ptype = el.get("type", "")
@@ -330,11 +395,9 @@ def _read_poly_xml(path: Path, config: BuildingsConfig) -> list[tuple[str, trime
         bid = el.get("id")
         if not bid:
             raise InputFileError(f"{path}: a <poly> of type {ptype!r} has no id")
-        if el.get("geo", "false").lower() in ("1", "true", "yes", "on", "x"):
-            raise InputFileError(
-                f"{path}: polygon {bid!r} has geo (lon/lat) coordinates; convert it to the "
-                "network's Cartesian frame (polyconvert --net-file) first"
-            )
+        geo = el.get("geo", "false").lower() in ("1", "true", "yes", "on", "x")
+        if geo and to_xy is None:
+            to_xy = _lonlat_projector(path, projection, f'polygons with geo="1" ({bid!r}, ...)')
         props: dict[str, Any] = {p.get("key"): p.get("value") for p in el.iter("param")}
         for key in (config.height_property, config.levels_property):
             if el.get(key) is not None:
@@ -347,7 +410,7 @@ def _read_poly_xml(path: Path, config: BuildingsConfig) -> list[tuple[str, trime
             raise InputFileError(
                 f"{path}: polygon {bid!r}: cannot parse shape {el.get('shape')!r}: {exc}"
             ) from None
-        mesh = _footprint_mesh(path, bid, [points], props, config)
+        mesh = _footprint_mesh(path, bid, [points], props, config, to_xy if geo else None)
         if mesh is not None:
             out.append((bid, mesh))
     if not out:
@@ -365,12 +428,19 @@ def _footprint_mesh(
     rings: Sequence[Sequence[Sequence[float]]],
     props: Mapping[str, Any],
     config: BuildingsConfig,
+    to_xy: XY | None = None,
 ) -> trimesh.Trimesh | None:
-    """Extruded mesh of one footprint (exterior ring + holes); None (warned) if degenerate."""
+    """Extruded mesh of one footprint (exterior ring + holes); None (warned) if degenerate.
+
+    ``to_xy`` maps the rings' (N, 2) points to network x/y [m] (lon/lat inputs); None: the
+    points already are network coordinates.
+    """
     height = _height(path, bid, props, config)
     cleaned = []
     for ring in rings:
-        pts = np.asarray([p[:2] for p in ring], dtype=float).reshape(-1, 2)
+        pts = np.asarray([p[:2] for p in ring], dtype=np.float64).reshape(-1, 2)
+        if to_xy is not None and len(pts):
+            pts = to_xy(pts)
         if len(pts) and np.array_equal(pts[0], pts[-1]):
             pts = pts[:-1]  # closed rings repeat the first point
         if len(pts):
@@ -389,7 +459,79 @@ def _footprint_mesh(
     return mesh if len(mesh.faces) else None
 
 
-def _read_geojson(path: Path, config: BuildingsConfig) -> list[tuple[str, trimesh.Trimesh]]:
+def _footprint_extents(features: Sequence[Any]) -> tuple[np.ndarray, float] | None:
+    """(all exterior-ring points (N, 2), largest footprint extent) of the Polygon /
+    MultiPolygon features; None when there is none or the coordinates are malformed (the
+    reader reports those)."""
+    rings, extent = [], 0.0
+    try:
+        for feat in features:
+            geom = feat.get("geometry") if isinstance(feat, Mapping) else None
+            gtype = geom.get("type") if isinstance(geom, Mapping) else None
+            if gtype not in ("Polygon", "MultiPolygon"):
+                continue
+            polys = [geom["coordinates"]] if gtype == "Polygon" else geom["coordinates"]
+            for poly in polys:
+                pts = np.asarray([p[:2] for p in poly[0]], dtype=np.float64).reshape(-1, 2)
+                if len(pts):
+                    rings.append(pts)
+                    extent = max(extent, float(np.max(pts.max(axis=0) - pts.min(axis=0))))
+    except (TypeError, ValueError, IndexError, KeyError):
+        return None
+    if not rings:
+        return None
+    return np.concatenate(rings), extent
+
+
+def geojson_frame(path: Path, data: Mapping[str, Any], features: Sequence[Any],
+                  config: BuildingsConfig) -> str:
+    """The frame of a GeoJSON's coordinates: ``"lonlat"`` (WGS84 longitude, latitude [deg]) or
+    ``"network"`` (the SUMO network's x, y [m]).
+
+    Rule, in order:
+
+    1. ``config.geojson_coordinates`` other than ``"auto"`` decides;
+    2. a ``crs`` member naming CRS84 / EPSG:4326 (``urn:ogc:def:crs:OGC:1.3:CRS84``,
+       ``EPSG:4326``, ...) means lon/lat (in GeoJSON's lon, lat order); a ``crs`` naming
+       anything else is an error (give network coordinates without ``crs``, or lon/lat);
+    3. no ``crs`` (RFC 7946: WGS84): lon/lat when every footprint point lies in
+       [-180, 180] x [-90, 90] and every footprint is smaller than :data:`LONLAT_MAX_EXTENT`
+       (1 unit) across (a building 1 degree across is ~100 km; one 1 m across is no
+       building), the network's frame otherwise.
+
+    Raises
+    ------
+    InputFileError
+        an unsupported ``crs``
+    """
+    if config.geojson_coordinates != "auto":
+        return config.geojson_coordinates
+    crs = data.get("crs")
+    if crs is not None:
+        name = crs.get("properties", {}).get("name") if isinstance(crs, Mapping) else None
+        if isinstance(name, str) and name.strip().lower() in _LONLAT_CRS_NAMES:
+            return "lonlat"
+        raise InputFileError(
+            f"{path}: unsupported crs {name if isinstance(name, str) else crs!r}: give lon/lat "
+            "(CRS84 / EPSG:4326, or no crs), or the network's x/y with [buildings] "
+            'geojson_coordinates = "network"'
+        )
+    found = _footprint_extents(features)
+    if found is None:
+        return "network"
+    points, extent = found
+    in_range = bool(np.all(np.isfinite(points)) and np.all(np.abs(points[:, 0]) <= 180.0)
+                    and np.all(np.abs(points[:, 1]) <= 90.0))
+    if in_range and extent < LONLAT_MAX_EXTENT:
+        log.info("%s: no crs, footprints at most %.3g across within lon/lat ranges: read as "
+                 "lon/lat (WGS84)", path, extent)
+        return "lonlat"
+    return "network"
+
+
+def _read_geojson(
+    path: Path, config: BuildingsConfig, projection: NetProjection | None
+) -> list[tuple[str, trimesh.Trimesh]]:
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
     except json.JSONDecodeError as exc:
@@ -404,6 +546,9 @@ def _read_geojson(path: Path, config: BuildingsConfig) -> list[tuple[str, trimes
             raise InputFileError(f"{path}: FeatureCollection has no 'features' list")
     else:
         raise InputFileError(f"{path}: not a GeoJSON FeatureCollection")
+    to_xy = None
+    if geojson_frame(path, data, features, config) == "lonlat":
+        to_xy = _lonlat_projector(path, projection, "coordinates")
     stem = path.stem
     out = []
     for index, feat in enumerate(features):
@@ -423,7 +568,7 @@ def _read_geojson(path: Path, config: BuildingsConfig) -> list[tuple[str, trimes
         coords = geom.get("coordinates")
         polys = [coords] if gtype == "Polygon" else coords
         try:
-            meshes = [_footprint_mesh(path, bid, rings, props, config) for rings in polys]
+            meshes = [_footprint_mesh(path, bid, rings, props, config, to_xy) for rings in polys]
         except (TypeError, ValueError, IndexError) as exc:
             if isinstance(exc, InputFileError):
                 raise
@@ -441,13 +586,19 @@ def _read_geojson(path: Path, config: BuildingsConfig) -> list[tuple[str, trimes
 # -- public API ------------------------------------------------------------------------------
 
 
-def load_buildings(path: str | Path, config: BuildingsConfig | None = None) -> list[Building]:
+def load_buildings(
+    path: str | Path,
+    config: BuildingsConfig | None = None,
+    projection: NetProjection | None = None,
+) -> list[Building]:
     """Load every building of one file.
 
     Parameters
     ----------
     path : str or Path, a file with one of :data:`SUPPORTED_SUFFIXES`
     config : BuildingsConfig, heights and cleaning options (default: ``BuildingsConfig()``)
+    projection : NetProjection, the network's projection for lon/lat inputs (GeoJSON in
+        lon/lat, ``<poly geo="1">``); None: such inputs are an error
 
     Returns
     -------
@@ -457,7 +608,8 @@ def load_buildings(path: str | Path, config: BuildingsConfig | None = None) -> l
     ------
     InputFileError
         The message starts with the file path: missing / unreadable / unparsable file,
-        unsupported extension, no building in the file, non-numeric height.
+        unsupported extension, no building in the file, non-numeric height, lon/lat input
+        without a usable projection.
     """
     config = BuildingsConfig() if config is None else config
     path = Path(path)
@@ -468,9 +620,9 @@ def load_buildings(path: str | Path, config: BuildingsConfig | None = None) -> l
     if kind == "mesh":
         named, dropped = _read_mesh(path, config.min_triangle_area_m2)
     elif kind == "poly":
-        named = _read_poly_xml(path, config)
+        named = _read_poly_xml(path, config, projection)
     else:
-        named = _read_geojson(path, config)
+        named = _read_geojson(path, config, projection)
 
     buildings = []
     for bid, mesh in zip(_unique_ids(n for n, _ in named), (m for _, m in named)):
@@ -489,8 +641,12 @@ def load_buildings(path: str | Path, config: BuildingsConfig | None = None) -> l
     return buildings
 
 
-def load_buildings_all(config: BuildingsConfig) -> list[Building]:
+def load_buildings_all(
+    config: BuildingsConfig, projection: NetProjection | None = None
+) -> list[Building]:
     """Load the buildings of every file in ``config.sources``.
+
+    ``projection`` projects lon/lat inputs (see :func:`load_buildings`).
 
     Building ids repeated across files get a ``_1``, ``_2``, ... suffix so they stay unique
     (the first occurrence keeps its id).
@@ -502,7 +658,7 @@ def load_buildings_all(config: BuildingsConfig) -> list[Building]:
     taken: set[str] = set()
     out: list[Building] = []
     for source in config.sources:
-        batch = load_buildings(source, config)
+        batch = load_buildings(source, config, projection)
         new_ids = _unique_ids((b.id for b in batch), taken)
         out.extend(
             b if b.id == nid else Building(id=nid, mesh=b.mesh, source=b.source)
