@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import re
 import sys
 from pathlib import Path
 
@@ -111,15 +112,8 @@ def build_parser() -> argparse.ArgumentParser:
                     help="batch directory (default runs/reproduce-<preset>-<size>)")
     add_exec_args(sp)
 
-    sp = sub.add_parser("paths", help="trace the paths between two points (geometry check)")
-    sp.add_argument("--buildings", type=Path, action="append", default=[],
-                    help="building file (mesh, .poly.xml, .geojson); repeatable")
-    sp.add_argument("--tx", type=_point, required=True, help="transmitter X,Y,Z [m]")
-    sp.add_argument("--rx", type=_point, required=True, help="receiver X,Y,Z [m]")
-    sp.add_argument("--max-order", type=int, default=1)
-    sp.add_argument("--ground", action="store_true", help="include the ground reflection")
-    sp.add_argument("--no-pruning", action="store_true", help="exhaustive image search")
-    sp.add_argument("--json", action="store_true", help="print JSON")
+    sp = sub.add_parser("paths", help="trace the paths between points (geometry check)")
+    _paths_arguments(sp)
     return p
 
 
@@ -253,26 +247,164 @@ def _cmd_batch(args: argparse.Namespace) -> int:
     return 0 if res.failed == 0 else 1
 
 
-def _cmd_paths(args: argparse.Namespace) -> int:
+# -- paths ------------------------------------------------------------------------------------
+
+#: what argparse takes for a value rather than an option: anything starting with "-<digit>" or
+#: "-.<digit>", so that ``--tx -10,5,9`` works (argparse's own rule only knows plain numbers)
+_NEGATIVE_VALUE = re.compile(r"^-\.?\d")
+
+
+def _paths_arguments(sp: argparse.ArgumentParser) -> None:
+    sp._negative_number_matcher = _NEGATIVE_VALUE  # the stdlib's hook for negative numbers
+    sp.add_argument("--scenario", default=None,
+                    help="scenario name or TOML: its buildings, [radio] and base stations")
+    sp.add_argument("--buildings", type=Path, action="append", default=[],
+                    help="building file (mesh, .poly.xml, .geojson); repeatable (no --scenario)")
+    sp.add_argument("--net", type=Path, default=None,
+                    help="SUMO network whose projection places lon/lat --buildings inputs")
+    sp.add_argument("--tx", type=_point, default=None,
+                    help="transmitter X,Y,Z [m] (default: the scenario's base stations)")
+    rx = sp.add_mutually_exclusive_group(required=True)
+    rx.add_argument("--rx", type=_point, help="receiver X,Y,Z [m]")
+    rx.add_argument("--rx-file", type=Path,
+                    help="CSV of receivers: columns x,y[,z] [m] (z default: the antenna height)")
+    sp.add_argument("--max-order", type=int, default=None, help="reflection order (default 1, "
+                    "or the scenario's)")
+    sp.add_argument("--ground", action=argparse.BooleanOptionalAction, default=None,
+                    help="include the ground reflection (default off, or the scenario's)")
+    sp.add_argument("--no-pruning", action="store_true", help="exhaustive image search")
+    sp.add_argument("--no-cache", action="store_true",
+                    help="load the buildings afresh (no on-disk scene cache)")
+    sp.add_argument("--json", action="store_true", help="print JSON")
+
+
+def _read_receivers(path: Path, height_m: float):
+    """(N, 3) float [m] receivers of a CSV: a header naming x, y and optionally z (other columns
+    ignored), or no header and 2 or 3 numeric columns; a missing z is ``height_m``."""
+    import csv
+
     import numpy as np
 
-    from .raytrace import ImageSourceTracer, RadioConfig
-    from .scene import BuildingsConfig, Scene, load_scene
+    from .errors import InputFileError
 
-    scene = load_scene(BuildingsConfig(sources=tuple(args.buildings))) if args.buildings else Scene([])
-    radio = RadioConfig(max_order=args.max_order, ground=args.ground,
-                        visibility_pruning=not args.no_pruning)
-    tracer = ImageSourceTracer(scene, np.asarray(args.tx), radio)
-    paths = tracer.trace(np.asarray([args.rx]))
-    records = paths.to_records()
-    if args.json:
-        print(json.dumps({"paths": records}, indent=2))
+    try:
+        with path.open(newline="", encoding="utf-8") as fh:
+            rows = [(n, r) for n, r in enumerate(csv.reader(fh), 1) if r and any(c.strip() for c in r)]
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputFileError(f"{path}: cannot read: {exc}") from None
+    if not rows:
+        raise InputFileError(f"{path}: no receiver (empty file)")
+    header = [c.strip().lower() for c in rows[0][1]]
+    if {"x", "y"} <= set(header):
+        cols = [header.index(c) for c in ("x", "y", "z") if c in header]
+        rows = rows[1:]
     else:
-        for r in records:
-            print(f"{r['kind']:<12} {'+'.join(r['surfaces']) or '-':<24} toa {r['toa_m']:9.3f} m  "
-                  f"az {r['azimuth_rad']:+.4f}  polar {r['polar_rad']:.4f}  gain {r['gain_db']:7.2f} dB")
-        if not records:
-            print("no path")
+        cols = list(range(len(header)))
+        if len(cols) not in (2, 3):
+            raise InputFileError(f"{path}: expected a header with x, y[, z] or 2 or 3 columns, "
+                                 f"got {rows[0][1]!r}")
+    out = np.full((len(rows), 3), float(height_m))
+    for i, (line, row) in enumerate(rows):
+        try:
+            values = [float(row[c]) for c in cols]
+        except (ValueError, IndexError):
+            raise InputFileError(f"{path}: line {line}: expected numbers in columns x, y"
+                                 f"{', z' if len(cols) == 3 else ''}, got {row!r}") from None
+        if not np.all(np.isfinite(values)):
+            raise InputFileError(f"{path}: line {line}: non-finite coordinate {row!r}")
+        out[i, :len(values)] = values
+    if not len(out):
+        raise InputFileError(f"{path}: no receiver (only a header)")
+    return out
+
+
+def _check_receivers(scene, positions, ids, rx) -> None:
+    """GeometryError for a receiver inside a building or on a transmitter."""
+    import numpy as np
+
+    from .errors import GeometryError
+
+    def where(p) -> str:
+        return f"({p[0]:.3f}, {p[1]:.3f}, {p[2]:.3f}) m"
+
+    inside = scene.building_at(rx)
+    if (inside >= 0).any():
+        i = int(np.flatnonzero(inside >= 0)[0])
+        raise GeometryError(f"receiver {i} at {where(rx[i])} is inside building "
+                            f"{scene.buildings[inside[i]].id!r}")
+    dist = np.linalg.norm(rx[:, None, :] - positions[None, :, :], axis=2)
+    if (dist < 1e-6).any():
+        i, b = (int(v[0]) for v in np.nonzero(dist < 1e-6))
+        raise GeometryError(f"receiver {i} at {where(rx[i])} is at base station {ids[b]!r}: "
+                            "there is no path from a point to itself")
+
+
+def _cmd_paths(args: argparse.Namespace) -> int:
+    import dataclasses
+
+    import numpy as np
+
+    from .pipeline import build_scene
+    from .raytrace import RadioConfig, StationTracers
+    from .scenario import VehiclesConfig, load_scenario
+    from .scene import BuildingsConfig, Scene
+    from .scene.cache import load_scene_cached
+    from .scene.projection import NetProjection
+
+    radio = RadioConfig(max_order=1, ground=False)
+    height = VehiclesConfig().antenna_height_m
+    if args.scenario is not None:
+        if args.buildings or args.net is not None:
+            raise ConfigError("paths: --buildings and --net do not go with --scenario (the "
+                              "scenario names its buildings and network)")
+        config = load_scenario(args.scenario)
+        scene = build_scene(config, cache=not args.no_cache)
+        radio, height = config.radio, config.vehicles.antenna_height_m
+        ids = [b.id for b in config.stations]
+        positions = np.array([b.position for b in config.stations], dtype=float)
+    else:
+        if args.tx is None:
+            raise ConfigError("paths: --tx X,Y,Z is required without --scenario")
+        projection = NetProjection.from_net(args.net) if args.net is not None else None
+        scene = (load_scene_cached(BuildingsConfig(sources=tuple(args.buildings)), projection,
+                                   cache=not args.no_cache)
+                 if args.buildings else Scene([]))
+    if args.tx is not None:
+        ids, positions = ["tx"], np.asarray([args.tx], dtype=float)
+    overrides = {"max_order": args.max_order, "ground": args.ground,
+                 "visibility_pruning": False if args.no_pruning else None}
+    radio = dataclasses.replace(radio, **{k: v for k, v in overrides.items() if v is not None})
+    rx = (np.asarray([args.rx], dtype=float) if args.rx is not None
+          else _read_receivers(args.rx_file, height))
+    tracers = StationTracers(scene, positions, radio, ids)
+    _check_receivers(scene, positions, ids, rx)
+    table = tracers.trace(rx)
+    per_rx: list[list[dict]] = [[] for _ in range(len(rx))]
+    for i, b, rec in zip(table.rx_index, table.tx_index, table.to_records()):
+        per_rx[int(i)].append({"base_station": ids[int(b)], **rec})
+    stations = [{"id": i, "position": [float(v) for v in p]} for i, p in zip(ids, positions)]
+    if args.json:
+        doc: dict = {"base_stations": stations}
+        if args.rx is not None:
+            doc.update(rx=[float(v) for v in rx[0]], paths=per_rx[0])
+        else:
+            doc["receivers"] = [{"rx": [float(v) for v in p], "paths": recs}
+                                for p, recs in zip(rx, per_rx)]
+        print(json.dumps(doc, indent=2))
+        return 0
+    width = max(len(i) for i in ids)
+    for n, (p, recs) in enumerate(zip(rx, per_rx)):
+        indent = ""
+        if args.rx_file is not None:
+            print(f"receiver {n} at ({p[0]:.3f}, {p[1]:.3f}, {p[2]:.3f}) m: {len(recs)} path(s)")
+            indent = "  "
+        for r in recs:
+            print(f"{indent}{r['base_station']:<{width}}  {r['kind']:<12} "
+                  f"{'+'.join(r['surfaces']) or '-':<24} toa {r['toa_m']:9.3f} m  "
+                  f"az {r['azimuth_rad']:+.4f}  polar {r['polar_rad']:.4f}  "
+                  f"gain {r['gain_db']:7.2f} dB")
+        if not recs:
+            print(f"{indent}no path")
     return 0
 
 

@@ -165,11 +165,26 @@ class RunResult:
     metrics: Metrics
 
 
-def build_scene(config: ScenarioConfig) -> Scene:
-    """Load the scenario's buildings (an empty scene when it names none)."""
+def build_scene(config: ScenarioConfig, cache: bool = False) -> Scene:
+    """Load the scenario's buildings (an empty scene when it names none).
+
+    Lon/lat inputs (GeoJSON in WGS84, ``<poly geo="1">``) are projected with the projection of
+    the scenario's network: ``[sumo] net``, else the ``net-file`` of ``[sumo] config``
+    (:meth:`~tcse_sumo.scene.projection.NetProjection.of_sumo`).
+
+    Parameters
+    ----------
+    config : ScenarioConfig
+    cache : reuse (and keep) the loaded buildings in the on-disk scene cache
+        (:mod:`tcse_sumo.scene.cache`); False loads them afresh
+    """
     if not config.buildings.sources:
         return Scene([])
-    return load_scene(config.buildings)
+    from .scene.cache import load_scene_cached
+    from .scene.projection import NetProjection
+
+    projection = NetProjection.of_sumo(config.sumo.net, config.sumo.config)
+    return load_scene_cached(config.buildings, projection, cache=cache)
 
 
 class _EstimatorSink:

@@ -19,7 +19,7 @@ from tcse_sumo.scenario import SHIPPED_DIR
 
 ROOT = SHIPPED_DIR.parent
 GEOJSON = ROOT / "buildings" / "paper_road" / "paper_road.geojson"
-PATH_KEYS = {"kind", "surfaces", "toa_m", "azimuth_rad", "polar_rad", "departure_azimuth_rad",
+PATH_KEYS = {"base_station", "kind", "surfaces", "toa_m", "azimuth_rad", "polar_rad", "departure_azimuth_rad",
              "departure_polar_rad", "vt", "points", "gain_db"}
 TX, RX = np.array([50.0, 0.0, 8.0]), np.array([20.0, -1.6, 1.5])
 
@@ -127,7 +127,7 @@ def test_run(tmp_path, capsys):
 
 def _paths(capsys, *extra):
     code, out, err = run_cli(capsys, "paths", "--buildings", GEOJSON, "--tx", "50,0,8",
-                             "--rx", "20,-1.6,1.5", "--json", *extra)
+                             "--rx", "20,-1.6,1.5", "--json", "--no-cache", *extra)
     assert code == 0, err
     doc = json.loads(out)
     return doc["paths"]
@@ -185,7 +185,7 @@ def test_paths_max_order_2(capsys):
 def test_paths_text_output(capsys):
     code, out, _ = run_cli(capsys, "paths", "--tx", "0,0,10", "--rx", "30,40,10")
     assert code == 0
-    assert out.split()[0] == "los" and "toa    50.000 m" in out
+    assert out.split()[:2] == ["tx", "los"] and "toa    50.000 m" in out
 
 
 def test_version(capsys):
@@ -246,7 +246,7 @@ def test_base_station_inside_building(tmp_path, capsys, helpers):
     code, _, err = run_cli(capsys, "simulate", toml, "--seconds", "1", "--out", tmp_path / "x")
     assert code == 2 and "inside building" in err and "N2" in err
     code, _, err = run_cli(capsys, "paths", "--buildings", GEOJSON, "--tx", "30,17,5",
-                           "--rx", "20,-1.6,1.5")
+                           "--rx", "20,-1.6,1.5", "--no-cache")
     assert code == 2 and "inside building" in err
 
 
