@@ -5,7 +5,6 @@ from __future__ import annotations
 import argparse
 import json
 import logging
-import re
 import sys
 from pathlib import Path
 
@@ -249,13 +248,13 @@ def _cmd_batch(args: argparse.Namespace) -> int:
 
 # -- paths ------------------------------------------------------------------------------------
 
-#: what argparse takes for a value rather than an option: anything starting with "-<digit>" or
-#: "-.<digit>", so that ``--tx -10,5,9`` works (argparse's own rule only knows plain numbers)
-_NEGATIVE_VALUE = re.compile(r"^-\.?\d")
-
-
 def _paths_arguments(sp: argparse.ArgumentParser) -> None:
-    sp._negative_number_matcher = _NEGATIVE_VALUE  # the stdlib's hook for negative numbers
+    import re
+
+    # argparse takes "-10,5,9" for an unknown option (its negative-number rule knows plain
+    # numbers only): a value is anything starting with "-<digit>" or "-.<digit>", so that
+    # `--tx -10,5,9` works; this parser has no option of that shape
+    sp._negative_number_matcher = re.compile(r"^-\.?\d")
     sp.add_argument("--scenario", default=None,
                     help="scenario name or TOML: its buildings, [radio] and base stations")
     sp.add_argument("--buildings", type=Path, action="append", default=[],

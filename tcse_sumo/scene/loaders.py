@@ -508,7 +508,8 @@ def geojson_frame(path: Path, data: Mapping[str, Any], features: Sequence[Any],
         return config.geojson_coordinates
     crs = data.get("crs")
     if crs is not None:
-        name = crs.get("properties", {}).get("name") if isinstance(crs, Mapping) else None
+        props = crs.get("properties") if isinstance(crs, Mapping) else None
+        name = props.get("name") if isinstance(props, Mapping) else None
         if isinstance(name, str) and name.strip().lower() in _LONLAT_CRS_NAMES:
             return "lonlat"
         raise InputFileError(
