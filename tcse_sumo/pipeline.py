@@ -56,7 +56,7 @@ from .rundir import (
     write_surfaces_json,
 )
 from .scenario import ScenarioConfig
-from .scene import Scene, load_scene
+from .scene import Scene
 from .traffic import TrafficSimulation
 
 __all__ = [
