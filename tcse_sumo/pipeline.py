@@ -286,7 +286,7 @@ def simulate(
     try:
         with TrafficSimulation(
             config.sumo, config.time.slot_s, config.vehicles.antenna_height_m, seed, gui=gui,
-            end_s=seconds,
+            duration_s=seconds,
         ) as traffic:
             finished = False
             while steps_done < n_steps and not finished:
@@ -295,9 +295,7 @@ def simulate(
                 chunk = []
                 for _ in range(min(chunk_steps, n_steps - steps_done)):
                     chunk.append(traffic.step())
-                    if traffic.is_finished():
-                        log.info("no vehicle left or pending after %d steps: stopping",
-                                 steps_done + len(chunk))
+                    if traffic.is_finished():  # it logs why
                         finished = True
                         break
                 t = timer.add("sumo", t)

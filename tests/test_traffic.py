@@ -126,13 +126,14 @@ def test_step_bookkeeping_and_departed_arrived():
     slot = 0.5
     first, last, dep_step, arr_step = {}, {}, {}, {}
     with TrafficSimulation(PAPER_CFG, slot, ANTENNA_M, seed=1) as sim:
-        assert sim.step_index == 0
+        assert sim.step_index is None and sim.time_s is None and sim.steps_returned == 0
         previous: set[str] = set()
-        for k in range(1, 201):
+        for k in range(0, 200):  # begin 0: the first state is SUMO's state at 0 s
             s = sim.step()
-            assert s.step == k == sim.step_index
-            assert s.time_s == k * slot
-            assert abs(sim.connection.simulation.getTime() - k * slot) < 1e-9
+            assert s.step == k == sim.step_index and sim.steps_returned == k + 1
+            assert s.time_s == k * slot == sim.time_s
+            # SUMO's clock has moved on to the next step
+            assert abs(sim.connection.simulation.getTime() - (k + 1) * slot) < 1e-9
             ids = set(s.ids)
             assert len(ids) == len(s.ids)
             assert not set(s.arrived) & ids
@@ -147,7 +148,7 @@ def test_step_bookkeeping_and_departed_arrived():
             previous = ids
     assert dep_step == first
     assert arr_step and all(arr_step[v] == last[v] + 1 for v in arr_step)
-    assert all(last[v] == 200 for v in set(first) - set(arr_step))
+    assert all(last[v] == 199 for v in set(first) - set(arr_step))
 
 
 def test_paper_road_density():
@@ -248,7 +249,7 @@ def test_sequential_and_concurrent_libsumo():
         if seed == 1:
             with pytest.raises(SumoError, match="already running"):
                 TrafficSimulation(PAPER_CFG, 0.1, ANTENNA_M, seed=9)
-            assert sim.step().step == 2  # the first one is untouched
+            assert sim.step().step == 1  # the first one is untouched
         sim.close()
         sim.close()  # idempotent
         assert sim.closed and sim.is_finished()
@@ -260,7 +261,7 @@ def test_sequential_and_concurrent_libsumo():
     del forgotten
     gc.collect()
     with TrafficSimulation(PAPER_CFG, 0.1, ANTENNA_M, seed=5) as sim:
-        assert sim.step().step == 1
+        assert sim.step().step == 0
 
 
 def test_urban_grid_density():

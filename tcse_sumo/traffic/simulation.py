@@ -9,10 +9,22 @@ conventions (:class:`~tcse_sumo.traffic.states.VehicleStates`):
   antenna sits at the vehicle centre ``front - (length / 2) * (sin a, cos a)`` at height
   ``antenna_height_m``, and the heading is ``wrap(radians(90 - a))`` (counter-clockwise from
   +x, in [-pi, pi)).
-* Step ``k`` counts completed SUMO steps from 1; ``time_s = k * slot_s`` is SUMO's time after
-  the step (the state SUMO's FCD output would label ``(k - 1) * slot_s``).
+* A state is labelled with SUMO's simulation time of that state, the time SUMO's own outputs
+  (``--fcd-output``) give it: the ``simulationStep()`` that processes time t moves the vehicles
+  to their positions at t (and then advances SUMO's clock to t + slot_s). Its step index is
+  ``k = round(t / slot_s)``, so ``time_s = k * slot_s``; with ``--begin 0`` and no warm-up the
+  first state is ``k = 0``.
+* The time window comes from SUMO's ``begin`` / ``end`` (the ``.sumocfg``'s ``<time>``, or
+  ``--begin`` / ``--end`` in ``extra_args``, which win): SUMO starts at ``begin``, runs
+  ``warmup_s`` unrecorded, and the first state returned is the one at ``begin + warmup_s``.
 * Only vehicles actually in the network (``vehicle.getIDList()``) are returned: vehicles not yet
   inserted, and vehicles while they teleport, are left out.
+
+SUMO's warnings and errors are written to a temporary ``--error-log`` (``--no-warnings`` keeps
+them off the terminal) and forwarded to this module's logger: each at INFO (``tcse-sumo -v``),
+a count at WARNING when the simulation closes. SUMO buffers that file, so its lines arrive in
+batches, at the latest when SUMO closes; when SUMO fails, it is closed first and the
+:class:`~tcse_sumo.errors.SumoError` quotes SUMO's last warnings (e.g. why a route failed).
 
 libsumo holds one simulation per process: a second :class:`TrafficSimulation` on libsumo while
 one is open raises :class:`~tcse_sumo.errors.SumoError`; after :meth:`~TrafficSimulation.close`
@@ -31,8 +43,11 @@ import logging
 import math
 import os
 import sys
+import tempfile
 import weakref
+import xml.etree.ElementTree as ET
 import xml.parsers.expat
+from collections import deque
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -104,6 +119,98 @@ def _check_xml(path: Path, role: str, root: str | None = None) -> None:
             raise InputFileError(f"{path}: SUMO network declares no version")
 
 
+def _parse_sumo_time(text: str, where: str) -> float:
+    """A SUMO time value: seconds (``"60"``, ``"60.5"``) or ``[[D:]H:]M:S`` (``"1:00:00"``)."""
+    parts = text.strip().split(":")
+    try:
+        if len(parts) > 4 or not all(p.strip() for p in parts):
+            raise ValueError(text)
+        value = 0.0
+        for factor, part in zip((86400.0, 3600.0, 60.0, 1.0)[-len(parts):], parts):
+            value += factor * float(part)
+    except ValueError:
+        raise ConfigError(f"{where}: not a SUMO time: {text!r}") from None
+    if not math.isfinite(value):
+        raise ConfigError(f"{where}: not a finite time: {text!r}")
+    return value
+
+
+def _option_in_args(args: tuple[str, ...] | list[str], names: tuple[str, ...]) -> str | None:
+    """The value of the last of SUMO options ``names`` (``--begin 60``, ``--begin=60``, ``-b 60``)
+    in a command line, or None."""
+    value = None
+    i = 0
+    while i < len(args):
+        arg = args[i]
+        if arg in names:
+            if i + 1 >= len(args):
+                raise ConfigError(f"extra_args: option {arg} needs a value")
+            value = args[i + 1]
+            i += 2
+            continue
+        for name in names:
+            if name.startswith("--") and arg.startswith(name + "="):
+                value = arg[len(name) + 1:]
+        i += 1
+    return value
+
+
+_OPT_BEGIN = ("--begin", "-b")
+_OPT_END = ("--end", "-e")
+_OPT_ERROR_LOG = ("--error-log",)
+_OPT_NO_WARNINGS = ("--no-warnings", "-W", "--suppress-warnings")
+#: options tcse_sumo sets from a field: extra_args must not set them (SUMO refuses duplicates)
+_OPT_OWNED = {
+    ("--step-length",): "[time] slot_s",
+    ("--seed",): "[scenario] seed (or --seed)",
+    ("--configuration-file", "-c"): "[sumo] config",
+    ("--net-file", "-n"): "[sumo] net or the .sumocfg",
+}
+
+
+def _matches(arg: str, names: tuple[str, ...]) -> bool:
+    return arg in names or any(n.startswith("--") and arg.startswith(n + "=") for n in names)
+
+
+def _has_option(args: tuple[str, ...] | list[str], names: tuple[str, ...]) -> bool:
+    return any(_matches(a, names) for a in args)
+
+
+def _drop_options(args: tuple[str, ...] | list[str], names: tuple[str, ...]) -> list[str]:
+    """``args`` without the value options ``names`` (and their values)."""
+    out: list[str] = []
+    i = 0
+    while i < len(args):
+        if args[i] in names:
+            i += 2
+            continue
+        if not _matches(args[i], names):
+            out.append(args[i])
+        i += 1
+    return out
+
+
+def _sumocfg_times(path: Path) -> dict[str, str]:
+    """The ``begin`` / ``end`` values of a ``.sumocfg``'s ``<time>`` section (as written)."""
+    try:
+        root = ET.parse(path).getroot()
+    except ET.ParseError as exc:
+        raise InputFileError(f"{path}: malformed SUMO configuration XML: {exc}") from None
+    except OSError as exc:
+        raise InputFileError(f"{path}: cannot read: {exc}") from None
+    found: dict[str, str] = {}
+    for section in root:
+        if section.tag != "time":
+            continue
+        for opt in section:
+            key = {"b": "begin", "e": "end"}.get(opt.tag, opt.tag)
+            if key in ("begin", "end"):
+                value = opt.get("value", opt.get("v"))
+                if value is not None:
+                    found[key] = value
+    return found
+
+
 @dataclass(frozen=True)
 class SumoConfig:
     """Which SUMO inputs to load: a ``.sumocfg`` or a net (+ routes, additionals).
@@ -121,6 +228,9 @@ class SumoConfig:
     extra_args : tuple of str, further SUMO options appended to the command line
     scale : float > 0, SUMO's ``--scale``: the traffic demand multiplied by this factor
         (the vehicle-density knob of a sweep)
+    warmup_s : float >= 0 [s], traffic simulated after SUMO's begin before anything is
+        recorded (a multiple of the slot); vehicles present at its end enter the record at its
+        first step
     """
 
     config: Path | None = None
@@ -129,8 +239,13 @@ class SumoConfig:
     additional: tuple[Path, ...] = ()
     extra_args: tuple[str, ...] = ()
     scale: float = 1.0
+    warmup_s: float = 0.0
 
     def __post_init__(self) -> None:
+        if isinstance(self.warmup_s, bool) or not isinstance(self.warmup_s, (int, float)) or not (
+                math.isfinite(self.warmup_s) and self.warmup_s >= 0):
+            raise ConfigError(f"warmup_s must be a finite number >= 0, got {self.warmup_s!r}")
+        object.__setattr__(self, "warmup_s", float(self.warmup_s))
         if isinstance(self.scale, bool) or not isinstance(self.scale, (int, float)) or not (
                 math.isfinite(self.scale) and self.scale > 0):
             raise ConfigError(f"scale must be a number > 0, got {self.scale!r}")
@@ -154,6 +269,18 @@ class SumoConfig:
         ):
             raise ConfigError(f"extra_args must be a list of strings, got {extra!r}")
         object.__setattr__(self, "extra_args", tuple(extra))
+        owned = dict(_OPT_OWNED)
+        if self.scale != 1.0:
+            owned[("--scale",)] = "[sumo] scale"
+        if self.routes:
+            owned[("--route-files", "-r")] = "[sumo] routes"
+        if self.additional:
+            owned[("--additional-files", "-a")] = "[sumo] additional"
+        for names, field in owned.items():
+            given = next((a for a in self.extra_args if _matches(a, names)), None)
+            if given is not None:
+                raise ConfigError(f"extra_args must not set {given.split('=')[0]}: tcse_sumo "
+                                  f"sets {names[0]} from {field}")
 
     def input_files(self) -> list[tuple[str, Path]]:
         """Every file SUMO will read, as (role, path); roles ``config``, ``net``, ``routes``,
@@ -182,6 +309,35 @@ class SumoConfig:
         files += [("additional", a) for a in additional]
         return files
 
+    def time_window(self) -> tuple[float, float | None]:
+        """SUMO's (begin, end) [s]: ``--begin`` / ``--end`` (``-b`` / ``-e``) in ``extra_args``,
+        else the ``.sumocfg``'s ``<time>`` values, else (0, None); an end < 0 (SUMO's "none")
+        is None.
+
+        Raises
+        ------
+        ConfigError
+            If a value is not a SUMO time.
+        InputFileError
+            If the ``.sumocfg`` cannot be read.
+        """
+        cfg: dict[str, str] = {}
+        if self.config is not None:
+            cfg = _sumocfg_times(self.config)
+        times: list[float | None] = []
+        for key, names in (("begin", ("--begin", "-b")), ("end", ("--end", "-e"))):
+            arg = _option_in_args(self.extra_args, names)
+            if arg is not None:
+                times.append(_parse_sumo_time(arg, f"extra_args {names[0]}"))
+            elif key in cfg:
+                times.append(_parse_sumo_time(cfg[key], f"{self.config}: <time><{key}>"))
+            else:
+                times.append(None)
+        begin, end = times
+        if end is not None and end < 0:
+            end = None
+        return (0.0 if begin is None else begin), end
+
     def check_files(self) -> None:
         """Raise :class:`InputFileError` naming every missing input file."""
         missing = [f"{role} file {path}" for role, path in self.input_files()
@@ -206,29 +362,117 @@ class SumoConfig:
         return args + list(self.extra_args) if include_extra else args
 
 
+class _SumoMessages:
+    """SUMO's warnings and errors (its ``--error-log``) forwarded to :data:`log`.
+
+    Each line goes to INFO (the first :attr:`MAX_SHOWN`; DEBUG after that), ``Error:`` lines to
+    WARNING; :meth:`close` logs how many warnings there were at WARNING. The last lines are kept
+    for error messages (:meth:`recent`). ``path`` None: a temporary file, deleted on close.
+    """
+
+    MAX_SHOWN = 200
+
+    def __init__(self, path: Path | None = None) -> None:
+        self.owned = path is None
+        if path is None:
+            fd, name = tempfile.mkstemp(prefix="tcse_sumo-", suffix=".sumo.log")
+            os.close(fd)
+            path = Path(name)
+        self.path = path
+        self._fh: Any = None
+        self._partial = ""
+        self._recent: deque[str] = deque(maxlen=8)
+        self.warnings = 0
+        self.errors = 0
+
+    def poll(self) -> None:
+        """Forward the complete lines SUMO has written since the last call."""
+        if self._fh is None:
+            try:
+                self._fh = open(self.path, encoding="utf-8", errors="replace")  # noqa: SIM115
+            except OSError:
+                return
+        text = self._fh.read()
+        if not text:
+            return
+        lines = (self._partial + text).split("\n")
+        self._partial = lines.pop()
+        for line in lines:
+            self._forward(line.rstrip())
+
+    def _forward(self, line: str) -> None:
+        if not line:
+            return
+        self._recent.append(line)
+        if line.startswith("Error"):
+            self.errors += 1
+            log.warning("SUMO: %s", line)
+            return
+        if line.startswith("Warning"):
+            self.warnings += 1
+        shown = self.warnings <= self.MAX_SHOWN
+        log.log(logging.INFO if shown else logging.DEBUG, "SUMO: %s", line)
+        if self.warnings == self.MAX_SHOWN + 1 and line.startswith("Warning"):
+            log.info("SUMO: further warnings at DEBUG level (-vv)")
+
+    def recent(self) -> str:
+        """SUMO's last lines (call after SUMO closed, so that its buffered log is complete)."""
+        self.poll()
+        return " | ".join(self._recent)
+
+    def close(self) -> None:
+        self.poll()
+        if self._partial:
+            self._forward(self._partial.rstrip())
+            self._partial = ""
+        if self._fh is not None:
+            self._fh.close()
+            self._fh = None
+        if self.owned:
+            self.path.unlink(missing_ok=True)
+        if self.warnings:
+            log.warning("SUMO issued %d warning(s)%s", self.warnings,
+                        "" if log.isEnabledFor(logging.INFO) else " (tcse-sumo -v shows them)")
+
+
 class TrafficSimulation:
     """SUMO stepped slot by slot, returning vehicle states in tcse_sumo's conventions.
 
+    SUMO starts at its ``begin`` (:meth:`SumoConfig.time_window`), steps ``sumo.warmup_s``
+    without returning anything (done by the first :meth:`step`), then returns one state per
+    slot, the first at ``record_begin_s = begin + warmup_s``. Each state is labelled with
+    SUMO's time of that state (the label of SUMO's fcd output): ``time_s = step * slot_s``.
+
     Parameters
     ----------
-    sumo : SumoConfig, the inputs
-    slot_s : float [s], SUMO step length (a positive multiple of SUMO's 1 ms time resolution)
+    sumo : SumoConfig, the inputs (and ``warmup_s``)
+    slot_s : float [s], SUMO step length (a positive multiple of SUMO's 1 ms time resolution);
+        SUMO's begin and ``warmup_s`` must be multiples of it
     antenna_height_m : float [m], z of every returned position
     seed : int, SUMO's random seed (``--seed``); same seed => identical state sequence
     gui : bool, run ``sumo-gui`` through traci (``--start --quit-on-end``) instead of libsumo
-    end_s : float [s] or None, SUMO ``--end``; :meth:`step` refuses to step past it
+    end_s : float [s] or None, an absolute SUMO time: no state at ``time_s >= end_s`` is
+        returned
     backend : ``"libsumo"``, ``"traci"`` or None (libsumo unless ``gui``); ``"traci"`` without
         gui runs the headless ``sumo`` binary as a subprocess (e.g. to run several simulations
         in one process)
+    duration_s : float [s] or None, the recorded duration: states from ``record_begin_s`` to
+        before ``record_begin_s + duration_s``
+
+    The effective end (:attr:`end_s`) is the earliest of ``end_s``, SUMO's end (``.sumocfg`` or
+    ``extra_args``) and ``record_begin_s + duration_s``; when SUMO's end cuts the requested
+    duration short, that is logged (a warning, not an error). It is passed to SUMO as ``--end``.
 
     Raises
     ------
     ConfigError
-        On invalid parameters.
+        On invalid parameters (also: a begin or warm-up that is not a multiple of the slot, an
+        end not after ``record_begin_s``).
     InputFileError
         If an input file is missing or malformed.
     SumoError
-        If SUMO cannot be found or refuses to start, or libsumo is already in use.
+        If SUMO cannot be found or refuses to start (with SUMO's own messages), or libsumo is
+        already in use.
 
     Examples
     --------
@@ -247,9 +491,11 @@ class TrafficSimulation:
         end_s: float | None = None,
         *,
         backend: Literal["libsumo", "traci"] | None = None,
+        duration_s: float | None = None,
     ) -> None:
         self._closed = True
         self._conn: Any = None
+        self._messages: _SumoMessages | None = None
         if not isinstance(sumo, SumoConfig):
             raise ConfigError(f"sumo must be a SumoConfig, got {type(sumo).__name__}")
         slot_s = float(slot_s)
@@ -272,6 +518,11 @@ class TrafficSimulation:
             end_s = float(end_s)
             if not (math.isfinite(end_s) and end_s > 0):
                 raise ConfigError(f"end_s must be a finite number > 0 or None, got {end_s!r}")
+        if duration_s is not None:
+            duration_s = float(duration_s)
+            if not (math.isfinite(duration_s) and duration_s > 0):
+                raise ConfigError(
+                    f"duration_s must be a finite number > 0 or None, got {duration_s!r}")
         if backend is None:
             backend = "traci" if gui else "libsumo"
         if backend not in ("libsumo", "traci"):
@@ -279,43 +530,89 @@ class TrafficSimulation:
         if gui and backend == "libsumo":
             raise ConfigError("backend 'libsumo' cannot show a GUI: use gui=True with traci")
 
+        files = sumo.input_files()
+        sumo.check_files()
+        begin_s, sumo_end_s = sumo.time_window()
+        where = f" ({sumo.config})" if sumo.config is not None else ""
+        k_begin = _slots(begin_s, slot_s, f"SUMO's begin{where}")
+        if k_begin < 0:
+            raise ConfigError(f"SUMO's begin{where} must be >= 0 (steps count from time 0), "
+                              f"got {begin_s:g} s")
+        n_warm = _slots(sumo.warmup_s, slot_s, "[sumo] warmup_s")
+        record_begin = (k_begin + n_warm) * slot_s
+        ends = {"end_s": end_s, "SUMO's end" + where: sumo_end_s,
+                "the requested duration": None if duration_s is None else record_begin + duration_s}
+        ends = {k: v for k, v in ends.items() if v is not None}
+        end = min(ends.values()) if ends else None
+        if end is not None and end <= record_begin + 0.5e-3:
+            raise ConfigError(
+                f"nothing to record: the end {end:g} s ({min(ends, key=ends.get)}) is not after "
+                f"begin {begin_s:g} s + warmup_s {sumo.warmup_s:g} s")
+        if (duration_s is not None and sumo_end_s is not None
+                and sumo_end_s < record_begin + duration_s - 0.5e-3 and end == sumo_end_s):
+            log.warning("SUMO's end %g s%s ends the run after %g s of the requested %g s "
+                        "(begin %g s + warmup_s %g s)", sumo_end_s, where, sumo_end_s - record_begin,
+                        duration_s, begin_s, sumo.warmup_s)
+
         self.sumo = sumo
         self.slot_s = slot_s
         self.antenna_height_m = antenna_height_m
         self.seed = int(seed)
         self.gui = bool(gui)
-        self.end_s = end_s
+        self.begin_s = k_begin * slot_s
+        self.record_begin_s = record_begin
+        self.end_s = end
         self.backend = backend
-        self._k = 0
+        self._k_next = k_begin  # step index of the state the next simulationStep() produces
+        self._k_record = k_begin + n_warm
+        self._returned = 0
+        self._finished_logged = False
         self._label: str | None = None
 
-        files = sumo.input_files()
-        sumo.check_files()
         roots = {"net": "net", "routes": None, "additional": None, "config": None}
         for role, path in files:
             if role != "config":
                 _check_xml(path, {"net": "network"}.get(role, f"{role} file"), roots[role])
 
+        # SUMO refuses an option given twice: extra_args' begin / end are replaced by the
+        # resolved ones; an option of ours that extra_args sets is left to extra_args
+        extra = _drop_options(sumo.extra_args, _OPT_BEGIN + _OPT_END)
+        user_log = _option_in_args(extra, _OPT_ERROR_LOG)
+        self._messages = _SumoMessages(Path(user_log) if user_log else None)
         args = [*sumo.sumo_args(include_extra=False),
-                "--step-length", repr(slot_s), "--seed", str(self.seed), "--begin", "0"]
-        if end_s is not None:
-            args += ["--end", repr(end_s)]
-        if gui:
-            args += ["--start", "--quit-on-end"]
-        else:
-            args += ["--no-step-log", "--no-warnings"]
-        args += list(sumo.extra_args)
+                "--step-length", repr(slot_s), "--seed", str(self.seed),
+                "--begin", repr(self.begin_s)]
+        if end is not None:
+            args += ["--end", repr(end)]
+        if not user_log:
+            args += ["--error-log", str(self._messages.path)]
+        # --no-warnings keeps SUMO's warnings off the terminal; the error log still gets them
+        own = [("--start", ("--start", "-S")), ("--quit-on-end", ("--quit-on-end", "-Q"))] if gui \
+            else [("--no-step-log", ("--no-step-log",)), ("--no-warnings", _OPT_NO_WARNINGS)]
+        args += [flag for flag, names in own if not _has_option(extra, names)]
+        args += extra
         self._describe = ", ".join(f"{role} {path}" for role, path in files)
 
-        if backend == "libsumo":
-            self._start_libsumo(args)
-        else:
-            self._start_traci(args)
+        try:
+            if backend == "libsumo":
+                self._start_libsumo(args)
+            else:
+                self._start_traci(args)
+        except BaseException:
+            self._messages.close()
+            raise
         self._closed = False
-        log.info("SUMO started (%s, slot %.3f s, seed %d): %s", backend, slot_s, self.seed,
-                 self._describe)
+        self._messages.poll()
+        log.info("SUMO started (%s, slot %.3f s, seed %d, begin %g s, warm-up %g s, end %s): %s",
+                 backend, slot_s, self.seed, self.begin_s, sumo.warmup_s,
+                 "none" if end is None else f"{end:g} s", self._describe)
 
     # -- start / stop -------------------------------------------------------------------
+
+    def _sumo_said(self) -> str:
+        """SUMO's last messages, for an error (after SUMO closed: its log is complete)."""
+        said = self._messages.recent() if self._messages is not None else ""
+        return f"; SUMO said: {said}" if said else ""
 
     def _start_libsumo(self, args: list[str]) -> None:
         global _libsumo_owner
@@ -336,7 +633,8 @@ class TrafficSimulation:
             libsumo.start(["sumo", *args])
         except (libsumo.TraCIException, libsumo.FatalTraCIError) as exc:
             _safe_close(libsumo)
-            raise SumoError(f"SUMO (libsumo) could not load {self._describe}: {exc}") from None
+            raise SumoError(f"SUMO (libsumo) could not load {self._describe}: {exc}"
+                            f"{self._sumo_said()}") from None
         _libsumo_owner = weakref.ref(self)
         self._conn = libsumo
         self._errors: tuple[type[BaseException], ...] = (
@@ -361,13 +659,13 @@ class TrafficSimulation:
         except (TraCIException, FatalTraCIError, OSError) as exc:
             hint = " (no display for sumo-gui?)" if self.gui else ""
             raise SumoError(f"SUMO ({exe.name} via traci) could not load {self._describe}"
-                            f"{hint}: {exc}") from None
+                            f"{hint}: {exc}{self._sumo_said()}") from None
         self._label = label
         self._conn = traci.getConnection(label)
         self._errors = (TraCIException, FatalTraCIError)
 
     def close(self) -> None:
-        """Stop SUMO (idempotent)."""
+        """Stop SUMO (idempotent); forwards SUMO's remaining messages to the log."""
         global _libsumo_owner
         if self._closed:
             return
@@ -379,7 +677,25 @@ class TrafficSimulation:
                 _libsumo_owner = None
         else:
             _safe_close(conn)
-        log.info("SUMO closed after %d steps", self._k)
+        if self._messages is not None:
+            self._messages.close()
+        log.info("SUMO closed after %d recorded steps", self._returned)
+
+    def _fail(self, what: str, exc: BaseException) -> SumoError:
+        """Close SUMO (which flushes its log) and build the error quoting SUMO's messages."""
+        global _libsumo_owner
+        self._closed = True
+        conn, self._conn = self._conn, None
+        _safe_close(conn)
+        if self.backend == "libsumo" and _libsumo_owner is not None and _libsumo_owner() is self:
+            _libsumo_owner = None
+        said = self._sumo_said()
+        if self._messages is not None:
+            self._messages.close()
+        hint = ""
+        if "valid route" in str(exc) or "No route" in said:
+            hint = " (SUMO's --ignore-route-errors in [sumo] extra_args drops such vehicles)"
+        return SumoError(f"{what} failed: {exc}{said}{hint}")
 
     def __enter__(self) -> TrafficSimulation:
         return self
@@ -387,17 +703,27 @@ class TrafficSimulation:
     def __exit__(self, *exc: object) -> None:
         self.close()
 
+    def __del__(self) -> None:
+        messages = getattr(self, "_messages", None)
+        if messages is not None and messages.owned:  # e.g. a forgotten, unclosed simulation
+            messages.path.unlink(missing_ok=True)
+
     # -- stepping -----------------------------------------------------------------------
 
     @property
-    def step_index(self) -> int:
-        """Number of completed steps k (0 before the first :meth:`step`)."""
-        return self._k
+    def step_index(self) -> int | None:
+        """Step index k of the last state returned (None before the first :meth:`step`)."""
+        return self._k_next - 1 if self._returned else None
 
     @property
-    def time_s(self) -> float:
-        """Simulation time after the last step, ``k * slot_s`` [s]."""
-        return self._k * self.slot_s
+    def time_s(self) -> float | None:
+        """Time ``k * slot_s`` of the last state returned [s] (None before the first)."""
+        return (self._k_next - 1) * self.slot_s if self._returned else None
+
+    @property
+    def steps_returned(self) -> int:
+        """Number of states :meth:`step` has returned."""
+        return self._returned
 
     @property
     def closed(self) -> bool:
@@ -415,50 +741,87 @@ class TrafficSimulation:
             raise SumoError("the traffic simulation is closed")
 
     def end_reached(self) -> bool:
-        """True when ``end_s`` is set and the time has reached it."""
-        return self.end_s is not None and self.time_s >= self.end_s - 0.5e-3
+        """True when the end is set and the next state would lie at or after it."""
+        next_k = max(self._k_next, self._k_record)
+        return self.end_s is not None and next_k * self.slot_s >= self.end_s - 0.5e-3
 
     def min_expected_vehicles(self) -> int:
         """Vehicles in the network plus those still waiting to be inserted (SUMO's
-        ``simulation.getMinExpectedNumber``)."""
+        ``simulation.getMinExpectedNumber``), after the warm-up."""
         self._require_open()
+        self._warm_up()
         try:
             return int(self._conn.simulation.getMinExpectedNumber())
         except self._errors as exc:
             raise SumoError(f"SUMO query failed: {exc}") from None
 
     def is_finished(self) -> bool:
-        """True when closed, when ``end_s`` is reached, or when no vehicle is left and none is
+        """True when closed, when the end is reached, or when no vehicle is left and none is
         pending."""
-        return self._closed or self.end_reached() or self.min_expected_vehicles() == 0
+        if self._closed:
+            return True
+        why = None
+        if self.end_reached():
+            why = f"the end {self.end_s:g} s is reached"
+        elif self.min_expected_vehicles() == 0:
+            why = "no vehicle is left or pending"
+        if why is not None and not self._finished_logged:
+            log.info("traffic finished after %d recorded steps: %s", self._returned, why)
+            self._finished_logged = True
+        return why is not None
+
+    def _advance(self) -> tuple[Any, Any]:
+        """One ``simulationStep()``: (departed, arrived) ids; subscribes the departed."""
+        conn = self._conn
+        conn.simulationStep()
+        self._k_next += 1
+        departed = conn.simulation.getDepartedIDList()
+        for vid in departed:
+            conn.vehicle.subscribe(vid, _VARS)
+        return departed, conn.simulation.getArrivedIDList()
+
+    def _warm_up(self) -> None:
+        """Step SUMO from its begin to ``record_begin_s`` (nothing returned); once."""
+        if self._k_next >= self._k_record:
+            return
+        n = self._k_record - self._k_next
+        try:
+            while self._k_next < self._k_record:
+                self._advance()
+        except self._errors as exc:
+            raise self._fail(f"SUMO warm-up step at {self._k_next * self.slot_s:g} s",
+                             exc) from None
+        self._messages.poll()
+        log.info("SUMO warm-up: %d steps to %g s, %d vehicles in the network", n,
+                 self.record_begin_s, len(self._conn.vehicle.getIDList()))
 
     def step(self) -> VehicleStates:
         """Advance SUMO by one slot and return every vehicle in the network.
 
+        The first call runs the warm-up first.
+
         Returns
         -------
-        VehicleStates with ``step = k`` (1 for the first call), ``time_s = k * slot_s``,
-        positions (N, 3) [m] at the vehicle centres and ``z = antenna_height_m``, speeds (N,)
-        [m/s], headings (N,) [rad] counter-clockwise from +x in [-pi, pi), and the ids that
-        departed / arrived during this step.
+        VehicleStates with ``time_s`` SUMO's time of the state (the time the processed
+        ``simulationStep()`` started at, as SUMO's fcd output labels it), ``step =
+        round(time_s / slot_s)``, positions (N, 3) [m] at the vehicle centres and ``z =
+        antenna_height_m``, speeds (N,) [m/s], headings (N,) [rad] counter-clockwise from +x in
+        [-pi, pi), and the ids that departed / arrived during this step; at the first state
+        every vehicle present counts as departed (it enters the record) and none as arrived.
 
         Raises
         ------
         SumoError
-            If closed, past ``end_s``, or SUMO fails.
+            If closed, at the end, or SUMO fails (quoting SUMO's messages; SUMO is closed).
         """
         self._require_open()
+        self._warm_up()
         if self.end_reached():
             raise SumoError(f"end_s = {self.end_s} s reached: no further steps")
-        conn = self._conn
-        veh = conn.vehicle
+        veh = self._conn.vehicle
+        t = self._k_next * self.slot_s
         try:
-            conn.simulationStep()
-            self._k += 1
-            departed = conn.simulation.getDepartedIDList()
-            for vid in departed:
-                veh.subscribe(vid, _VARS)
-            arrived = conn.simulation.getArrivedIDList()
+            departed, arrived = self._advance()
             ids = veh.getIDList()
             results = veh.getAllSubscriptionResults()
             try:
@@ -471,7 +834,11 @@ class TrafficSimulation:
                         results[v] = veh.getSubscriptionResults(v)
                     rows.append(results[v])
         except self._errors as exc:
-            raise SumoError(f"SUMO step {self._k} failed: {exc}") from None
+            raise self._fail(f"SUMO step at {t:g} s", exc) from None
+        self._messages.poll()
+        if not self._returned:  # the first recorded state: everything present enters
+            departed, arrived = ids, ()
+        self._returned += 1
         return self._convert(ids, rows, departed, arrived)
 
     def _convert(self, ids, rows, departed, arrived) -> VehicleStates:
@@ -495,9 +862,10 @@ class TrafficSimulation:
             positions = np.zeros((0, 3))
             heading = np.zeros(0)
             speed = np.zeros(0)
+        k = self._k_next - 1
         return VehicleStates(
-            step=self._k,
-            time_s=self._k * self.slot_s,
+            step=k,
+            time_s=k * self.slot_s,
             ids=tuple(ids),
             positions=positions,
             speed_mps=speed,
@@ -514,9 +882,18 @@ class TrafficSimulation:
             count += 1
 
     def __repr__(self) -> str:
-        state = "closed" if self._closed else f"k={self._k}"
+        state = "closed" if self._closed else f"next k={self._k_next}"
         return (f"TrafficSimulation({self.backend}, slot_s={self.slot_s}, seed={self.seed}, "
                 f"{state})")
+
+
+def _slots(seconds: float, slot_s: float, what: str) -> int:
+    """``seconds / slot_s`` as an integer, or a ConfigError naming ``what``."""
+    k = round(seconds / slot_s)
+    if abs(k * slot_s - seconds) > 1e-6 * max(1.0, abs(seconds)):
+        raise ConfigError(f"{what} = {seconds:g} s is not a multiple of the slot "
+                          f"({slot_s:g} s)")
+    return int(k)
 
 
 def _safe_close(conn: Any) -> None:
