@@ -238,10 +238,11 @@ def test_persistence_policies(quiet_run, persistence):
     n_before = len(est.filter.cvts)
     assert n_before > 0
     # a long gap with no vehicle: "paper" drops every unobserved CVT, "timeout" keeps the map
-    last = inp.step
+    every = est.config.initiation.every_steps  # maintenance runs at multiples of it
+    gap_step = (inp.step + 100) // every * every
     from tcse_sumo.contract import MeasurementStep, OdometryStep, StepInput
 
-    empty = StepInput(last + 100, (last + 100) * run.info.slot_s,
+    empty = StepInput(gap_step, gap_step * run.info.slot_s,
                       OdometryStep(np.zeros(0, object), np.zeros(0), np.zeros(0), np.zeros((0, 2))),
                       MeasurementStep(np.zeros(0, object), np.zeros(0), np.zeros(0), np.zeros(0)))
     est.step(empty)

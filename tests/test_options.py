@@ -106,7 +106,7 @@ NON_DEFAULT = {
     "wakeup.refine": False,
     "wakeup.snapshots": 1,
     "relock.enabled": False,
-    "relock.gate_m": 0.2,
+    "relock.gate_m": 100.0,  # suppresses the run's relock (0.2 m acted only at one step phase)
     "relock.window_steps": 0,
 }
 
