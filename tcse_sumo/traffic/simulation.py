@@ -420,7 +420,9 @@ class _SumoMessages:
         self.poll()
         return " | ".join(self._recent)
 
-    def close(self) -> None:
+    def close(self, summary: bool = True) -> None:
+        """Forward the rest, remove a temporary file; log the count unless ``summary`` is False
+        (an error quoting the messages follows)."""
         self.poll()
         if self._partial:
             self._forward(self._partial.rstrip())
@@ -430,7 +432,7 @@ class _SumoMessages:
             self._fh = None
         if self.owned:
             self.path.unlink(missing_ok=True)
-        if self.warnings:
+        if self.warnings and summary:
             log.warning("SUMO issued %d warning(s)%s", self.warnings,
                         "" if log.isEnabledFor(logging.INFO) else " (tcse-sumo -v shows them)")
 
@@ -691,7 +693,7 @@ class TrafficSimulation:
             _libsumo_owner = None
         said = self._sumo_said()
         if self._messages is not None:
-            self._messages.close()
+            self._messages.close(summary=False)
         hint = ""
         if "valid route" in str(exc) or "No route" in said:
             hint = " (SUMO's --ignore-route-errors in [sumo] extra_args drops such vehicles)"
