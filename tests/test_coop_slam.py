@@ -238,8 +238,9 @@ def test_persistence_policies(quiet_run, persistence):
     n_before = len(est.filter.cvts)
     assert n_before > 0
     # a long gap with no vehicle: "paper" drops every unobserved CVT, "timeout" keeps the map
-    every = est.config.initiation.every_steps  # maintenance runs at multiples of it
-    gap_step = (inp.step + 100) // every * every
+    # maintenance runs every ``every_steps`` steps counted from the first step with a vehicle
+    every, first = est.config.initiation.every_steps, int(run.steps[0])
+    gap_step = first + ((inp.step - first + 100) // every + 1) * every - 1
     from tcse_sumo.contract import MeasurementStep, OdometryStep, StepInput
 
     empty = StepInput(gap_step, gap_step * run.info.slot_s,

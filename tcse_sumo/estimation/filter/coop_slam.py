@@ -108,6 +108,7 @@ class CoopSlamFilter:
         self.recovery = LostVehicleRecovery(config.recovery, rng)
         self.vehicle_initiators = list(vehicle_initiators)
         self.extensions = list(extensions)
+        self._first_step: int | None = None  # the clock of periodic work starts here
         self.stats: Counter = Counter()
 
     # -- vehicles entering and leaving ---------------------------------------------------------
@@ -199,7 +200,10 @@ class CoopSlamFilter:
         later = np.flatnonzero(tracked & np.all(np.isfinite(odo.gnss_xy), axis=1))
         later = later[bank.age[odo_row_of[later]] > 0]
         gnss_update(bank, odo_row_of[later], odo.gnss_xy[later], self.info.noise.sigma_gnss_m)
-        prediction = Prediction(inp.step, odo_row_of, rows, *bank.moments())
+        if self._first_step is None and len(odo):
+            self._first_step = inp.step
+        elapsed = inp.step - (inp.step if self._first_step is None else self._first_step)
+        prediction = Prediction(inp.step, odo_row_of, rows, *bank.moments(), elapsed=elapsed)
         assoc, seen_now = self._associate(inp, prediction)
         cvt_rows = np.unique(assoc.target[assoc.to_cvt])
         self.updater.update(bank, cvts, prediction, assoc, self.vt_view)
@@ -215,7 +219,7 @@ class CoopSlamFilter:
         for r in rows:
             bank.seen[r] = seen_now.get(r, set())
         bank.age[rows] += 1
-        if inp.step % self.config.initiation.every_steps == 0:
+        if prediction.every(self.config.initiation.every_steps):
             self.stats["cvts_created"] += self.initiator.establish(self.buffer, cvts, inp.step)
             merged, deleted = self.deleter.maintain(cvts, inp.step)
             self.stats["cvts_merged"] += merged

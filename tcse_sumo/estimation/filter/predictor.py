@@ -23,6 +23,8 @@ class Prediction:
     rows : (T,) int, bank rows of the tracked vehicles present, in odometry order
     mean, cov : (M, 3), (M, 3, 3) the Gaussian marginals of every bank row after prediction
         and any GNSS fix of this step (the moments used by eqs. (11) and (27))
+    elapsed : int, steps since the filter's first step with a vehicle (0 at that step): the
+        clock of periodic work, so that it does not depend on where the run's steps start
     """
 
     step: int
@@ -30,12 +32,18 @@ class Prediction:
     rows: np.ndarray
     mean: np.ndarray
     cov: np.ndarray
+    elapsed: int = 0
+
+    def every(self, period: int) -> bool:
+        """Whether periodic work of ``period`` steps is due now (at the period-th step since
+        the first, then every period steps)."""
+        return (self.elapsed + 1) % period == 0
 
     def with_moments(self, rows: np.ndarray, mean: np.ndarray, cov: np.ndarray) -> "Prediction":
         """A copy whose moments at bank ``rows`` are replaced (e.g. conditioned on the LoS)."""
         m, c = self.mean.copy(), self.cov.copy()
         m[rows], c[rows] = mean, cov
-        return Prediction(self.step, self.odometry_row_of, self.rows, m, c)
+        return Prediction(self.step, self.odometry_row_of, self.rows, m, c, self.elapsed)
 
 
 def predict_odometry(x: np.ndarray, speed_mps: np.ndarray, heading_rad: np.ndarray,

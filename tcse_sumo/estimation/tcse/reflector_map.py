@@ -137,9 +137,8 @@ class ReflectorMap:
         cfg, cvts = self.config, filt.cvts
         if len(cvts) == 0:
             return
-        step = prediction.step
         target = assoc.target
-        if step % cfg.initiation.every_steps == 0:
+        if prediction.every(cfg.initiation.every_steps):
             self._associate_reflectors(filt, prediction, assoc)
             self._changed()  # rho, merged and new reflectors
         # reflecting elements of this step's paths (Sec. IV-A), per reflector
@@ -156,7 +155,7 @@ class ReflectorMap:
                 filt.stats["elements"] += int(use.sum())
                 if cfg.feedback.image_point_fusion == "adaptive":
                     self._track_misfit(cvts, np.unique(target[cv][use]))
-        if step % cfg.mapping.edge_every_steps == 0:
+        if prediction.every(cfg.mapping.edge_every_steps):
             for r in self.reflectors:
                 r.estimate_edge()  # eqs. (31)-(32)
             self._changed()
