@@ -10,7 +10,7 @@ from .loaders import (
     load_buildings_all,
 )
 from .scene import Scene, load_scene
-from .surfaces import SurfaceSet, extract_surfaces, plane_basis
+from .surfaces import SurfaceIndex, SurfaceSet, extract_surfaces, plane_basis
 
 __all__ = [
     "MESH_SUFFIXES",
@@ -23,6 +23,7 @@ __all__ = [
     "Scene",
     "load_scene",
     "SurfaceSet",
+    "SurfaceIndex",
     "extract_surfaces",
     "plane_basis",
 ]

@@ -10,7 +10,7 @@ import trimesh
 
 from ..errors import DependencyError, GeometryError
 from .loaders import Building, BuildingsConfig, load_buildings_all
-from .surfaces import SurfaceSet, extract_surfaces
+from .surfaces import SurfaceIndex, SurfaceSet, extract_surfaces
 
 __all__ = ["Scene", "load_scene"]
 
@@ -106,6 +106,8 @@ class Scene:
         )
         self._watertight = np.array([bool(b.mesh.is_watertight) for b in self.buildings],
                                     dtype=bool)
+        self._surface_index: SurfaceIndex | None = None
+        self._samples: dict[float, tuple[np.ndarray, np.ndarray]] = {}
         log.debug("scene: %d buildings, %d triangles, %d surfaces",
                   len(self.buildings), len(faces), len(self.surfaces))
 
@@ -115,6 +117,30 @@ class Scene:
     def bounds(self) -> np.ndarray:
         """(2, 3) float [m]: min and max corner of all buildings (zeros for an empty scene)."""
         return self._bounds.copy()
+
+    @property
+    def surface_index(self) -> SurfaceIndex:
+        """The tracer's transmitter-independent surface geometry (built on first use, then
+        shared by every tracer of this scene)."""
+        if self._surface_index is None:
+            self._surface_index = SurfaceIndex(self.surfaces)
+        return self._surface_index
+
+    def surface_samples(self, spacing_m: float) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`SurfaceSet.sample_points` of :attr:`surfaces`, cached per spacing (the
+        visibility pruning of every tracer of this scene uses the same samples).
+
+        Returns
+        -------
+        points : (Q, 3) float [m] (read-only); surface : (Q,) int, non-decreasing (read-only)
+        """
+        key = float(spacing_m)
+        if key not in self._samples:
+            points, owner = self.surfaces.sample_points(key)
+            points.setflags(write=False)
+            owner.setflags(write=False)
+            self._samples[key] = (points, owner)
+        return self._samples[key]
 
     def __repr__(self) -> str:
         return (f"Scene({len(self.buildings)} buildings, {len(self.mesh.faces)} triangles, "

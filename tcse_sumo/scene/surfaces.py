@@ -29,12 +29,24 @@ from shapely.geometry.polygon import orient
 
 from .loaders import Building
 
-__all__ = ["SurfaceSet", "extract_surfaces", "plane_basis"]
+__all__ = ["SurfaceSet", "SurfaceIndex", "extract_surfaces", "plane_basis"]
 
 log = logging.getLogger(__name__)
 
 #: Normal z below which a surface at its building's lowest z is a floor (dropped).
 FLOOR_NORMAL_Z = -0.99
+
+#: Barycentric tolerance of :meth:`SurfaceIndex.inside`: points on a polygon's edge are inside.
+INSIDE_TOL = 1e-9
+
+#: Margin [m] added to the plane-frame bounding rectangles (:attr:`SurfaceIndex.rect`): a
+#: surface's triangles may lie up to the extraction's offset tolerance (0.05 m) off its plane,
+#: so a point accepted by :meth:`SurfaceIndex.inside` can stick out of the tight rectangle by a
+#: little; the rectangles are only used for conservative culling, so a generous margin is safe.
+RECT_MARGIN_M = 0.1
+
+#: Bytes of working memory per (point, triangle) row of :meth:`SurfaceIndex.inside`.
+INSIDE_ROW_BYTES = 240
 
 
 def plane_basis(normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -163,6 +175,127 @@ class SurfaceSet:
         surface = np.concatenate(idx)
         order = np.argsort(surface, kind="stable")
         return points[order], surface[order]
+
+
+class SurfaceIndex:
+    """Transmitter-independent geometry of a :class:`SurfaceSet`, computed once per scene and
+    shared by every tracer (:attr:`tcse_sumo.scene.Scene.surface_index`).
+
+    Parameters
+    ----------
+    surfaces : SurfaceSet
+
+    Attributes
+    ----------
+    normals : (S, 3) float, unit normals; offsets : (S,) float [m] (n.x + d = 0)
+    tri_start : (S + 1,) int, triangles of surface s are rows tri_start[s]:tri_start[s + 1] of
+        the per-triangle arrays (every surface has at least one)
+    rect : (S, 4, 3) float [m], corners (counter-clockwise in the plane frame) of a rectangle in
+        the surface's plane containing all its triangles, widened by :data:`RECT_MARGIN_M`
+    rect_uv : (S, 4) float [m], that rectangle as (u_min, u_max, v_min, v_max) in the plane frame
+        (origin :attr:`centroids`, axes :attr:`u`, :attr:`v` of :func:`plane_basis`)
+    centroids, u, v : (S, 3) float, the plane frames
+    sphere_centre : (S, 3) float [m], sphere_radius : (S,) float [m], a bounding sphere of
+        :attr:`rect` (so of the surface)
+    """
+
+    def __init__(self, surfaces: SurfaceSet) -> None:
+        n = len(surfaces)
+        self.n_surfaces = n
+        self.normals = np.asarray(surfaces.normals, dtype=float).reshape(-1, 3)
+        self.offsets = np.asarray(surfaces.offsets, dtype=float).reshape(-1)
+        tri = np.asarray(surfaces.tri_vertices, dtype=float).reshape(-1, 3, 3)
+        owner = np.asarray(surfaces.tri_surface, dtype=np.int64).reshape(-1)
+        order = np.argsort(owner, kind="stable")
+        tri, owner = tri[order], owner[order]
+        self.tri_start = np.searchsorted(owner, np.arange(n + 1))
+        self._tri_count = np.diff(self.tri_start)
+        # barycentric set-up of every triangle (the transmitter-independent half of the test)
+        self._a = tri[:, 0]
+        self._v0 = tri[:, 1] - self._a
+        self._v1 = tri[:, 2] - self._a
+        self._d00 = np.einsum("ij,ij->i", self._v0, self._v0)
+        self._d01 = np.einsum("ij,ij->i", self._v0, self._v1)
+        self._d11 = np.einsum("ij,ij->i", self._v1, self._v1)
+        self._denom = self._d00 * self._d11 - self._d01 * self._d01
+        # plane-frame bounding rectangles and spheres (for conservative culling only)
+        self.centroids = np.asarray(surfaces.centroids, dtype=float).reshape(-1, 3)
+        self.u, self.v = plane_basis(self.normals) if n else (np.zeros((0, 3)), np.zeros((0, 3)))
+        if n and len(tri):
+            rel = tri - self.centroids[owner][:, None, :]
+            cu = np.einsum("tkj,tj->tk", rel, self.u[owner])
+            cv = np.einsum("tkj,tj->tk", rel, self.v[owner])
+            starts = self.tri_start[:-1]
+            m = RECT_MARGIN_M
+            self.rect_uv = np.stack([
+                np.minimum.reduceat(cu.min(axis=1), starts) - m,
+                np.maximum.reduceat(cu.max(axis=1), starts) + m,
+                np.minimum.reduceat(cv.min(axis=1), starts) - m,
+                np.maximum.reduceat(cv.max(axis=1), starts) + m,
+            ], axis=1)
+        else:
+            self.rect_uv = np.zeros((n, 4))
+        cu = self.rect_uv[:, [0, 1, 1, 0]]
+        cv = self.rect_uv[:, [2, 2, 3, 3]]
+        self.rect = (self.centroids[:, None, :] + cu[..., None] * self.u[:, None, :]
+                     + cv[..., None] * self.v[:, None, :])
+        self.sphere_centre = self.rect.mean(axis=1) if n else np.zeros((0, 3))
+        self.sphere_radius = (np.linalg.norm(self.rect - self.sphere_centre[:, None], axis=2)
+                              .max(axis=1) if n else np.zeros(0))
+
+    def inside(self, points: np.ndarray, surface: np.ndarray, max_rows: int = 1 << 20) -> np.ndarray:
+        """Whether each point (on its surface's plane) lies inside that surface.
+
+        Exact barycentric test against every triangle of the point's surface (edges count as
+        inside, tolerance :data:`INSIDE_TOL`), on (point, triangle-of-its-surface) rows expanded
+        with ``np.repeat``: memory is proportional to the triangles actually tested, in blocks
+        of at most ``max_rows`` rows (:data:`INSIDE_ROW_BYTES` bytes each).
+
+        Parameters
+        ----------
+        points : (C, 3) float [m]
+        surface : (C,) int, surface index of each point
+        max_rows : int, most (point, triangle) rows held at once
+
+        Returns
+        -------
+        (C,) bool
+        """
+        points = np.asarray(points, dtype=float).reshape(-1, 3)
+        surface = np.asarray(surface, dtype=np.int64).reshape(-1)
+        out = np.zeros(points.shape[0], dtype=bool)
+        # cheap pre-filter: only points within the surface's bounding sphere can be inside
+        near = np.flatnonzero(
+            np.einsum("ij,ij->i", points - self.sphere_centre[surface],
+                      points - self.sphere_centre[surface])
+            <= self.sphere_radius[surface] ** 2)
+        if near.size == 0:
+            return out
+        if near.size < points.shape[0]:
+            out[near] = self.inside(points[near], surface[near], max_rows)
+            return out
+        counts = self._tri_count[surface]
+        ends = np.cumsum(counts)
+        lo = 0
+        while lo < points.shape[0]:
+            base = ends[lo - 1] if lo else 0
+            hi = max(int(np.searchsorted(ends, base + max_rows, side="right")), lo + 1)
+            cnt = counts[lo:hi]
+            row_point = np.repeat(np.arange(lo, hi), cnt)
+            first = self.tri_start[surface[lo:hi]]
+            tri = np.repeat(first - (np.cumsum(cnt) - cnt), cnt) + np.arange(row_point.size)
+            v2 = points[row_point] - self._a[tri]
+            d20 = np.einsum("ij,ij->i", v2, self._v0[tri])
+            d21 = np.einsum("ij,ij->i", v2, self._v1[tri])
+            d00, d01, d11, denom = (x[tri] for x in (self._d00, self._d01, self._d11,
+                                                      self._denom))
+            with np.errstate(invalid="ignore", divide="ignore"):
+                v = (d11 * d20 - d01 * d21) / denom
+                w = (d00 * d21 - d01 * d20) / denom
+                hit = (v >= -INSIDE_TOL) & (w >= -INSIDE_TOL) & (v + w <= 1.0 + INSIDE_TOL)
+            out[lo:hi] = np.logical_or.reduceat(hit, np.cumsum(cnt) - cnt)
+            lo = hi
+        return out
 
 
 def _region_grow(
