@@ -210,8 +210,8 @@ def test_many_receivers_match_one_at_a_time_and_pruning_is_safe():
     def keyset(p):
         return {(int(i), s, round(float(d), 6)) for i, s, d in zip(p.rx_index, p.surfaces, p.length_m)}
 
-    assert keyset(batch) <= keyset(exhaustive)
-    assert len(keyset(exhaustive) - keyset(batch)) <= 0.01 * len(exhaustive)
+    # the pruning is conservative: exactly the exhaustive search's paths
+    assert keyset(batch) == keyset(exhaustive)
     assert (batch.kind == KIND_CODES["reflection2"]).any()
     one = ImageSourceTracer(scene, tx, RadioConfig(max_order=2))
     for i in range(0, len(rx), 17):

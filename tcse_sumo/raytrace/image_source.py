@@ -7,10 +7,17 @@ method is validated: each reflection point lies inside its surface polygon, the 
 outgoing legs are on the reflecting side of every surface, and every leg is unobstructed
 (Embree occlusion queries against the whole building mesh).
 
-Cost stays near-linear in receivers: everything that depends only on the transmitter (its
-images, which surfaces it can see, which surface pairs can chain into a second-order path) is
-computed once in the constructor; per call the work is a few vectorised array operations over
-(receiver x candidate) pairs plus one batched Embree query.
+Cost stays near-linear in receivers: everything that depends only on the scene (triangle
+set-up of the inside test, plane-frame rectangles, surface samples) is computed once per
+:class:`~tcse_sumo.scene.Scene` and shared by all its tracers; everything that depends only on
+the transmitter (its images, which surfaces it can see, which surface pairs can chain into a
+second-order path, conservatively) once in the constructor. Per call the work is vectorised
+array operations over (receiver x candidate) pairs plus batched Embree queries, in blocks that
+keep the working memory within ``RadioConfig.memory_mb``. When ``min_gain_db`` or
+``max_length_m`` bounds the unfolded length of a path (per order, with its bounce losses),
+candidates whose virtual transmitter is farther than that from a receiver are never formed:
+the unfolded length of an image-source path is exactly |VT - rx|, so a KD-tree over the VTs
+pre-selects the candidates of every receiver.
 """
 
 from __future__ import annotations
@@ -20,19 +27,33 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from scipy.spatial import cKDTree
+from scipy.spatial.distance import cdist
+
 from ..configtools import check_nonnegative, check_positive
 from ..errors import ConfigError, GeometryError
 from ..geometry import direction_angles, reflect_points, segment_plane_intersection
 from ..scene import Scene
+from ..scene.surfaces import INSIDE_ROW_BYTES
 from .paths import KIND_CODES, PathTable
 
-__all__ = ["RadioConfig", "ImageSourceTracer", "free_space_gain_db"]
+__all__ = ["RadioConfig", "ImageSourceTracer", "free_space_gain_db", "max_path_length_m"]
 
 log = logging.getLogger(__name__)
 
 SPEED_OF_LIGHT_MPS = 299_792_458.0
 _SIDE_EPS_M = 1e-6  # a point this close to a plane counts as on it (not on the reflecting side)
-_INSIDE_TOL = 1e-9  # barycentric tolerance: points on a polygon's edge count as inside
+_LEN_REL_MARGIN = 1e-9  # culling by length keeps this relative + absolute margin (conservative)
+_LEN_ABS_MARGIN_M = 1e-6
+# working memory [bytes] per (receiver, candidate) row of one order, per leg awaiting Embree
+# (measured with tracemalloc, rounded up; tests/test_raytrace_scale.py checks the budget)
+_ROW_BYTES = {1: 300, 2: 450}
+_LEG_BYTES = 200
+_BEAM_ROW_BYTES = 1200  # per pair in the pyramid test of the order-2 pruning
+_PAIR_TEST_BYTES = 200  # per (first plane, surface) entry of the order-2 pair tests
+# shares of RadioConfig.memory_mb: pair blocks, inside-test rows, legs awaiting Embree
+_PAIR_SHARE, _INSIDE_SHARE, _LEG_SHARE = 0.4, 0.2, 0.2
+_MAX_BLOCK_ROWS = 1 << 18  # larger blocks are no faster (cache), whatever the budget
 
 
 @dataclass(frozen=True)
@@ -52,7 +73,9 @@ class RadioConfig:
     visibility_pruning : skip surfaces the transmitter cannot see and surface pairs whose
         reflected beam cannot reach the second surface (sampled every
         ``visibility_spacing_m``); disable for an exhaustive (slower) search
-    visibility_spacing_m : sample spacing over surfaces for the pruning tests [m]
+    visibility_spacing_m : sample spacing over surfaces for the visibility test [m]
+    memory_mb : working-memory budget of one ``trace`` call (and of the constructor's
+        pre-computation) [MiB]; work is split into blocks that fit
     """
 
     carrier_hz: float = 28e9
@@ -65,9 +88,10 @@ class RadioConfig:
     max_length_m: float | None = None
     visibility_pruning: bool = True
     visibility_spacing_m: float = 1.0
+    memory_mb: float = 256.0
 
     def __post_init__(self) -> None:
-        check_positive(self, "carrier_hz", "visibility_spacing_m")
+        check_positive(self, "carrier_hz", "visibility_spacing_m", "memory_mb")
         check_nonnegative(self, "reflection_loss_db", "ground_loss_db")
         if self.max_order not in (0, 1, 2):
             raise ConfigError(f"max_order must be 0, 1 or 2, got {self.max_order!r}")
@@ -81,50 +105,62 @@ def free_space_gain_db(length_m: np.ndarray, carrier_hz: float) -> np.ndarray:
     return -20.0 * np.log10(4.0 * np.pi * length_m * carrier_hz / SPEED_OF_LIGHT_MPS)
 
 
-def _padded_surface_triangles(tri_vertices: np.ndarray, tri_surface: np.ndarray, n_surfaces: int):
-    """(S, K, 3, 3) triangles of each surface, NaN-padded to the largest triangle count K."""
-    counts = np.bincount(tri_surface, minlength=n_surfaces)
-    k_max = max(int(counts.max(initial=0)), 1)
-    out = np.full((n_surfaces, k_max, 3, 3), np.nan)
-    order = np.argsort(tri_surface, kind="stable")
-    sorted_surface = tri_surface[order]
-    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
-    slot = np.arange(len(order)) - starts[sorted_surface]
-    out[sorted_surface, slot] = tri_vertices[order]
-    return out
 
 
-def _inside_surfaces(points: np.ndarray, surface: np.ndarray, padded: np.ndarray) -> np.ndarray:
-    """Whether each point (on its surface's plane) lies inside that surface's polygon.
+def max_path_length_m(config: RadioConfig, loss_db: float) -> float:
+    """Longest unfolded length [m] a path with bounce losses ``loss_db`` [dB] can have and still
+    be returned (``min_gain_db`` inverted through :func:`free_space_gain_db`, and
+    ``max_length_m``), with a small conservative margin; ``inf`` when neither is set."""
+    limit = np.inf
+    if config.min_gain_db is not None:
+        limit = (SPEED_OF_LIGHT_MPS / (4.0 * np.pi * config.carrier_hz)
+                 * 10.0 ** (-(config.min_gain_db + loss_db) / 20.0))
+    if config.max_length_m is not None:
+        limit = min(limit, float(config.max_length_m))
+    if np.isfinite(limit):
+        limit = limit * (1.0 + _LEN_REL_MARGIN) + _LEN_ABS_MARGIN_M
+    return float(limit)
 
-    Parameters
-    ----------
-    points : (C, 3) float [m], points on the planes of their surfaces
-    surface : (C,) int, surface index of each point
-    padded : (S, K, 3, 3) float, output of :func:`_padded_surface_triangles`
 
-    Returns
-    -------
-    (C,) bool, inside any triangle of the surface (barycentric test, edges count as inside)
+def _ranges(n: int, step: int):
+    """(lo, hi) blocks of at most ``step`` (>= 1) items covering range(n): the one chunking
+    helper of the tracer."""
+    step = max(int(step), 1)
+    for lo in range(0, int(n), step):
+        yield lo, min(lo + step, int(n))
+
+
+def _spatial_order(points: np.ndarray) -> np.ndarray:
+    """Permutation of (N, 3) points along a Z-order (Morton) curve of their x, y, so that
+    consecutive blocks are spatially compact."""
+    xy = points[:, :2]
+    lo = xy.min(axis=0)
+    span = max(float(np.ptp(xy, axis=0).max()), 1e-9)
+    q = np.minimum(((xy - lo) / span * 1024.0).astype(np.int64), 1023)
+    code = np.zeros(len(points), dtype=np.int64)
+    for bit in range(10):
+        code |= ((q[:, 0] >> bit) & 1) << (2 * bit)
+        code |= ((q[:, 1] >> bit) & 1) << (2 * bit + 1)
+    return np.argsort(code, kind="stable")
+
+
+class _Images:
+    """The virtual transmitters of one order with what culls them.
+
+    images : (C, 3) float [m]; max_len : (C,) float [m], longest returnable unfolded length of
+    each (inf: no limit); row_bytes : working memory per (receiver, candidate) row. A KD-tree
+    over the images exists when the lengths are bounded.
     """
-    if points.shape[0] == 0:
-        return np.zeros(0, dtype=bool)
-    tri = padded[surface]  # (C, K, 3, 3)
-    a = tri[:, :, 0]
-    v0 = tri[:, :, 1] - a
-    v1 = tri[:, :, 2] - a
-    v2 = points[:, None, :] - a
-    d00 = np.einsum("ckj,ckj->ck", v0, v0)
-    d01 = np.einsum("ckj,ckj->ck", v0, v1)
-    d11 = np.einsum("ckj,ckj->ck", v1, v1)
-    d20 = np.einsum("ckj,ckj->ck", v2, v0)
-    d21 = np.einsum("ckj,ckj->ck", v2, v1)
-    denom = d00 * d11 - d01 * d01
-    with np.errstate(invalid="ignore", divide="ignore"):
-        v = (d11 * d20 - d01 * d21) / denom
-        w = (d00 * d21 - d01 * d20) / denom
-        inside = (v >= -_INSIDE_TOL) & (w >= -_INSIDE_TOL) & (v + w <= 1.0 + _INSIDE_TOL)
-    return inside.any(axis=1)
+
+    def __init__(self, images: np.ndarray, max_len: np.ndarray, row_bytes: int) -> None:
+        self.images = images
+        self.max_len = np.asarray(max_len, dtype=float)
+        self.row_bytes = row_bytes
+        self.radius = float(self.max_len.max(initial=0.0))
+        self.tree = (cKDTree(images) if len(images) and np.isfinite(self.radius) else None)
+
+    def __len__(self) -> int:
+        return self.images.shape[0]
 
 
 class ImageSourceTracer:
@@ -132,9 +168,19 @@ class ImageSourceTracer:
 
     Parameters
     ----------
-    scene : Scene, buildings and their reflecting surfaces
+    scene : Scene, buildings and their reflecting surfaces (its transmitter-independent
+        pre-computation is shared by every tracer of the scene)
     tx : (3,) float [m], transmitter position (world frame)
     config : RadioConfig
+
+    Attributes
+    ----------
+    order1 : (S1,) int, surfaces that can give a first-order reflection (the transmitter is in
+        front of them, within reach and, with pruning, sees them)
+    images1 : (S1, 3) float [m], their images of the transmitter (eq. (4))
+    order2 : (P, 2) int, ordered (first, second) reflecting planes of second-order candidates;
+        index ``len(scene.surfaces)`` is the ground
+    images2 : (P, 3) float [m], the transmitter mirrored by the first, then the second plane
     """
 
     def __init__(self, scene: Scene, tx: np.ndarray, config: RadioConfig | None = None) -> None:
@@ -144,36 +190,58 @@ class ImageSourceTracer:
         if tx.shape != (3,) or not np.all(np.isfinite(tx)):
             raise GeometryError(f"transmitter position must be 3 finite numbers, got {tx!r}")
         scene.check_transmitter(tx)
-        if self.config.ground and tx[2] <= self.config.ground_z_m:
+        cfg = self.config
+        if cfg.ground and tx[2] <= cfg.ground_z_m:
             raise GeometryError(
-                f"transmitter z = {tx[2]} m is not above the ground (z = {self.config.ground_z_m} m)"
+                f"transmitter z = {tx[2]} m is not above the ground (z = {cfg.ground_z_m} m)"
             )
         self.tx = tx
-        surfaces = scene.surfaces
-        self._normals = np.asarray(surfaces.normals, dtype=float).reshape(-1, 3)
-        self._offsets = np.asarray(surfaces.offsets, dtype=float).reshape(-1)
-        self._ids = np.asarray(surfaces.ids, dtype=object)
-        n_surf = len(self._ids)
-        self._padded = _padded_surface_triangles(
-            np.asarray(surfaces.tri_vertices, dtype=float).reshape(-1, 3, 3),
-            np.asarray(surfaces.tri_surface, dtype=np.int64).reshape(-1),
-            n_surf,
-        )
-        # order 1: surfaces the transmitter is in front of (and, pruned, can see)
-        front = self._normals @ tx + self._offsets > _SIDE_EPS_M
-        candidates = np.flatnonzero(front)
-        if self.config.visibility_pruning and candidates.size:
-            candidates = candidates[self._visible_from_tx(candidates)]
-        self.order1 = candidates  # (S1,) surface indices
+        self._geo = geo = scene.surface_index
+        self._budget = cfg.memory_mb * 2.0**20
+        self._normals = geo.normals
+        self._offsets = geo.offsets
+        self._ids = np.asarray(scene.surfaces.ids, dtype=object)
+        n_surf = geo.n_surfaces
+        # the planes of second-order chains: every surface, then the ground (index n_surf)
+        self._ground_index = n_surf
+        self._pn = np.vstack([geo.normals, [[0.0, 0.0, 1.0]]])
+        self._pd = np.append(geo.offsets, -cfg.ground_z_m)
+        self._pid = np.append(self._ids, np.array(["ground"], dtype=object))
+        rl, gl = cfg.reflection_loss_db, cfg.ground_loss_db
+        self._limit = {
+            "los": max_path_length_m(cfg, 0.0),
+            "ground": max_path_length_m(cfg, gl),
+            "reflection": max_path_length_m(cfg, rl),
+            "reflection2": max_path_length_m(cfg, 2.0 * rl),
+            "ground2": max_path_length_m(cfg, rl + gl),
+        }
+        # order 1: surfaces the transmitter is in front of, within reach (and, pruned, sees)
+        candidates = np.zeros(0, dtype=np.int64)
+        if cfg.max_order >= 1 and n_surf:
+            front = self._normals @ tx + self._offsets > _SIDE_EPS_M
+            # the path is at least as long as the distance to the surface
+            reach = (np.linalg.norm(geo.sphere_centre - tx, axis=1) - geo.sphere_radius
+                     <= self._limit["reflection"])
+            candidates = np.flatnonzero(front & reach)
+            if cfg.visibility_pruning and candidates.size:
+                candidates = candidates[self._visible_from_tx(candidates)]
+        self.order1 = candidates
         self.images1 = reflect_points(
             tx[None, :], self._normals[candidates], self._offsets[candidates]
         )  # (S1, 3) eq. (4)
-        # order 2: ordered pairs (a, b), a != b, image of a in front of b
+        self._cand1 = _Images(self.images1, np.full(candidates.size, self._limit["reflection"]),
+                              _ROW_BYTES[1])
         self.order2 = np.zeros((0, 2), dtype=np.int64)
         self.images2 = np.zeros((0, 3))
         self._order2_img_a = np.zeros((0, 3))
-        if self.config.max_order >= 2 and candidates.size:
+        if cfg.max_order >= 2:
             self._prepare_order2()
+        self._cand2 = _Images(
+            self.images2,
+            np.where((self.order2 == self._ground_index).any(axis=1),
+                     self._limit["ground2"], self._limit["reflection2"]),
+            _ROW_BYTES[2],
+        )
         log.debug(
             "tracer: %d surfaces, %d order-1 candidates, %d order-2 pairs",
             n_surf, self.order1.size, len(self.order2),
@@ -183,69 +251,143 @@ class ImageSourceTracer:
 
     def _visible_from_tx(self, candidates: np.ndarray) -> np.ndarray:
         """(S1,) bool: some sample point of the surface is unobstructed from the transmitter."""
-        points, owner = self.scene.surfaces.sample_points(self.config.visibility_spacing_m)
-        keep = np.isin(owner, candidates)
-        points, owner = points[keep], owner[keep]
-        seen = ~self.scene.occluded(np.broadcast_to(self.tx, points.shape), points)
-        visible_surfaces = np.unique(owner[seen])
-        return np.isin(candidates, visible_surfaces)
+        points, owner = self.scene.surface_samples(self.config.visibility_spacing_m)
+        keep = np.flatnonzero(np.isin(owner, candidates))
+        seen = np.zeros(len(self._ids), dtype=bool)
+        for lo, hi in _ranges(keep.size, self._budget * _LEG_SHARE // _LEG_BYTES):
+            pts = points[keep[lo:hi]]
+            clear = ~self.scene.occluded(np.broadcast_to(self.tx, pts.shape), pts)
+            seen[owner[keep[lo:hi]][clear]] = True
+        return seen[candidates]
 
     def _prepare_order2(self) -> None:
-        """Ordered surface pairs (a, b) that can chain into a second-order path."""
-        # the second surface need not be visible from the transmitter: pair with every surface
-        n_surf = len(self._ids)
-        a_idx = np.repeat(np.arange(self.order1.size), n_surf)
-        b_surf = np.tile(np.arange(n_surf), self.order1.size)
-        a_surf = self.order1[a_idx]
-        # the first image must be on the reflecting side of b
-        ok = (a_surf != b_surf) & (
-            np.einsum("ij,ij->i", self._normals[b_surf], self.images1[a_idx])
-            + self._offsets[b_surf] > _SIDE_EPS_M
-        )
-        a_idx, a_surf, b_surf = a_idx[ok], a_surf[ok], b_surf[ok]
-        if self.config.visibility_pruning and a_idx.size:
-            keep = self._beam_reaches(a_idx, a_surf, b_surf)
-            a_idx, a_surf, b_surf = a_idx[keep], a_surf[keep], b_surf[keep]
-        self.order2 = np.stack([a_surf, b_surf], axis=1)
-        self._order2_img_a = self.images1[a_idx]
-        # eq. (4) twice: the transmitter mirrored by a, then by b
-        self.images2 = reflect_points(
-            self._order2_img_a, self._normals[b_surf], self._offsets[b_surf]
-        )
+        """Ordered plane pairs (a, b) that can chain into a second-order path.
 
-    def _beam_reaches(self, a_idx, a_surf, b_surf) -> np.ndarray:
-        """(C,) bool: the beam reflected by surface a reaches some sample point of surface b."""
-        points, owner = self.scene.surfaces.sample_points(self.config.visibility_spacing_m)
-        order = np.argsort(owner, kind="stable")
-        points, owner = points[order], owner[order]
-        counts = np.bincount(owner, minlength=len(self._ids))
-        starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
-        reach = np.zeros(a_idx.size, dtype=bool)
-        chunk = 20000
-        # expand (pair, sample of b) in chunks to bound memory
-        n_samples = counts[b_surf]
-        pair_of = np.repeat(np.arange(a_idx.size), n_samples)
-        sample_of = (
-            np.arange(pair_of.size) - np.repeat(np.cumsum(n_samples) - n_samples, n_samples)
-            + np.repeat(starts[b_surf], n_samples)
+        Facade pairs (a in :attr:`order1`, b any other surface), facade -> ground and
+        ground -> facade. Always: the image of a is in front of b, and the chain is within
+        reach of the length limit. With ``visibility_pruning`` also the conservative tests of
+        :meth:`_pair_tests` (no pair that can give a valid path is dropped).
+        """
+        geo, cfg = self._geo, self.config
+        n_surf, g_idx = geo.n_surfaces, self._ground_index
+        prune = cfg.visibility_pruning
+        pairs, img_a = [], []
+        n_cols = n_surf + 1
+        step = self._budget * _PAIR_SHARE // (max(n_cols, 1) * _PAIR_TEST_BYTES)
+        for lo, hi in _ranges(self.order1.size, step):
+            sa = self.order1[lo:hi]
+            img = self.images1[lo:hi]
+            ok = np.zeros((hi - lo, n_cols), dtype=bool)
+            ok[:, :n_surf] = self._pair_tests(img, sa, prune, self._limit["reflection2"])
+            if cfg.ground:  # facade -> ground: the image above the ground
+                g = cfg.ground_z_m
+                ok[:, n_surf] = (img[:, 2] - g > _SIDE_EPS_M) & (
+                    img[:, 2] - g <= self._limit["ground2"])
+                if prune:  # the first reflection point above the ground
+                    ok[:, n_surf] &= geo.rect[sa, :, 2].max(axis=1) > g
+            ai, bi = np.nonzero(ok)  # row-major: (a, b) in lexicographic order
+            pairs.append(np.stack([sa[ai], bi], axis=1))
+            img_a.append(img[ai])
+        if cfg.ground and n_surf:  # ground -> facade
+            img_g = reflect_points(self.tx, self._pn[g_idx], self._pd[g_idx])
+            ok = self._pair_tests(img_g[None, :], None, prune, self._limit["ground2"])[0]
+            bi = np.flatnonzero(ok)
+            pairs.append(np.stack([np.full(bi.size, g_idx), bi], axis=1))
+            img_a.append(np.broadcast_to(img_g, (bi.size, 3)))
+        if pairs:
+            self.order2 = np.concatenate(pairs).astype(np.int64)
+            self._order2_img_a = np.concatenate(img_a)
+        sb = self.order2[:, 1]
+        # eq. (4) twice: the transmitter mirrored by a, then by b
+        self.images2 = reflect_points(self._order2_img_a, self._pn[sb], self._pd[sb])
+
+    def _pair_tests(self, img: np.ndarray, sa: np.ndarray | None, prune: bool,
+                    limit: float) -> np.ndarray:
+        """(A, S) bool: first plane a (rows; ``sa`` None: the ground) with image ``img``
+        (A, 3) can chain with surface b (columns).
+
+        Always: a != b, the image in front of b, and the chain can be shorter than ``limit``
+        (it is at least |img - p2| >= the distance from img to b's bounding sphere). Pruned,
+        also (each necessary for a valid path, tested on b's plane-frame rectangle, which
+        contains every point the inside test accepts): the second reflection point in front of
+        a (some corner of b in front of a), the first in front of b, above the ground for the
+        ground -> facade case, the cone from img through a's bounding sphere meets b's, and the
+        pyramid from img through a's rectangle meets b's rectangle (:meth:`_beam_meets`).
+        """
+        geo = self._geo
+        n_surf = geo.n_surfaces
+        ok = img @ self._normals.T + self._offsets > _SIDE_EPS_M
+        if sa is not None:
+            ok &= sa[:, None] != np.arange(n_surf)[None, :]
+        dist_b = cdist(img, geo.sphere_centre)  # (A, S)
+        if np.isfinite(limit):
+            ok &= dist_b - geo.sphere_radius[None, :] <= limit
+        if not prune:
+            return ok
+        corners_b = geo.rect.reshape(-1, 3)
+        if sa is None:  # ground first: the second reflection point above the ground
+            ok &= (geo.rect[:, :, 2].max(axis=1) > self.config.ground_z_m)[None, :]
+            return ok
+        n_a, d_a = self._normals[sa], self._offsets[sa]
+        # some corner of b in front of a, some corner of a in front of b
+        s_b_of_a = (corners_b @ n_a.T + d_a).reshape(n_surf, 4, -1).max(axis=1).T
+        ok &= s_b_of_a > 0.0
+        s_a_of_b = (geo.rect[sa].reshape(-1, 3) @ self._normals.T + self._offsets)
+        ok &= s_a_of_b.reshape(len(sa), 4, n_surf).max(axis=1) > 0.0
+        # bounding cones from img: through a's sphere, through b's sphere
+        ca, ra = geo.sphere_centre[sa], geo.sphere_radius[sa]
+        da = np.linalg.norm(ca - img, axis=1)
+        dab = cdist(ca, geo.sphere_centre)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            half_a = np.where(ra < da, np.arcsin(np.minimum(ra / da, 1.0)), np.pi)
+            half_b = np.where(geo.sphere_radius[None, :] < dist_b,
+                              np.arcsin(np.minimum(geo.sphere_radius[None, :] / dist_b, 1.0)),
+                              np.pi)
+            cos = (da[:, None] ** 2 + dist_b**2 - dab**2) / (2.0 * da[:, None] * dist_b)
+        angle = np.arccos(np.clip(np.nan_to_num(cos, nan=1.0), -1.0, 1.0))
+        ok &= angle <= half_a[:, None] + half_b + 1e-6
+        ai, bi = np.nonzero(ok)
+        for lo, hi in _ranges(ai.size, self._budget * _PAIR_SHARE // _BEAM_ROW_BYTES):
+            a, b = ai[lo:hi], bi[lo:hi]
+            ok[a, b] = self._beam_meets(img[a], sa[a], b)
+        return ok
+
+    def _beam_meets(self, img: np.ndarray, sa: np.ndarray, sb: np.ndarray) -> np.ndarray:
+        """(C,) bool, conservative: the pyramid from ``img`` (behind surface a) through a's
+        rectangle meets the part of b's rectangle in front of a.
+
+        b's rectangle is clipped to a's front half-space (its corners there plus its edges'
+        crossings of a's plane), centrally projected from img onto a's plane (a projective map:
+        the clipped convex polygon maps into the convex hull of its projected vertices) and the
+        bounding box of the projection, in a's plane frame, must overlap a's rectangle. For a
+        valid path the first reflection point is the projection of the second.
+        """
+        geo = self._geo
+        n_a, d_a = self._normals[sa], self._offsets[sa]
+        p = geo.rect[sb]  # (C, 4, 3)
+        s = np.einsum("ckj,cj->ck", p, n_a) + d_a[:, None]
+        s0 = np.einsum("cj,cj->c", img, n_a) + d_a  # < 0: img is behind a
+        q, sq = np.roll(p, -1, axis=1), np.roll(s, -1, axis=1)
+        cross = (s > 0.0) != (sq > 0.0)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            x = p + (s / (s - sq))[..., None] * (q - p)
+            pts = np.concatenate([p, x], axis=1)  # (C, 8, 3)
+            valid = np.concatenate([s >= 0.0, cross], axis=1)
+            s_pts = np.concatenate([s, np.zeros_like(s)], axis=1)
+            t = s0[:, None] / (s0[:, None] - s_pts)
+            proj = img[:, None, :] + t[..., None] * (pts - img[:, None, :])
+        rel = proj - geo.centroids[sa][:, None, :]
+        pu = np.einsum("ckj,cj->ck", rel, geo.u[sa])
+        pv = np.einsum("ckj,cj->ck", rel, geo.v[sa])
+        r = geo.rect_uv[sa]
+        tol = 1e-6
+        return (
+            valid.any(axis=1)
+            & (np.where(valid, pu, np.inf).min(axis=1) <= r[:, 1] + tol)
+            & (np.where(valid, pu, -np.inf).max(axis=1) >= r[:, 0] - tol)
+            & (np.where(valid, pv, np.inf).min(axis=1) <= r[:, 3] + tol)
+            & (np.where(valid, pv, -np.inf).max(axis=1) >= r[:, 2] - tol)
         )
-        for lo in range(0, pair_of.size, chunk):
-            pr = pair_of[lo:lo + chunk]
-            q = points[sample_of[lo:lo + chunk]]
-            img = self.images1[a_idx[pr]]
-            sa = a_surf[pr]
-            x, t = segment_plane_intersection(img, q, self._normals[sa], self._offsets[sa])
-            ok = (t > 0) & (t < 1)
-            ok &= np.einsum("ij,ij->i", self._normals[sa], q) + self._offsets[sa] > _SIDE_EPS_M
-            ok[ok] = _inside_surfaces(x[ok], sa[ok], self._padded)
-            if ok.any():
-                idx = np.flatnonzero(ok)
-                starts_seg = np.concatenate([np.broadcast_to(self.tx, (idx.size, 3)), x[idx]])
-                ends_seg = np.concatenate([x[idx], q[idx]])
-                blocked = self.scene.occluded(starts_seg, ends_seg)
-                clear = ~(blocked[: idx.size] | blocked[idx.size:])
-                reach[pr[idx[clear]]] = True
-        return reach
 
     # -- per-call tracing ------------------------------------------------------------------------
 
@@ -266,26 +408,74 @@ class ImageSourceTracer:
             raise GeometryError(f"receiver {bad} has a non-finite position {rx[bad].tolist()}")
         if rx.shape[0] == 0:
             return PathTable.empty()
-        cand = [self._los(rx)]
-        if self.config.ground:
-            cand.append(self._ground(rx))
+        batch = _Validation(self, rx, max(int(self._budget * _LEG_SHARE // _LEG_BYTES), 1))
+        step = self._budget * _PAIR_SHARE // _LEG_BYTES
+        for lo, hi in _ranges(rx.shape[0], step):
+            batch.add(self._los(rx, np.arange(lo, hi)))
+            if self.config.ground:
+                batch.add(self._ground(rx, np.arange(lo, hi)))
         if self.config.max_order >= 1:
-            cand.append(self._order1(rx))
+            for ri, ci in self._pair_blocks(rx, self._cand1):
+                batch.add(self._order1(rx, ri, ci))
         if self.config.max_order >= 2:
-            cand.append(self._order2(rx))
-        # one Embree query validates every leg of every candidate
-        legs_start = np.concatenate([c["legs"][0] for c in cand])
-        legs_end = np.concatenate([c["legs"][1] for c in cand])
-        blocked = self.scene.occluded(legs_start, legs_end) if legs_start.size else np.zeros(0, bool)
-        tables, pos = [], 0
-        for c in cand:
-            n_legs = c["legs"][0].shape[0]
-            leg_blocked = blocked[pos:pos + n_legs]
-            pos += n_legs
-            ok = ~np.bitwise_or.reduceat(leg_blocked, c["leg_starts"]) if n_legs else np.zeros(0, bool)
-            if c["n"] and ok.any():
-                tables.append(self._finish(c, ok, rx))
-        return PathTable.concatenate(tables)
+            for ri, ci in self._pair_blocks(rx, self._cand2):
+                batch.add(self._order2(rx, ri, ci))
+        return PathTable.concatenate(batch.finish())
+
+    def _pair_blocks(self, rx: np.ndarray, cand: _Images):
+        """Blocks (ri, ci) of (receiver, candidate) pairs to test, within the memory budget.
+
+        Pairs come receiver-major, candidates in order within a receiver (so ties of equal
+        length keep their order whatever the blocking). Without a length limit every pair;
+        with one only the pairs with |image - rx| <= the candidate's limit (KD-tree): receivers
+        are grouped along a Z-order curve so that each group's query stays local.
+        """
+        n_rx, n_c = rx.shape[0], len(cand)
+        if n_c == 0:
+            return
+        max_rows = max(min(int(self._budget * _PAIR_SHARE // cand.row_bytes), _MAX_BLOCK_ROWS), 1)
+        if cand.tree is None:
+            for lo, hi in _ranges(n_rx * n_c, max_rows):
+                k = np.arange(lo, hi)
+                yield k // n_c, k % n_c
+            return
+        if n_rx * n_c <= max_rows:  # small enough for all distances at once (row-major)
+            ri, ci = np.nonzero(cdist(rx, cand.images) <= cand.max_len[None, :])
+            if ri.size:
+                yield ri, ci
+            return
+        counts = cand.tree.query_ball_point(rx, cand.radius, return_length=True)
+        if int(counts.sum()) == 0:
+            return
+        order = np.arange(n_rx) if counts.sum() <= max_rows else _spatial_order(rx)
+        ends = np.cumsum(counts[order])
+        lo = 0
+        while lo < n_rx:
+            base = int(ends[lo - 1]) if lo else 0
+            hi = max(int(np.searchsorted(ends, base + max_rows, side="right")), lo + 1)
+            group = order[lo:hi]
+            lo = hi
+            if int(ends[hi - 1]) == base:
+                continue
+            near = cKDTree(rx[group]).sparse_distance_matrix(
+                cand.tree, cand.radius, output_type="ndarray")
+            ri, ci = group[near["i"]], near["j"].astype(np.int64)
+            keep = near["v"] <= cand.max_len[ci]
+            ri, ci = ri[keep], ci[keep]
+            srt = np.lexsort((ci, ri))
+            ri, ci = ri[srt], ci[srt]
+            for a, b in _ranges(ri.size, max_rows):
+                yield ri[a:b], ci[a:b]
+
+    def _inside(self, points: np.ndarray, plane: np.ndarray) -> np.ndarray:
+        """(C,) bool: points inside their surface polygon (the ground, index
+        ``len(surfaces)``, is unbounded: always inside)."""
+        out = plane == self._ground_index
+        facade = ~out
+        if facade.any():
+            rows = max(int(self._budget * _INSIDE_SHARE // INSIDE_ROW_BYTES), 1)
+            out[facade] = self._geo.inside(points[facade], plane[facade], rows)
+        return out
 
     @staticmethod
     def _legs(*points: np.ndarray) -> tuple[tuple[np.ndarray, np.ndarray], np.ndarray]:
@@ -296,81 +486,84 @@ class ImageSourceTracer:
         ends = np.stack(points[1:], axis=1).reshape(-1, 3)
         return (starts, ends), np.arange(n) * n_legs
 
-    def _candidate(self, kind, rx_index, surfaces, vt, points, rx) -> dict:
+    def _candidate(self, kind, rx_index, surfaces, vt, points, rx, loss_db) -> dict:
         tx = np.broadcast_to(self.tx, (rx_index.size, 3))
         chain = [tx] + [points[:, i] for i in range(points.shape[1])] + [rx[rx_index]]
         legs, leg_starts = self._legs(*chain)
         return {
             "kind": kind, "rx_index": rx_index, "surfaces": surfaces, "vt": vt,
             "points": points, "legs": legs, "leg_starts": leg_starts, "n": rx_index.size,
+            "loss_db": loss_db,
         }
 
-    def _los(self, rx: np.ndarray) -> dict:
-        idx = np.arange(rx.shape[0])
-        vt = np.broadcast_to(self.tx, rx.shape).copy()
-        surfaces = np.full(idx.size, "", dtype=object)
-        return self._candidate(KIND_CODES["los"], idx, surfaces, vt, np.zeros((idx.size, 0, 3)), rx)
+    def _within(self, vt: np.ndarray, rx: np.ndarray, limit: float) -> np.ndarray:
+        """(C,) bool: |vt - rx| within ``limit`` (all True without a limit)."""
+        if not np.isfinite(limit):
+            return np.ones(rx.shape[0], dtype=bool)
+        return np.linalg.norm(vt - rx, axis=1) <= limit
 
-    def _ground(self, rx: np.ndarray) -> dict:
+    def _los(self, rx: np.ndarray, idx: np.ndarray) -> dict:
+        idx = idx[self._within(self.tx[None, :], rx[idx], self._limit["los"])]
+        vt = np.broadcast_to(self.tx, (idx.size, 3)).copy()
+        surfaces = np.full(idx.size, "", dtype=object)
+        return self._candidate(KIND_CODES["los"], idx, surfaces, vt, np.zeros((idx.size, 0, 3)),
+                               rx, 0.0)
+
+    def _ground(self, rx: np.ndarray, idx: np.ndarray) -> dict:
         g = self.config.ground_z_m
-        idx = np.flatnonzero(rx[:, 2] > g + _SIDE_EPS_M)
         image = self.tx * np.array([1.0, 1.0, -1.0]) + np.array([0.0, 0.0, 2.0 * g])
+        idx = idx[(rx[idx, 2] > g + _SIDE_EPS_M)
+                  & self._within(image[None, :], rx[idx], self._limit["ground"])]
         vt = np.broadcast_to(image, (idx.size, 3)).copy()
         normal = np.array([0.0, 0.0, 1.0])
         p, _ = segment_plane_intersection(vt, rx[idx], normal, -g)
         surfaces = np.full(idx.size, "ground", dtype=object)
-        return self._candidate(KIND_CODES["ground"], idx, surfaces, vt, p[:, None, :], rx)
+        return self._candidate(KIND_CODES["ground"], idx, surfaces, vt, p[:, None, :], rx,
+                               self.config.ground_loss_db)
 
-    def _order1(self, rx: np.ndarray) -> dict:
-        s1 = self.order1
-        n_rx = rx.shape[0]
-        ri = np.repeat(np.arange(n_rx), s1.size)
-        ci = np.tile(np.arange(s1.size), n_rx)
-        surf = s1[ci]
+    def _order1(self, rx: np.ndarray, ri: np.ndarray, ci: np.ndarray) -> dict:
+        surf = self.order1[ci]
         # receiver on the reflecting side
         ok = np.einsum("ij,ij->i", self._normals[surf], rx[ri]) + self._offsets[surf] > _SIDE_EPS_M
         ri, ci, surf = ri[ok], ci[ok], surf[ok]
         vt = self.images1[ci]
-        if self.config.max_length_m is not None:
-            ok = np.linalg.norm(vt - rx[ri], axis=1) <= self.config.max_length_m
-            ri, ci, surf, vt = ri[ok], ci[ok], surf[ok], vt[ok]
         # reflection point: where image -> receiver crosses the plane, inside the polygon
         p, _ = segment_plane_intersection(vt, rx[ri], self._normals[surf], self._offsets[surf])
-        ok = _inside_surfaces(p, surf, self._padded)
+        ok = self._inside(p, surf)
         ri, surf, vt, p = ri[ok], surf[ok], vt[ok], p[ok]
         return self._candidate(
-            KIND_CODES["reflection"], ri, self._ids[surf], vt, p[:, None, :], rx
+            KIND_CODES["reflection"], ri, self._ids[surf], vt, p[:, None, :], rx,
+            self.config.reflection_loss_db,
         )
 
-    def _order2(self, rx: np.ndarray) -> dict:
+    def _order2(self, rx: np.ndarray, ri: np.ndarray, ci: np.ndarray) -> dict:
         pairs = self.order2
-        n_rx = rx.shape[0]
-        ri = np.repeat(np.arange(n_rx), len(pairs))
-        ci = np.tile(np.arange(len(pairs)), n_rx)
+        n, d = self._pn, self._pd
         sa, sb = pairs[ci, 0], pairs[ci, 1]
-        ok = np.einsum("ij,ij->i", self._normals[sb], rx[ri]) + self._offsets[sb] > _SIDE_EPS_M
+        ok = np.einsum("ij,ij->i", n[sb], rx[ri]) + d[sb] > _SIDE_EPS_M
         ri, ci, sa, sb = ri[ok], ci[ok], sa[ok], sb[ok]
         vt = self.images2[ci]
-        if self.config.max_length_m is not None:
-            ok = np.linalg.norm(vt - rx[ri], axis=1) <= self.config.max_length_m
-            ri, ci, sa, sb, vt = ri[ok], ci[ok], sa[ok], sb[ok], vt[ok]
         # second bounce: image2 -> receiver crosses plane b inside polygon b
-        p2, _ = segment_plane_intersection(vt, rx[ri], self._normals[sb], self._offsets[sb])
-        ok = _inside_surfaces(p2, sb, self._padded)
-        ok &= np.einsum("ij,ij->i", self._normals[sa], p2) + self._offsets[sa] > _SIDE_EPS_M
+        p2, _ = segment_plane_intersection(vt, rx[ri], n[sb], d[sb])
+        ok = self._inside(p2, sb)
+        ok &= np.einsum("ij,ij->i", n[sa], p2) + d[sa] > _SIDE_EPS_M
         ri, ci, sa, sb, vt, p2 = ri[ok], ci[ok], sa[ok], sb[ok], vt[ok], p2[ok]
         # first bounce: image1 -> p2 crosses plane a inside polygon a, before p2
         img_a = self._order2_img_a[ci]
-        p1, t = segment_plane_intersection(img_a, p2, self._normals[sa], self._offsets[sa])
+        p1, t = segment_plane_intersection(img_a, p2, n[sa], d[sa])
         ok = (t > 0) & (t < 1)
-        ok[ok] = _inside_surfaces(p1[ok], sa[ok], self._padded)
-        ok &= np.einsum("ij,ij->i", self._normals[sb], p1) + self._offsets[sb] > _SIDE_EPS_M
+        ok[ok] = self._inside(p1[ok], sa[ok])
+        ok &= np.einsum("ij,ij->i", n[sb], p1) + d[sb] > _SIDE_EPS_M
         ri, sa, sb, vt, p1, p2 = ri[ok], sa[ok], sb[ok], vt[ok], p1[ok], p2[ok]
         surfaces = np.array(
-            [f"{a}+{b}" for a, b in zip(self._ids[sa], self._ids[sb])], dtype=object
+            [f"{a}+{b}" for a, b in zip(self._pid[sa], self._pid[sb])], dtype=object
         )
+        cfg = self.config
+        with_ground = (sa == self._ground_index) | (sb == self._ground_index)
+        loss = np.where(with_ground, cfg.reflection_loss_db + cfg.ground_loss_db,
+                        2.0 * cfg.reflection_loss_db)
         return self._candidate(
-            KIND_CODES["reflection2"], ri, surfaces, vt, np.stack([p1, p2], axis=1), rx
+            KIND_CODES["reflection2"], ri, surfaces, vt, np.stack([p1, p2], axis=1), rx, loss
         )
 
     def _finish(self, c: dict, ok: np.ndarray, rx: np.ndarray) -> PathTable:
@@ -382,17 +575,14 @@ class ImageSourceTracer:
         arr_az, arr_pol, length = direction_angles(vt - rx[ri])
         first = pts[:, 0] if n_bounce else rx[ri]
         dep_az, dep_pol, _ = direction_angles(first - self.tx)
-        gain = free_space_gain_db(length, self.config.carrier_hz)
-        kind = c["kind"]
-        if kind == KIND_CODES["ground"]:
-            gain = gain - self.config.ground_loss_db
-        else:
-            gain = gain - n_bounce * self.config.reflection_loss_db
+        loss = c["loss_db"]
+        gain = free_space_gain_db(length, self.config.carrier_hz) - (
+            loss[ok] if np.ndim(loss) else loss)
         padded = np.full((ri.size, 2, 3), np.nan)
         padded[:, :n_bounce] = pts
         table = PathTable(
             rx_index=ri.astype(np.int64),
-            kind=np.full(ri.size, kind, dtype=np.int64),
+            kind=np.full(ri.size, c["kind"], dtype=np.int64),
             surfaces=np.asarray(c["surfaces"], dtype=object)[ok],
             length_m=length,
             vt=vt,
@@ -409,3 +599,41 @@ class ImageSourceTracer:
         if self.config.max_length_m is not None:
             keep &= length <= self.config.max_length_m
         return table if keep.all() else table.select(keep)
+
+
+class _Validation:
+    """Candidates awaiting their Embree check: legs are queried in batches of at most
+    ``max_legs`` (one query for a whole small call), the unobstructed candidates finished."""
+
+    def __init__(self, tracer: ImageSourceTracer, rx: np.ndarray, max_legs: int) -> None:
+        self.tracer, self.rx, self.max_legs = tracer, rx, max_legs
+        self.pending: list[dict] = []
+        self.n_legs = 0
+        self.tables: list[PathTable] = []
+
+    def add(self, c: dict) -> None:
+        if not c["n"]:
+            return
+        self.pending.append(c)
+        self.n_legs += c["legs"][0].shape[0]
+        if self.n_legs >= self.max_legs:
+            self.flush()
+
+    def flush(self) -> None:
+        if not self.pending:
+            return
+        legs_start = np.concatenate([c["legs"][0] for c in self.pending])
+        legs_end = np.concatenate([c["legs"][1] for c in self.pending])
+        blocked = self.tracer.scene.occluded(legs_start, legs_end)
+        pos = 0
+        for c in self.pending:
+            n_legs = c["legs"][0].shape[0]
+            ok = ~np.bitwise_or.reduceat(blocked[pos:pos + n_legs], c["leg_starts"])
+            pos += n_legs
+            if ok.any():
+                self.tables.append(self.tracer._finish(c, ok, self.rx))
+        self.pending, self.n_legs = [], 0
+
+    def finish(self) -> list[PathTable]:
+        self.flush()
+        return self.tables
