@@ -334,23 +334,31 @@ class ImageSourceTracer:
         ok &= s_b_of_a > 0.0
         s_a_of_b = (geo.rect[sa].reshape(-1, 3) @ self._normals.T + self._offsets)
         ok &= s_a_of_b.reshape(len(sa), 4, n_surf).max(axis=1) > 0.0
-        # bounding cones from img: through a's sphere, through b's sphere
-        ca, ra = geo.sphere_centre[sa], geo.sphere_radius[sa]
-        da = np.linalg.norm(ca - img, axis=1)
-        dab = cdist(ca, geo.sphere_centre)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            half_a = np.where(ra < da, np.arcsin(np.minimum(ra / da, 1.0)), np.pi)
-            half_b = np.where(geo.sphere_radius[None, :] < dist_b,
-                              np.arcsin(np.minimum(geo.sphere_radius[None, :] / dist_b, 1.0)),
-                              np.pi)
-            cos = (da[:, None] ** 2 + dist_b**2 - dab**2) / (2.0 * da[:, None] * dist_b)
-        angle = np.arccos(np.clip(np.nan_to_num(cos, nan=1.0), -1.0, 1.0))
-        ok &= angle <= half_a[:, None] + half_b + 1e-6
         ai, bi = np.nonzero(ok)
         for lo, hi in _ranges(ai.size, self._budget * _PAIR_SHARE // _BEAM_ROW_BYTES):
             a, b = ai[lo:hi], bi[lo:hi]
+            keep = self._cones_meet(img[a], sa[a], b, dist_b[a, b])
+            a, b = a[keep], b[keep]
+            ok[ai[lo:hi][~keep], bi[lo:hi][~keep]] = False
             ok[a, b] = self._beam_meets(img[a], sa[a], b)
         return ok
+
+    def _cones_meet(self, img: np.ndarray, sa: np.ndarray, sb: np.ndarray,
+                    dist_b: np.ndarray) -> np.ndarray:
+        """(C,) bool, conservative: the cone from ``img`` through a's bounding sphere meets the
+        cone from img through b's (``dist_b`` = |img - centre of b|)."""
+        geo = self._geo
+        ca, ra = geo.sphere_centre[sa], geo.sphere_radius[sa]
+        rb = geo.sphere_radius[sb]
+        ea = ca - img
+        eb = geo.sphere_centre[sb] - img
+        da = np.linalg.norm(ea, axis=1)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            half_a = np.where(ra < da, np.arcsin(np.minimum(ra / da, 1.0)), np.pi)
+            half_b = np.where(rb < dist_b, np.arcsin(np.minimum(rb / dist_b, 1.0)), np.pi)
+            cos = np.einsum("ij,ij->i", ea, eb) / (da * dist_b)
+        angle = np.arccos(np.clip(np.nan_to_num(cos, nan=1.0), -1.0, 1.0))
+        return angle <= half_a + half_b + 1e-6
 
     def _beam_meets(self, img: np.ndarray, sa: np.ndarray, sb: np.ndarray) -> np.ndarray:
         """(C,) bool, conservative: the pyramid from ``img`` (behind surface a) through a's
