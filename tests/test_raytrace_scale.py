@@ -275,4 +275,3 @@ def test_rooftop_base_station_stays_within_the_memory_budget():
     assert len(paths) > len(rx)
     assert build_peak < budget_mb * 2**20
     assert call_peak < budget_mb * 2**20, (build_peak / 2**20, call_peak / 2**20)
-    print(build_peak / 2**20, call_peak / 2**20)

@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import trimesh
+import shapely.geometry
 from shapely.geometry import Polygon
 
 from tcse_sumo.errors import ConfigError, DependencyError, GeometryError, InputFileError
@@ -568,3 +569,25 @@ def test_missing_embree_raises_dependency_error(monkeypatch):
     msg = r"Embree \(embreex\) is required.*pip install embreex"
     with pytest.raises(DependencyError, match=msg):
         Scene([Building("b", box_mesh(), "mem")])
+
+
+def test_surface_index_inside_matches_the_polygon_and_its_blocking():
+    # an L-shaped building with a courtyard-free concave roof of several triangles
+    foot = Polygon([(0, 0), (30, 0), (30, 10), (10, 10), (10, 25), (0, 25)])
+    scene = Scene([Building(id="L", mesh=extrude_footprint([foot], 12.0), source="test")])
+    index = scene.surface_index
+    assert index is scene.surface_index  # built once, shared
+    roof = int(np.flatnonzero(scene.surfaces.normals[:, 2] > 0.99)[0])
+    assert index.tri_start[roof + 1] - index.tri_start[roof] >= 4
+    rng = np.random.default_rng(0)
+    pts = np.c_[rng.uniform(-5, 35, (4000, 2)), np.full(4000, 12.0)]
+    expected = np.array([foot.contains(shapely.geometry.Point(p[:2])) for p in pts])
+    surface = np.full(len(pts), roof)
+    np.testing.assert_array_equal(index.inside(pts, surface), expected)
+    np.testing.assert_array_equal(index.inside(pts, surface, max_rows=1), expected)
+    # every surface's rectangle holds its triangles
+    for s in range(len(scene.surfaces)):
+        tri = index._a[index.tri_start[s]:index.tri_start[s + 1]]
+        assert np.all(np.linalg.norm(tri - index.sphere_centre[s], axis=1)
+                      <= index.sphere_radius[s] + 1e-9)
+    assert len(index.inside(np.zeros((0, 3)), np.zeros(0, dtype=int))) == 0
