@@ -243,7 +243,8 @@ class SurfaceIndex:
         self.sphere_radius = (np.linalg.norm(self.rect - self.sphere_centre[:, None], axis=2)
                               .max(axis=1) if n else np.zeros(0))
 
-    def inside(self, points: np.ndarray, surface: np.ndarray, max_rows: int = 1 << 20) -> np.ndarray:
+    def inside(self, points: np.ndarray, surface: np.ndarray,
+               max_rows: int = 1 << 20) -> np.ndarray:
         """Whether each point (on its surface's plane) lies inside that surface.
 
         Exact barycentric test against every triangle of the point's surface (edges count as
