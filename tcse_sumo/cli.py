@@ -56,6 +56,16 @@ def build_parser() -> argparse.ArgumentParser:
         sp.add_argument("--gui", action="store_true", help="watch in sumo-gui (TraCI)")
         sp.add_argument("--no-progress", action="store_true", help="no progress bar")
 
+    def add_placement_args(sp: argparse.ArgumentParser) -> None:
+        sp.add_argument("--spacing", type=float, default=None,
+                        help="minimum distance between stations [m] (default 150 without --count)")
+        sp.add_argument("--count", type=_positive_int, default=None,
+                        help="number of stations (k-means over the network) instead of --spacing")
+        sp.add_argument("--height", type=float, default=10.0, help="antenna height [m] (default 10)")
+        sp.add_argument("--clearance", type=float, default=2.0,
+                        help="minimum distance from any building [m] (default 2)")
+        sp.add_argument("--seed", type=int, default=1, help="seed of the placement (and traffic)")
+
     sp = sub.add_parser("simulate", help="co-simulate a scenario and write a run directory")
     add_sim_args(sp)
 
@@ -110,6 +120,31 @@ def build_parser() -> argparse.ArgumentParser:
     sp.add_argument("--out", type=Path, default=None,
                     help="batch directory (default runs/reproduce-<preset>-<size>)")
     add_exec_args(sp)
+
+    sp = sub.add_parser("place-bs", help="place base stations over a scenario's network and "
+                        "report their coverage")
+    sp.add_argument("scenario", help="scenario name or TOML file (its network, buildings, [radio])")
+    add_placement_args(sp)
+    sp.add_argument("--station", type=_point, action="append", default=[],
+                    help="a requested station X,Y,Z [m], kept first; repeatable")
+    sp.add_argument("--write", type=Path, default=None,
+                    help="write a copy of the scenario with these base stations to this TOML")
+    sp.add_argument("--json", action="store_true", help="print the stations and coverage as JSON")
+
+    sp = sub.add_parser("import-osm", help="import an OpenStreetMap file into a scenario folder")
+    sp.add_argument("osm", type=Path, help="OpenStreetMap XML file (.osm)")
+    sp.add_argument("--out", type=Path, required=True, help="folder to write the scenario into")
+    sp.add_argument("--name", default=None, help="scenario name (default: the file's stem)")
+    sp.add_argument("--vehicles", type=_positive_int, default=100,
+                    help="cars in the network to aim at (default 100)")
+    sp.add_argument("--end", type=float, default=3600.0, help="last departure [s] (default 3600)")
+    sp.add_argument("--duration", type=float, default=120.0,
+                    help="the scenario's duration_s (default 120)")
+    sp.add_argument("--max-length", type=float, default=300.0,
+                    help="[radio] max_length_m and [clutter] toa_max_m (default 300)")
+    add_placement_args(sp)
+    sp.add_argument("--no-coverage", action="store_true", help="skip the coverage trace")
+    sp.add_argument("--json", action="store_true", help="print the result as JSON")
 
     sp = sub.add_parser("paths", help="trace the paths between two points (geometry check)")
     sp.add_argument("--buildings", type=Path, action="append", default=[],
@@ -207,6 +242,8 @@ def _cmd(args: argparse.Namespace) -> int:
         return 0
     if args.command == "paths":
         return _cmd_paths(args)
+    if args.command in ("place-bs", "import-osm"):
+        return _cmd_placement(args)
     if args.command in ("batch", "reproduce"):
         return _cmd_batch(args)
     if args.command == "report":
@@ -273,6 +310,54 @@ def _cmd_paths(args: argparse.Namespace) -> int:
                   f"az {r['azimuth_rad']:+.4f}  polar {r['polar_rad']:.4f}  gain {r['gain_db']:7.2f} dB")
         if not records:
             print("no path")
+    return 0
+
+
+def _placement_config(args: argparse.Namespace):
+    from .placement import PlacementConfig
+
+    return PlacementConfig(spacing_m=args.spacing, count=args.count, height_m=args.height,
+                           clearance_m=args.clearance, seed=args.seed)
+
+
+def _cmd_placement(args: argparse.Namespace) -> int:
+    """``place-bs`` and ``import-osm``."""
+    from .placement import place_for_scenario, scenario_with_stations, stations_toml
+
+    if args.command == "import-osm":
+        from .osm import OsmImportConfig, import_osm
+
+        res = import_osm(args.osm, args.out, OsmImportConfig(
+            name=args.name, vehicles=args.vehicles, end_s=args.end, duration_s=args.duration,
+            seed=args.seed, placement=_placement_config(args), max_length_m=args.max_length,
+            coverage=not args.no_coverage))
+        if args.json:
+            print(json.dumps({"scenario": str(res.scenario),
+                              "files": {k: str(v) for k, v in res.files.items()},
+                              "osm": vars(res.stats), "trip_period_s": res.trip_period_s,
+                              "departures": res.departures, **res.placement.to_dict()}, indent=1))
+            return 0
+        print(f"{args.osm}: {res.stats.highways} roads, {res.stats.buildings} buildings -> "
+              f"{res.scenario}")
+        print(f"traffic: {res.departures} cars, one every {res.trip_period_s:.2f} s "
+              f"(~{args.vehicles} in the network); {len(res.placement.ids)} base stations")
+        if res.placement.coverage is not None:
+            print(res.placement.coverage.text())
+        return 0
+    from .scenario import load_scenario
+
+    config = load_scenario(args.scenario)
+    fixed = [list(p) for p in args.station] or None
+    res = place_for_scenario(config, _placement_config(args), fixed=fixed)
+    if args.write is not None:
+        scenario_with_stations(config.path, args.write, res.ids, res.positions)
+    if args.json:
+        print(json.dumps(res.to_dict(), indent=1))
+        return 0
+    print(stations_toml(res.ids, res.positions))
+    print("# " + res.coverage.text().replace("\n", "\n# "))
+    if args.write is not None:
+        print(f"# written: {args.write}")
     return 0
 
 
