@@ -7,7 +7,8 @@ base stations, scenario TOML).
 1. ``netconvert`` for the road network: passenger roads only (``--keep-edges.by-vclass
    passenger``, isolated edges removed), ``--geometry.remove``, ``--ramps.guess``,
    ``--junctions.join``, ``--tls.guess-signals``, ``--tls.discard-simple``, ``--tls.join``,
-   ``--roundabouts.guess``, ``--output.street-names``, projected to UTM (``--proj.utm``): the
+   ``--roundabouts.guess``, ``--output.street-names``, no U-turns except at dead ends
+   (``--no-turnarounds.except-deadend``), projected to UTM (``--proj.utm``): the
    world frame is the UTM zone of the map shifted by the net's ``netOffset`` (SUMO's Cartesian
    frame, x east, y north, metres);
 2. ``polyconvert`` for the buildings, with ``--net-file`` (footprints in the same frame), a type
@@ -40,7 +41,7 @@ from .errors import ConfigError, InputFileError, SumoError
 from .placement import Placement, PlacementConfig
 
 __all__ = ["OsmImportConfig", "OsmStats", "ImportResult", "check_osm", "import_osm",
-           "NETCONVERT_OPTIONS", "BUILDING_TYPEMAP"]
+           "scenario_toml", "NETCONVERT_OPTIONS", "BUILDING_TYPEMAP"]
 
 log = logging.getLogger(__name__)
 
@@ -48,7 +49,8 @@ log = logging.getLogger(__name__)
 NETCONVERT_OPTIONS = (
     "--geometry.remove", "--ramps.guess", "--junctions.join", "--tls.guess-signals",
     "--tls.discard-simple", "--tls.join", "--roundabouts.guess", "--output.street-names",
-    "--keep-edges.by-vclass", "passenger", "--remove-edges.isolated", "--proj.utm",
+    "--keep-edges.by-vclass", "passenger", "--remove-edges.isolated",
+    "--no-turnarounds.except-deadend", "--proj.utm",
 )
 
 #: polyconvert type map: buildings only (with --discard every other OSM object is dropped)
@@ -253,20 +255,55 @@ def _random_trips(net: Path, vtypes: Path, routes: Path, period: float, begin: f
         leftover.unlink()
 
 
-def _route_stats(net_path: Path, routes: Path) -> tuple[int, float]:
-    """(cars, mean expected travel time [s]) of a route file: edge lengths over their speed
-    limits, divided by :data:`SPEED_SHARE`."""
+def _edge_times(net_path: Path) -> dict[str, float]:
+    """{edge id: expected time to drive it [s]}: length over the speed limit, divided by
+    :data:`SPEED_SHARE`."""
     import sumolib
 
     net = sumolib.net.readNet(str(net_path))
-    times = []
-    for veh in ET.parse(routes).getroot().iter("vehicle"):
-        route = veh.find("route")
-        if route is None:
-            continue
-        edges = [net.getEdge(e) for e in route.get("edges", "").split()]
-        times.append(sum(e.getLength() / max(e.getSpeed(), 1.0) for e in edges) / SPEED_SHARE)
-    return len(times), float(np.mean(times)) if times else 0.0
+    return {e.getID(): e.getLength() / max(e.getSpeed(), 1.0) / SPEED_SHARE
+            for e in net.getEdges()}
+
+
+def _route_edges(veh: ET.Element) -> list[str]:
+    route = veh.find("route")
+    return [] if route is None else route.get("edges", "").split()
+
+
+def _mean_travel_s(routes: Path, edge_times: dict[str, float]) -> float:
+    """Mean expected travel time [s] of the cars of a route file (0 without cars)."""
+    times = [sum(edge_times[e] for e in _route_edges(v))
+             for v in ET.parse(routes).getroot().iter("vehicle")]
+    return float(np.mean(times)) if times else 0.0
+
+
+def _warm_start(routes: Path, edge_times: dict[str, float], horizon_s: float,
+                fill_s: float) -> None:
+    """Turn cars departing in [0, horizon_s) into the cars in the network at t = 0.
+
+    A car departing at d has driven ``horizon_s - d`` seconds of its route by the end of the
+    horizon: it keeps the rest of its route (from the edge it would be on, at a free random
+    position there) and departs in [0, fill_s) instead; cars that would have arrived are
+    dropped. So the network starts with the age distribution of the steady stream.
+    """
+    tree = ET.parse(routes)
+    root = tree.getroot()
+    kept = []
+    for veh in list(root.iter("vehicle")):
+        elapsed = horizon_s - float(veh.get("depart", "0"))
+        edges = _route_edges(veh)
+        ends = np.cumsum([edge_times[e] for e in edges])
+        k = int(np.searchsorted(ends, elapsed, side="right"))
+        root.remove(veh)
+        if k >= len(edges):
+            continue  # arrived before t = 0
+        veh.find("route").set("edges", " ".join(edges[k:]))
+        veh.set("departPos", "random_free")
+        kept.append(veh)
+    for i, veh in enumerate(kept):
+        veh.set("depart", f"{fill_s * i / max(len(kept), 1):.2f}")
+    root.extend(kept)
+    tree.write(routes, encoding="unicode")
 
 
 def _merge_routes(parts: list[Path], out: Path) -> int:
@@ -302,32 +339,34 @@ def _traffic(net: Path, name: str, config: OsmImportConfig) -> tuple[Path, Path,
     bounds = load_network(net).bounds
     diag = float(np.hypot(bounds[2] - bounds[0], bounds[3] - bounds[1]))
     min_dist = 0.3 * diag if config.min_distance_m is None else config.min_distance_m
-    common = ["--min-distance", f"{min_dist:.1f}"]
+    extra = ["--fringe-factor", f"{config.fringe_factor:g}", "--min-distance", f"{min_dist:.1f}"]
     attrs = 'type="car" departLane="best" departSpeed="max"'
+    edge_times = _edge_times(net)
     stream = out / f"{name}.stream.rou.xml"
     # probe: the mean travel time of this network's trips sets the period for `vehicles` cars
-    probe_period = max(config.end_s / 400.0, 1.0)
-    _random_trips(net, vtypes, stream, probe_period, 0.0, config.end_s, config.seed, "",
-                  attrs, ["--fringe-factor", f"{config.fringe_factor:g}", *common])
-    _, travel_s = _route_stats(net, stream)
+    _random_trips(net, vtypes, stream, max(config.end_s / 400.0, 1.0), 0.0, config.end_s,
+                  config.seed, "", attrs, extra)
+    travel_s = _mean_travel_s(stream, edge_times)
     if travel_s <= 0:
         raise SumoError(f"{net}: randomTrips.py found no routable trip in the network")
     period = travel_s / config.vehicles
-    _random_trips(net, vtypes, stream, period, 0.0, config.end_s, config.seed, "",
-                  attrs, ["--fringe-factor", f"{config.fringe_factor:g}", *common])
-    fill = out / f"{name}.fill.rou.xml"
-    _random_trips(net, vtypes, fill, config.fill_s / config.vehicles, 0.0, config.fill_s,
-                  config.seed + 1, "fill", 'type="car" departLane="best" departPos="random_free" '
-                  'departSpeed="max"', common)
+    _random_trips(net, vtypes, stream, period, 0.0, config.end_s, config.seed, "", attrs, extra)
+    # the cars already in the network at t = 0: the stream of the 3 travel times before
+    warm = out / f"{name}.warm.rou.xml"
+    horizon = 3.0 * travel_s
+    _random_trips(net, vtypes, warm, period, 0.0, horizon, config.seed + 1, "warm", attrs, extra)
+    _warm_start(warm, edge_times, horizon, config.fill_s)
     routes = out / f"{name}.rou.xml"
-    cars = _merge_routes([fill, stream], routes)
+    cars = _merge_routes([warm, stream], routes)
     log.info("traffic: %d cars, stream period %.3f s (mean travel time %.1f s)", cars, period,
              travel_s)
     return vtypes, routes, period, cars
 
 
-def _scenario_text(name: str, description: str, rel: dict[str, str], config: OsmImportConfig,
-                   stations: str) -> str:
+def scenario_toml(name: str, description: str, rel: dict[str, str], config: OsmImportConfig,
+                  stations: str) -> str:
+    """Text of an imported scenario: ``rel`` maps ``sumocfg`` and ``buildings`` to paths relative
+    to the TOML, ``stations`` is its ``[[base_stations]]`` block."""
     return f"""# Imported from OpenStreetMap by `tcse-sumo import-osm` (tcse_sumo/osm.py).
 # World frame: SUMO's Cartesian frame of the net (UTM, shifted by the net's netOffset).
 [scenario]
@@ -413,11 +452,11 @@ def import_osm(osm_path: str | Path, out_dir: str | Path,
     scenario = out / f"{name}.toml"
     # a provisional station (placement ignores it) so the scenario loads; replaced below
     provisional = '[base_station]\nposition = [0.0, 0.0, 1000.0]\n'
-    scenario.write_text(_scenario_text(name, description, rel, config, provisional))
+    scenario.write_text(scenario_toml(name, description, rel, config, provisional))
     placement = place_for_scenario(load_scenario(scenario), config.placement,
                                    with_coverage=config.coverage)
     block = stations_toml(placement.ids, placement.positions)
-    scenario.write_text(_scenario_text(name, description, rel, config, block))
+    scenario.write_text(scenario_toml(name, description, rel, config, block))
     load_scenario(scenario)  # the written scenario must load
     files = {"net": net, "buildings": poly, "routes": routes, "sumocfg": sumocfg,
              "vtypes": vtypes, "typemap": typemap}

@@ -7,8 +7,9 @@
 kind of file a user downloads from openstreetmap.org.
 
 The streets are the edges of a Delaunay triangulation of jittered lattice points with the long
-edges and the edges meeting another one at a sharp angle removed (an irregular, planar street
-graph; junctions of 3-6 streets), some of them bent at a displaced midpoint. Every street is one
+edges, the edges meeting another one at a sharp angle and the longest edges of junctions with
+more than ``max_degree`` streets removed (an irregular, planar, connected street graph;
+junctions of 3 or 4 streets), some of them bent at a displaced midpoint. Every street is one
 ``<way>`` tagged ``highway=primary|secondary|tertiary|residential`` and ``name``. Buildings are
 rectangles along both sides of every street, set back behind the sidewalk, oriented with the
 street, not overlapping each other or any road; each is a closed way tagged ``building=yes`` and
@@ -55,6 +56,7 @@ class CityMapConfig:
     jitter : junction displacement, a share of ``block_m`` (uniform in +-jitter)
     bend_share : share of streets bent at a displaced midpoint
     min_angle_deg : streets meeting at a junction at a smaller angle are thinned out
+    max_degree : at most this many streets meet at a junction (3 or more)
     setback_m : (min, max) gap between the road edge and a facade [m] (the sidewalk)
     frontage_m, depth_m : (min, max) facade length along the street and building depth [m]
     gap_m : (min, max) gap between neighbouring buildings along a street [m]
@@ -63,6 +65,7 @@ class CityMapConfig:
     level_height_m : storey height used to turn a height into a level count [m]
     junction_clearance_m : no building within this distance of a junction [m]
     parks : number of ``landuse=grass`` areas (not buildings)
+    maxspeed_kmh : ``maxspeed`` tag of every street [km/h] (30: a Tempo-30 zone)
     origin_lat, origin_lon : WGS84 degrees of the local origin (0, 0)
     """
 
@@ -71,6 +74,7 @@ class CityMapConfig:
     jitter: float = 0.3
     bend_share: float = 0.35
     min_angle_deg: float = 30.0
+    max_degree: int = 4
     setback_m: tuple[float, float] = (2.5, 5.0)
     frontage_m: tuple[float, float] = (12.0, 28.0)
     depth_m: tuple[float, float] = (10.0, 18.0)
@@ -80,6 +84,7 @@ class CityMapConfig:
     level_height_m: float = 3.0
     junction_clearance_m: float = 10.0
     parks: int = 2
+    maxspeed_kmh: int = 50
     origin_lat: float = 48.137
     origin_lon: float = 11.575
 
@@ -103,6 +108,11 @@ class CityMapConfig:
         if not 0 < self.min_angle_deg < 90:
             raise ConfigError(f"CityMapConfig.min_angle_deg must be in (0, 90), "
                               f"got {self.min_angle_deg}")
+        if self.max_degree < 3:
+            raise ConfigError(f"CityMapConfig.max_degree must be >= 3, got {self.max_degree}")
+        if not 5 <= self.maxspeed_kmh <= 130:
+            raise ConfigError(f"CityMapConfig.maxspeed_kmh must be in [5, 130], "
+                              f"got {self.maxspeed_kmh}")
         if self.parks < 0:
             raise ConfigError(f"CityMapConfig.parks must be >= 0, got {self.parks}")
 
@@ -168,7 +178,19 @@ def _street_graph(cfg: CityMapConfig, rng: np.random.Generator) -> tuple[np.ndar
                 edges.discard(worst)
                 changed = True
                 break
-    return pts, sorted(edges)
+    # at most max_degree streets per junction (SUMO's priority junctions with more approaches
+    # deadlock): drop the longest street of a crowded junction unless that disconnects the graph
+    import networkx as nx
+
+    graph = nx.Graph(list(edges))
+    for node in sorted(graph.nodes):
+        for e in sorted(graph.edges(node), key=lambda e: -length[tuple(sorted(e))]):
+            if graph.degree(node) <= cfg.max_degree:
+                break
+            graph.remove_edge(*e)
+            if not nx.is_connected(graph):
+                graph.add_edge(*e)
+    return pts, sorted(tuple(sorted(e)) for e in graph.edges)
 
 
 def _street_points(p0: np.ndarray, p1: np.ndarray, bend: float) -> np.ndarray:
@@ -311,7 +333,7 @@ def osm_xml(city: CityMap) -> str:
                 junction_ids[k] = node(street["points"][0 if k == i else -1])
         inner = [node(p) for p in street["points"][1:-1]]
         tags = {"highway": street["highway"], "name": street["name"],
-                "lanes": str(2 * street["lanes"]), "maxspeed": "50"}
+                "lanes": str(2 * street["lanes"]), "maxspeed": str(cfg.maxspeed_kmh)}
         way([junction_ids[i], *inner, junction_ids[j]], tags)
     for b in city.buildings:
         refs = [node(p) for p in b["ring"]]
@@ -343,9 +365,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("out", type=Path)
     p.add_argument("--size", type=float, default=CityMapConfig.size_m, help="area side [m]")
     p.add_argument("--block", type=float, default=CityMapConfig.block_m, help="block size [m]")
+    p.add_argument("--maxspeed", type=int, default=CityMapConfig.maxspeed_kmh,
+                   help="speed limit of every street [km/h]")
     p.add_argument("--seed", type=int, default=1)
     args = p.parse_args(argv)
-    city = generate_city(CityMapConfig(size_m=args.size, block_m=args.block), seed=args.seed)
+    city = generate_city(CityMapConfig(size_m=args.size, block_m=args.block,
+                                       maxspeed_kmh=args.maxspeed), seed=args.seed)
     write_osm(city, args.out)
     print(f"{args.out}: {len(city.streets)} streets, {len(city.buildings)} buildings")
     return 0

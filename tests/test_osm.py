@@ -165,3 +165,38 @@ def test_cli_import_osm(tmp_path, capsys):
     assert Path(doc["scenario"]) == out / "town.toml"
     assert [b["id"] for b in doc["base_stations"]] == ["bs0", "bs1", "bs2"]
     assert len(load_scenario(out / "town.toml").stations) == 3
+
+
+def test_shipped_city_scenario():
+    """scenarios/city.toml: the committed files are what networks/city/build.py makes."""
+    import importlib.util
+
+    from tcse_sumo.scenario import SHIPPED_DIR
+
+    root = SHIPPED_DIR.parent
+    spec = importlib.util.spec_from_file_location("city_build", root / "networks/city/build.py")
+    build = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(build)
+    assert (root / "networks/city/city.osm").read_text() == osm_xml(
+        generate_city(build.MAP, seed=build.MAP_SEED))
+    config = load_scenario("city")
+    scene = build_scene(config)
+    assert len(scene.buildings) >= 300
+    heights = np.array([b.mesh.bounds[1, 2] for b in scene.buildings])
+    assert heights.min() < 12 and heights.max() > 35
+    pos = np.array([s.position for s in config.stations])
+    assert len(pos) >= 5 and not scene.contains(pos).any()
+    d = np.hypot(*(pos[:, None, :2] - pos[None, :, :2]).transpose(2, 0, 1))
+    assert d[np.triu_indices(len(pos), 1)].min() >= build.PLACEMENT.spacing_m
+    assert config.radio.max_order == 1 and config.radio.ground
+    # irregular streets: edge directions spread over the half circle, not two grid axes
+    from tcse_sumo.placement import scenario_network
+
+    net = scenario_network(config)
+    angles = [np.degrees(np.arctan2(*(s[-1] - s[0])[::-1])) % 180 for s in net.lane_shapes
+              if len(s) >= 2]
+    assert len(np.unique(np.round(angles, -1))) >= 12
+    # the route file puts cars in the network from the first seconds
+    routes = ET.parse(config.sumo.config.parent / "city.rou.xml").getroot()
+    early = [v for v in routes.iter("vehicle") if float(v.get("depart")) < 10.0]
+    assert len(early) >= build.VEHICLES * 0.8
