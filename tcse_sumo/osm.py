@@ -17,9 +17,11 @@ base stations, scenario TOML).
    which reads them as ``[buildings]`` ``height_property`` / ``levels_property``);
 3. ``randomTrips.py`` (``--seed``, ``--fringe-factor``, ``--validate``: routed by duarouter, so
    every trip is routable) for a steady stream at the period that keeps about ``vehicles`` cars
-   in the network, plus as many cars departing in the first ``fill_s`` seconds at free random
-   positions of random edges, so the network is full from the start (the simulator begins at
-   t = 0; there is no warm-up option yet); merged into one route file;
+   in the network (the mean expected travel time over the count), plus the cars that stream
+   would have in the network at t = 0 (a second stream over the three travel times before,
+   each car cut to the rest of its route, departing in the first ``fill_s`` seconds at a free
+   random position; see :func:`_warm_start`), so the network is full from the start (the
+   simulator begins at t = 0; there is no warm-up option yet); merged into one route file;
 4. the base-station placement of :mod:`tcse_sumo.placement` over the new network and
    buildings, and the scenario TOML naming all of it with relative paths and city radio settings
    (first-order reflections, ground on, paths longer than ``max_length_m`` not traced).
@@ -80,7 +82,7 @@ class OsmImportConfig:
     vehicles : cars in the network the traffic aims at (steady state)
     end_s : departures are generated over [0, end_s] [s]
     duration_s : the scenario's default run length [s]
-    fill_s : the initial fill departs within [0, fill_s) [s]
+    fill_s : the cars already in the network at t = 0 depart within [0, fill_s) [s]
     fringe_factor : randomTrips ``--fringe-factor`` of the steady stream (cars enter and leave
         mostly at the border)
     min_distance_m : randomTrips ``--min-distance`` [m]; None: 30 % of the network diagonal
@@ -95,7 +97,7 @@ class OsmImportConfig:
     vehicles: int = 100
     end_s: float = 3600.0
     duration_s: float = 120.0
-    fill_s: float = 10.0
+    fill_s: float = 3.0
     fringe_factor: float = 5.0
     min_distance_m: float | None = None
     seed: int = 1

@@ -7,7 +7,7 @@
 2. the importer of ``tcse-sumo import-osm`` (:func:`tcse_sumo.osm.import_osm` with
    :data:`IMPORT`): netconvert (UTM), polyconvert (buildings with their tags), randomTrips.py
    (a stream for about :data:`VEHICLES` cars in the network and as many cars departing at free
-   random positions in the first 10 s, so the network is full from t = 0), the base stations
+   random positions in the first 3 s, so the network is full from t = 3 s), the base stations
    (:data:`PLACEMENT`: Poisson-disk at 150 m) and their coverage of the lanes;
 3. the files are moved to the repository layout: ``networks/city/`` (net, routes, vTypes,
    sumocfg, polyconvert type map), ``buildings/city/city.poly.xml`` and ``scenarios/city.toml``.

@@ -8,740 +8,740 @@
     <vehicle id="0" type="car" depart="0.00" departLane="best" departSpeed="max">
         <route edges="21 65 101 133 170 175 213 240 248 283 288 -290" />
     </vehicle>
-    <vehicle id="warm416" type="car" depart="0.04" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm416" type="car" depart="0.01" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="-59" />
     </vehicle>
-    <vehicle id="warm423" type="car" depart="0.09" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm423" type="car" depart="0.03" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="120 157" />
     </vehicle>
-    <vehicle id="warm426" type="car" depart="0.13" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm426" type="car" depart="0.04" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="51" />
     </vehicle>
-    <vehicle id="warm431" type="car" depart="0.17" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm431" type="car" depart="0.05" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="-256" />
     </vehicle>
-    <vehicle id="warm432" type="car" depart="0.21" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm432" type="car" depart="0.06" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="27 32 37" />
     </vehicle>
-    <vehicle id="warm439" type="car" depart="0.26" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm439" type="car" depart="0.08" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="35 -39 -32" />
     </vehicle>
-    <vehicle id="warm445" type="car" depart="0.30" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm445" type="car" depart="0.09" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="-85 -51" />
     </vehicle>
-    <vehicle id="warm452" type="car" depart="0.34" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm452" type="car" depart="0.10" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="85" />
     </vehicle>
-    <vehicle id="warm455" type="car" depart="0.38" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm455" type="car" depart="0.11" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="-89 -53" />
     </vehicle>
-    <vehicle id="warm456" type="car" depart="0.43" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm456" type="car" depart="0.13" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="-51 -44" />
     </vehicle>
-    <vehicle id="warm458" type="car" depart="0.47" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm458" type="car" depart="0.14" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="283 288 -290 -260" />
     </vehicle>
-    <vehicle id="warm459" type="car" depart="0.51" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm459" type="car" depart="0.15" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="277 -278" />
     </vehicle>
-    <vehicle id="warm460" type="car" depart="0.55" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm460" type="car" depart="0.17" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="338" />
     </vehicle>
-    <vehicle id="warm467" type="car" depart="0.60" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm467" type="car" depart="0.18" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="228 -227" />
     </vehicle>
-    <vehicle id="warm469" type="car" depart="0.64" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm469" type="car" depart="0.19" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="241 -271 -268" />
     </vehicle>
-    <vehicle id="warm472" type="car" depart="0.68" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm472" type="car" depart="0.20" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="-231 -201 200" />
     </vehicle>
-    <vehicle id="warm474" type="car" depart="0.72" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm474" type="car" depart="0.22" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="280 -313" />
     </vehicle>
-    <vehicle id="warm478" type="car" depart="0.77" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm478" type="car" depart="0.23" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="327 -328 331 -345" />
     </vehicle>
-    <vehicle id="warm483" type="car" depart="0.81" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm483" type="car" depart="0.24" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="311 -337" />
     </vehicle>
-    <vehicle id="warm484" type="car" depart="0.85" departLane="best" departSpeed="max" departPos="random_free">
+    <vehicle id="warm484" type="car" depart="0.26" departLane="best" departSpeed="max" departPos="random_free">
         <route edges="274 308" />
+    </vehicle>
+    <vehicle id="warm485" type="car" depart="0.27" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-322" />
+    </vehicle>
+    <vehicle id="warm488" type="car" depart="0.28" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-164 166 -200 -194 197 228" />
+    </vehicle>
+    <vehicle id="warm491" type="car" depart="0.29" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="280" />
+    </vehicle>
+    <vehicle id="warm492" type="car" depart="0.31" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-181 -146" />
+    </vehicle>
+    <vehicle id="warm497" type="car" depart="0.32" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="123" />
+    </vehicle>
+    <vehicle id="warm498" type="car" depart="0.33" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="317 340" />
+    </vehicle>
+    <vehicle id="warm499" type="car" depart="0.34" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-15" />
+    </vehicle>
+    <vehicle id="warm504" type="car" depart="0.36" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="141 -111 -109" />
+    </vehicle>
+    <vehicle id="warm505" type="car" depart="0.37" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-268 -235" />
+    </vehicle>
+    <vehicle id="warm507" type="car" depart="0.38" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-101 -65 -59" />
+    </vehicle>
+    <vehicle id="warm508" type="car" depart="0.40" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-164 166 -200 201" />
+    </vehicle>
+    <vehicle id="warm509" type="car" depart="0.41" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="238" />
+    </vehicle>
+    <vehicle id="warm510" type="car" depart="0.42" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="345" />
+    </vehicle>
+    <vehicle id="warm511" type="car" depart="0.43" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="314 -337" />
+    </vehicle>
+    <vehicle id="warm512" type="car" depart="0.45" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="27" />
+    </vehicle>
+    <vehicle id="warm515" type="car" depart="0.46" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="282 319 327 -343" />
+    </vehicle>
+    <vehicle id="warm517" type="car" depart="0.47" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-126 -94 92 120 157" />
+    </vehicle>
+    <vehicle id="warm518" type="car" depart="0.49" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-128 -97 -62 65" />
+    </vehicle>
+    <vehicle id="warm520" type="car" depart="0.50" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="92 -91" />
+    </vehicle>
+    <vehicle id="warm521" type="car" depart="0.51" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-128 -121 -94 -89" />
+    </vehicle>
+    <vehicle id="warm522" type="car" depart="0.52" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="245 256 -258 -221" />
+    </vehicle>
+    <vehicle id="warm523" type="car" depart="0.54" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="245 256 -258 -221 -184" />
+    </vehicle>
+    <vehicle id="warm524" type="car" depart="0.55" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="172 209 -211" />
+    </vehicle>
+    <vehicle id="warm525" type="car" depart="0.56" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-128 -97 -58 -10 7" />
+    </vehicle>
+    <vehicle id="warm528" type="car" depart="0.57" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-128 -121 -94 -89 91 -92" />
+    </vehicle>
+    <vehicle id="warm529" type="car" depart="0.59" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-178 -139 -106 108" />
+    </vehicle>
+    <vehicle id="warm530" type="car" depart="0.60" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-178 -142 -136" />
+    </vehicle>
+    <vehicle id="warm531" type="car" depart="0.61" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-324" />
+    </vehicle>
+    <vehicle id="warm532" type="car" depart="0.63" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-314" />
+    </vehicle>
+    <vehicle id="warm533" type="car" depart="0.64" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="227" />
+    </vehicle>
+    <vehicle id="warm535" type="car" depart="0.65" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-241" />
+    </vehicle>
+    <vehicle id="warm536" type="car" depart="0.66" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="218 -190" />
+    </vehicle>
+    <vehicle id="warm537" type="car" depart="0.68" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="224 -257" />
+    </vehicle>
+    <vehicle id="warm538" type="car" depart="0.69" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="162 -194" />
+    </vehicle>
+    <vehicle id="warm539" type="car" depart="0.70" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="146 184 218 222" />
+    </vehicle>
+    <vehicle id="warm540" type="car" depart="0.71" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-162 -126 -94 -56 54" />
+    </vehicle>
+    <vehicle id="warm541" type="car" depart="0.73" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="217 -240 241 -271 -268" />
+    </vehicle>
+    <vehicle id="warm543" type="car" depart="0.74" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="133 170 175 213 240 248" />
+    </vehicle>
+    <vehicle id="warm544" type="car" depart="0.75" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="190 224 260 292 328" />
+    </vehicle>
+    <vehicle id="warm545" type="car" depart="0.77" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-200 -162 -126" />
+    </vehicle>
+    <vehicle id="warm546" type="car" depart="0.78" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="136 141 146 184 218" />
+    </vehicle>
+    <vehicle id="warm547" type="car" depart="0.79" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="10" />
+    </vehicle>
+    <vehicle id="warm548" type="car" depart="0.80" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-88 -84 -41 -32" />
+    </vehicle>
+    <vehicle id="warm549" type="car" depart="0.82" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-200 -162 -126 -94 -56 -10" />
+    </vehicle>
+    <vehicle id="warm550" type="car" depart="0.83" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-111 -80 82 -85" />
+    </vehicle>
+    <vehicle id="warm551" type="car" depart="0.84" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-181 184 -187 -149 147" />
+    </vehicle>
+    <vehicle id="warm552" type="car" depart="0.86" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-126 -94 92" />
+    </vehicle>
+    <vehicle id="warm553" type="car" depart="0.87" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="240 245 256 -258 257" />
     </vehicle>
     <vehicle id="1" type="car" depart="0.87" departLane="best" departSpeed="max">
         <route edges="151 187 -184 -146 -141 -136 -134 135 -164 166 -200" />
     </vehicle>
-    <vehicle id="warm485" type="car" depart="0.89" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-322" />
+    <vehicle id="warm554" type="car" depart="0.88" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="284 -282 278 -306 308 -304 299" />
     </vehicle>
-    <vehicle id="warm488" type="car" depart="0.94" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-164 166 -200 -194 197 228" />
+    <vehicle id="warm555" type="car" depart="0.89" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="221 258 289 -288" />
     </vehicle>
-    <vehicle id="warm491" type="car" depart="0.98" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="280" />
+    <vehicle id="warm556" type="car" depart="0.91" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="72 104 135 -164 166 -200 -194 199" />
     </vehicle>
-    <vehicle id="warm492" type="car" depart="1.02" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-181 -146" />
+    <vehicle id="warm557" type="car" depart="0.92" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-129 128 133" />
     </vehicle>
-    <vehicle id="warm497" type="car" depart="1.06" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="123" />
+    <vehicle id="warm558" type="car" depart="0.93" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="146 184 -187 186" />
     </vehicle>
-    <vehicle id="warm498" type="car" depart="1.11" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="317 340" />
+    <vehicle id="warm559" type="car" depart="0.94" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-240 241 -271 -268 270 -299 301 334" />
     </vehicle>
-    <vehicle id="warm499" type="car" depart="1.15" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-15" />
+    <vehicle id="warm560" type="car" depart="0.96" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-101 -65 -21 15 24" />
     </vehicle>
-    <vehicle id="warm504" type="car" depart="1.19" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="141 -111 -109" />
+    <vehicle id="warm561" type="car" depart="0.97" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="328 345 -331" />
     </vehicle>
-    <vehicle id="warm505" type="car" depart="1.23" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-268 -235" />
+    <vehicle id="warm562" type="car" depart="0.98" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="245 253" />
     </vehicle>
-    <vehicle id="warm507" type="car" depart="1.28" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-101 -65 -59" />
+    <vehicle id="warm563" type="car" depart="1.00" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="217 -240 -213 -206 -168" />
     </vehicle>
-    <vehicle id="warm508" type="car" depart="1.32" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-164 166 -200 201" />
+    <vehicle id="warm564" type="car" depart="1.01" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-65 62" />
     </vehicle>
-    <vehicle id="warm509" type="car" depart="1.36" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="238" />
+    <vehicle id="warm565" type="car" depart="1.02" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-175 -170 -133 -101 -65 -21 -12" />
     </vehicle>
-    <vehicle id="warm510" type="car" depart="1.40" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="345" />
+    <vehicle id="warm566" type="car" depart="1.03" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-194 197 230 -262" />
     </vehicle>
-    <vehicle id="warm511" type="car" depart="1.45" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="314 -337" />
+    <vehicle id="warm567" type="car" depart="1.05" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="213 240 248 284" />
     </vehicle>
-    <vehicle id="warm512" type="car" depart="1.49" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="27" />
+    <vehicle id="warm568" type="car" depart="1.06" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="257" />
     </vehicle>
-    <vehicle id="warm515" type="car" depart="1.53" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="282 319 327 -343" />
+    <vehicle id="warm569" type="car" depart="1.07" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-217 -181 -146 -111 -80 77 109" />
     </vehicle>
-    <vehicle id="warm517" type="car" depart="1.57" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-126 -94 92 120 157" />
+    <vehicle id="warm570" type="car" depart="1.09" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="313 317" />
     </vehicle>
-    <vehicle id="warm518" type="car" depart="1.62" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-128 -97 -62 65" />
+    <vehicle id="warm571" type="car" depart="1.10" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-241 240 -217 -181 184 221 258" />
     </vehicle>
-    <vehicle id="warm520" type="car" depart="1.66" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="92 -91" />
+    <vehicle id="warm572" type="car" depart="1.11" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="292" />
     </vehicle>
-    <vehicle id="warm521" type="car" depart="1.70" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-128 -121 -94 -89" />
+    <vehicle id="warm573" type="car" depart="1.12" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="94 123 160 192 227 264 295 301 334" />
     </vehicle>
-    <vehicle id="warm522" type="car" depart="1.74" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="245 256 -258 -221" />
+    <vehicle id="warm574" type="car" depart="1.14" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-268 270 -299 -295" />
+    </vehicle>
+    <vehicle id="warm575" type="car" depart="1.15" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="27 35 -39 -32" />
+    </vehicle>
+    <vehicle id="warm576" type="car" depart="1.16" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="280 317" />
+    </vehicle>
+    <vehicle id="warm577" type="car" depart="1.17" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="274 311 -314" />
+    </vehicle>
+    <vehicle id="warm578" type="car" depart="1.19" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="170 175" />
+    </vehicle>
+    <vehicle id="warm579" type="car" depart="1.20" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="121 128 133 170 175 213 243 282 319 327 -328 331 -345" />
+    </vehicle>
+    <vehicle id="warm580" type="car" depart="1.21" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="141 -111 -80 82" />
+    </vehicle>
+    <vehicle id="warm581" type="car" depart="1.23" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="67 72 108 141 146 184 221 -222" />
+    </vehicle>
+    <vehicle id="warm582" type="car" depart="1.24" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-27 30 70 -99 -65" />
+    </vehicle>
+    <vehicle id="warm583" type="car" depart="1.25" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="128 133 170 175 213 241 -238" />
+    </vehicle>
+    <vehicle id="warm584" type="car" depart="1.26" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="130 134 136 141 146 184 218 222" />
+    </vehicle>
+    <vehicle id="warm585" type="car" depart="1.28" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-241 240 245 256 -258 -222" />
+    </vehicle>
+    <vehicle id="warm586" type="car" depart="1.29" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="195 225 -197" />
+    </vehicle>
+    <vehicle id="warm587" type="car" depart="1.30" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="284 319 322" />
+    </vehicle>
+    <vehicle id="warm588" type="car" depart="1.31" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="197 230 265 295" />
+    </vehicle>
+    <vehicle id="warm589" type="car" depart="1.33" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-146 -141" />
+    </vehicle>
+    <vehicle id="warm590" type="car" depart="1.34" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-256 -245 -240 -213 -206 -168" />
+    </vehicle>
+    <vehicle id="warm591" type="car" depart="1.35" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="308 -334 -301 304" />
+    </vehicle>
+    <vehicle id="warm592" type="car" depart="1.37" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="284 319 327" />
+    </vehicle>
+    <vehicle id="warm593" type="car" depart="1.38" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="134 136 141 146 184 -187 -149 -114" />
+    </vehicle>
+    <vehicle id="warm594" type="car" depart="1.39" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="270 -299 301 334" />
+    </vehicle>
+    <vehicle id="warm595" type="car" depart="1.40" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="172 209 238 -271 -268" />
+    </vehicle>
+    <vehicle id="warm596" type="car" depart="1.42" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-24 -15 18 -54 56 92 120 157" />
+    </vehicle>
+    <vehicle id="warm597" type="car" depart="1.43" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="109 111 146 181 217 248" />
+    </vehicle>
+    <vehicle id="warm598" type="car" depart="1.44" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-32 -27 28 -24 -15 -12 -7 -3 5 53" />
+    </vehicle>
+    <vehicle id="warm599" type="car" depart="1.46" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="149 187 221" />
+    </vehicle>
+    <vehicle id="warm600" type="car" depart="1.47" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-170 -135 -104 -72 -67 -28 30" />
+    </vehicle>
+    <vehicle id="warm601" type="car" depart="1.48" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="197 230 265 295 301 -333 -298" />
+    </vehicle>
+    <vehicle id="warm602" type="car" depart="1.49" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-200 -194 197 230 -262" />
+    </vehicle>
+    <vehicle id="warm603" type="car" depart="1.51" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="258 -256 250 284 -282 278 -277" />
+    </vehicle>
+    <vehicle id="warm604" type="car" depart="1.52" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-264 -227 -192 -160 -123 -94 -89 91" />
+    </vehicle>
+    <vehicle id="warm605" type="car" depart="1.53" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-240 243 280 314" />
+    </vehicle>
+    <vehicle id="warm606" type="car" depart="1.54" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-211 213 243" />
+    </vehicle>
+    <vehicle id="warm607" type="car" depart="1.56" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-205 -166 164 -135 134 136 142" />
+    </vehicle>
+    <vehicle id="warm608" type="car" depart="1.57" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-211 213 240 248 283 288 -290 -260" />
+    </vehicle>
+    <vehicle id="warm609" type="car" depart="1.58" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-213 211 -232 -231" />
+    </vehicle>
+    <vehicle id="warm610" type="car" depart="1.60" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-243 -213 -175 -170 -133 -101 99 -70 72" />
+    </vehicle>
+    <vehicle id="warm611" type="car" depart="1.61" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="133 170 175 213 240 245 256" />
+    </vehicle>
+    <vehicle id="warm612" type="car" depart="1.62" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-136 -134 135 -164 166 -200 -194 197" />
+    </vehicle>
+    <vehicle id="warm613" type="car" depart="1.63" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="181 217 -240 243 280" />
+    </vehicle>
+    <vehicle id="warm614" type="car" depart="1.65" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-241 240 245 256 -258 -222 -190" />
+    </vehicle>
+    <vehicle id="warm615" type="car" depart="1.66" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-72 -30 27 32 41 84" />
+    </vehicle>
+    <vehicle id="warm616" type="car" depart="1.67" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="231 232 238 277 -278 282 321 -340" />
+    </vehicle>
+    <vehicle id="warm617" type="car" depart="1.69" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="130 134 136 141 -111 -80 82 112 115" />
+    </vehicle>
+    <vehicle id="warm618" type="car" depart="1.70" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="270 -299 -295 -264" />
+    </vehicle>
+    <vehicle id="warm619" type="car" depart="1.71" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-136 -134 -130 -128 129 -159" />
+    </vehicle>
+    <vehicle id="warm620" type="car" depart="1.72" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-278 282 321" />
+    </vehicle>
+    <vehicle id="warm621" type="car" depart="1.74" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-227 -192 -157 -120 -91" />
     </vehicle>
     <vehicle id="2" type="car" depart="1.74" departLane="best" departSpeed="max">
         <route edges="-58 56 94 126 162 200 205 235 268 274 311 -337" />
     </vehicle>
-    <vehicle id="warm523" type="car" depart="1.79" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="245 256 -258 -221 -184" />
+    <vehicle id="warm622" type="car" depart="1.75" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-130 -101 -65 -21 15" />
     </vehicle>
-    <vehicle id="warm524" type="car" depart="1.83" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="172 209 -211" />
+    <vehicle id="warm623" type="car" depart="1.76" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-134 -130 -128 129 -126" />
     </vehicle>
-    <vehicle id="warm525" type="car" depart="1.87" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-128 -97 -58 -10 7" />
+    <vehicle id="warm624" type="car" depart="1.77" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="121 128 130 -104 108" />
     </vehicle>
-    <vehicle id="warm528" type="car" depart="1.91" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-128 -121 -94 -89 91 -92" />
+    <vehicle id="warm625" type="car" depart="1.79" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="270 305 -334 -333" />
     </vehicle>
-    <vehicle id="warm529" type="car" depart="1.96" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-178 -139 -106 108" />
+    <vehicle id="warm626" type="car" depart="1.80" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="162 200 205 235 268 274" />
     </vehicle>
-    <vehicle id="warm530" type="car" depart="2.00" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-178 -142 -136" />
+    <vehicle id="warm627" type="car" depart="1.81" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="128 -101" />
     </vehicle>
-    <vehicle id="warm531" type="car" depart="2.04" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-324" />
+    <vehicle id="warm628" type="car" depart="1.83" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="159 -129 -97 -62 -21" />
     </vehicle>
-    <vehicle id="warm532" type="car" depart="2.09" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-314" />
+    <vehicle id="warm629" type="car" depart="1.84" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-282 278 -277 -238 -209 206" />
     </vehicle>
-    <vehicle id="warm533" type="car" depart="2.13" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="227" />
+    <vehicle id="warm630" type="car" depart="1.85" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-238 -232 -231 -199 194" />
     </vehicle>
-    <vehicle id="warm535" type="car" depart="2.17" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-241" />
+    <vehicle id="warm631" type="car" depart="1.86" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-211 213 240 -217 -181 184 -187 -149 147" />
     </vehicle>
-    <vehicle id="warm536" type="car" depart="2.21" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="218 -190" />
+    <vehicle id="warm632" type="car" depart="1.88" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="170 175 213 240 245 253" />
     </vehicle>
-    <vehicle id="warm537" type="car" depart="2.26" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="224 -257" />
+    <vehicle id="warm633" type="car" depart="1.89" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="111 -141 -136 -134 -130 -128 -121 123 160 -157 -120" />
     </vehicle>
-    <vehicle id="warm538" type="car" depart="2.30" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="162 -194" />
+    <vehicle id="warm634" type="car" depart="1.90" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-146 -141 -136 -134 -130 -128 -121 -94 92 -91 89" />
     </vehicle>
-    <vehicle id="warm539" type="car" depart="2.34" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="146 184 218 222" />
+    <vehicle id="warm635" type="car" depart="1.91" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="224 260 292" />
     </vehicle>
-    <vehicle id="warm540" type="car" depart="2.38" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-162 -126 -94 -56 54" />
+    <vehicle id="warm636" type="car" depart="1.93" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="111 146 184 221 258 289 -288" />
     </vehicle>
-    <vehicle id="warm541" type="car" depart="2.43" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="217 -240 241 -271 -268" />
+    <vehicle id="warm637" type="car" depart="1.94" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="154 190 224 260 292 328 -327 324 343" />
     </vehicle>
-    <vehicle id="warm543" type="car" depart="2.47" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="133 170 175 213 240 248" />
+    <vehicle id="warm638" type="car" depart="1.95" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="224 260 292 328 -343" />
     </vehicle>
-    <vehicle id="warm544" type="car" depart="2.51" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="190 224 260 292 328" />
+    <vehicle id="warm639" type="car" depart="1.97" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="232 -211 213 240 -217 -181 184 221 258" />
     </vehicle>
-    <vehicle id="warm545" type="car" depart="2.55" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-200 -162 -126" />
+    <vehicle id="warm640" type="car" depart="1.98" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-92 94 121 128 130 134 139 -144" />
     </vehicle>
-    <vehicle id="warm546" type="car" depart="2.60" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="136 141 146 184 218" />
+    <vehicle id="warm641" type="car" depart="1.99" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="243 280 317" />
+    </vehicle>
+    <vehicle id="warm642" type="car" depart="2.00" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-213 -175 -170 -133 -128 -97 -58 -10 -3" />
+    </vehicle>
+    <vehicle id="warm643" type="car" depart="2.02" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-32 -27 28 -24 -15 21 65" />
+    </vehicle>
+    <vehicle id="warm644" type="car" depart="2.03" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="271 -241 240 -217 -181 -146 -111 -109 -77" />
+    </vehicle>
+    <vehicle id="warm645" type="car" depart="2.04" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="235 270 -299 301" />
+    </vehicle>
+    <vehicle id="warm646" type="car" depart="2.06" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-308 311 338 340" />
+    </vehicle>
+    <vehicle id="warm647" type="car" depart="2.07" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="306 -278 282 319 327 345 -331" />
+    </vehicle>
+    <vehicle id="warm648" type="car" depart="2.08" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-274 -268 -235 -205 -200 -162 -129 -97 -58" />
+    </vehicle>
+    <vehicle id="warm649" type="car" depart="2.09" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-238 -209 -172 -170 -133 -101 -65 -21" />
+    </vehicle>
+    <vehicle id="warm650" type="car" depart="2.11" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-136 -134 -130 -128 -121 126 -129 128" />
+    </vehicle>
+    <vehicle id="warm651" type="car" depart="2.12" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="215 217 248 284 321 -340" />
+    </vehicle>
+    <vehicle id="warm652" type="car" depart="2.13" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="181 217 -240 -213 211 -232 -231 -199 197 230 265 295" />
+    </vehicle>
+    <vehicle id="warm653" type="car" depart="2.14" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-319 -282 -243 -213 -175 -170 -135 134" />
+    </vehicle>
+    <vehicle id="warm654" type="car" depart="2.16" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-184 -146 -111 -109 -75 -39 41" />
+    </vehicle>
+    <vehicle id="warm655" type="car" depart="2.17" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="190 222 258 -256 -245 -240 -213 211 -232 -205 -166" />
+    </vehicle>
+    <vehicle id="warm656" type="car" depart="2.18" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="80 111 -141 -136 -134 135 -164 166 203 -199" />
+    </vehicle>
+    <vehicle id="warm657" type="car" depart="2.20" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-268 -235 -205 -200 -162 -126 -94 -89 91" />
+    </vehicle>
+    <vehicle id="warm658" type="car" depart="2.21" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="181 217 -240 243 278 313" />
+    </vehicle>
+    <vehicle id="warm659" type="car" depart="2.22" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-243 -213 -175 -170 -133 -128 -97 -58 54" />
+    </vehicle>
+    <vehicle id="warm660" type="car" depart="2.23" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="111 146 181 217 -240 241 -271 274 308 -305" />
+    </vehicle>
+    <vehicle id="warm661" type="car" depart="2.25" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-240 241 -271 -268 270" />
+    </vehicle>
+    <vehicle id="warm662" type="car" depart="2.26" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-211 213 240 245 256 -258 -222" />
+    </vehicle>
+    <vehicle id="warm663" type="car" depart="2.27" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="121 128 130 135" />
+    </vehicle>
+    <vehicle id="warm664" type="car" depart="2.29" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="88 117 154 190 224 260 292 328 -327" />
+    </vehicle>
+    <vehicle id="warm665" type="car" depart="2.30" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="168 -172 -170 -135 -104 -72 -30 27 32 41 84" />
+    </vehicle>
+    <vehicle id="warm666" type="car" depart="2.31" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-136 -134 135 -164 166 205" />
+    </vehicle>
+    <vehicle id="warm667" type="car" depart="2.32" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-235 -205 -166 164 -135 -104 -72 -67 -28 30" />
+    </vehicle>
+    <vehicle id="warm668" type="car" depart="2.34" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-235 -205 -166 164 -135 -104 -72 -30 27 32 41" />
+    </vehicle>
+    <vehicle id="warm669" type="car" depart="2.35" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-170 -133 -128 -97 -58" />
+    </vehicle>
+    <vehicle id="warm670" type="car" depart="2.36" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="62 97 129 162 -194" />
+    </vehicle>
+    <vehicle id="warm671" type="car" depart="2.37" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="190 224 260 292 328 -343 -324" />
+    </vehicle>
+    <vehicle id="warm672" type="car" depart="2.39" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-260 -257 -221 -184 -146 -141 -108 -72 -67 -24 -15 -12 -7 -3" />
+    </vehicle>
+    <vehicle id="warm673" type="car" depart="2.40" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-292 -260 -224 -190 -154 -147" />
+    </vehicle>
+    <vehicle id="warm674" type="car" depart="2.41" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="3 10 58 97 128 133 170 175 213 243 280 314" />
+    </vehicle>
+    <vehicle id="warm675" type="car" depart="2.43" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="65 101 133 170 175 213 243 280 317" />
+    </vehicle>
+    <vehicle id="warm676" type="car" depart="2.44" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-243 -213 -175 -170 -135 -104 -72 -67 -28" />
+    </vehicle>
+    <vehicle id="warm677" type="car" depart="2.45" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-109 -77 80 111 -141 -136 -134 135 -164 166 -200 -194 199" />
+    </vehicle>
+    <vehicle id="warm678" type="car" depart="2.46" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-319 -282 -243 -213 -175 -170 -133 -128 -97 -62" />
+    </vehicle>
+    <vehicle id="warm679" type="car" depart="2.48" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-195 194 200 -166 164 -135 -104 106 -134" />
+    </vehicle>
+    <vehicle id="warm680" type="car" depart="2.49" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-245 -240 241 -271 274 308 -334 -333" />
+    </vehicle>
+    <vehicle id="warm681" type="car" depart="2.50" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="178 215 217 -240 241 -271" />
+    </vehicle>
+    <vehicle id="warm682" type="car" depart="2.51" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="231 232 -211 213 240 248 283 288 -290 -260" />
+    </vehicle>
+    <vehicle id="warm683" type="car" depart="2.53" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="46 84 85 114 149 187 221 258 -256 250 284 321 -340 -317" />
+    </vehicle>
+    <vehicle id="warm684" type="car" depart="2.54" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-211 213 240 -217 -181 -146" />
+    </vehicle>
+    <vehicle id="warm685" type="car" depart="2.55" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="337 -314 -280 -243 240 -217 -181 -146 -111 -109 -75 -39" />
+    </vehicle>
+    <vehicle id="warm686" type="car" depart="2.57" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="109 111 -141 -136 -134 135 -164 166 -200 -194 195 227 262" />
+    </vehicle>
+    <vehicle id="warm687" type="car" depart="2.58" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-245 -240 241 -271 274 308 -334 -301" />
+    </vehicle>
+    <vehicle id="warm688" type="car" depart="2.59" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-136 -134 135 -164 166 -200 -194 197 230 -262" />
+    </vehicle>
+    <vehicle id="warm689" type="car" depart="2.60" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="88 115 149 187 -184 181 217 -240 -213 -206 -168 164" />
     </vehicle>
     <vehicle id="3" type="car" depart="2.60" departLane="best" departSpeed="max">
         <route edges="241 -238 -209 -172 -170 -133 -101 -65 62 97" />
     </vehicle>
-    <vehicle id="warm547" type="car" depart="2.64" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="10" />
+    <vehicle id="warm690" type="car" depart="2.62" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-338 -314 -280 -243 -213 -175 -170 -133 -101 -65 -21 -12 -7" />
     </vehicle>
-    <vehicle id="warm548" type="car" depart="2.68" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-88 -84 -41 -32" />
+    <vehicle id="warm691" type="car" depart="2.63" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-274 271 -238 -209 -172 -170 -135 -104 -72 70" />
     </vehicle>
-    <vehicle id="warm549" type="car" depart="2.72" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-200 -162 -126 -94 -56 -10" />
+    <vehicle id="warm692" type="car" depart="2.64" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="295 304 -308 311 338 -317" />
     </vehicle>
-    <vehicle id="warm550" type="car" depart="2.77" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-111 -80 82 -85" />
+    <vehicle id="warm693" type="car" depart="2.66" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-82 77 -75 -35 -27 28 -24 -15 18 -54" />
     </vehicle>
-    <vehicle id="warm551" type="car" depart="2.81" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-181 184 -187 -149 147" />
+    <vehicle id="warm694" type="car" depart="2.67" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="62 97 129 162 -194 197 230 265 295 301 -333" />
     </vehicle>
-    <vehicle id="warm552" type="car" depart="2.85" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-126 -94 92" />
+    <vehicle id="warm695" type="car" depart="2.68" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-123 121 128 130 134 136 141" />
     </vehicle>
-    <vehicle id="warm553" type="car" depart="2.89" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="240 245 256 -258 257" />
+    <vehicle id="warm696" type="car" depart="2.69" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="120 157 192 -195 199 231 232 -211 213 240 248 284 -282" />
     </vehicle>
-    <vehicle id="warm554" type="car" depart="2.94" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="284 -282 278 -306 308 -304 299" />
+    <vehicle id="warm697" type="car" depart="2.71" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-304 -295 -265 -230 -197 194 -162 -129 -97 -62 -59" />
     </vehicle>
-    <vehicle id="warm555" type="car" depart="2.98" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="221 258 289 -288" />
+    <vehicle id="warm698" type="car" depart="2.72" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="147 154 190 222 258 -256 250 284 -282 278 -277" />
     </vehicle>
-    <vehicle id="warm556" type="car" depart="3.02" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="72 104 135 -164 166 -200 -194 199" />
+    <vehicle id="warm699" type="car" depart="2.73" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-130 -128 -121 -94 -89 -53 -5" />
     </vehicle>
-    <vehicle id="warm557" type="car" depart="3.06" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-129 128 133" />
+    <vehicle id="warm700" type="car" depart="2.74" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="39 -35 -27 28 -24 -15 18 59" />
     </vehicle>
-    <vehicle id="warm558" type="car" depart="3.11" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="146 184 -187 186" />
+    <vehicle id="warm701" type="car" depart="2.76" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-250 -245 -240 -213 211 -232 -231 -199 197 228 -227" />
     </vehicle>
-    <vehicle id="warm559" type="car" depart="3.15" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-240 241 -271 -268 270 -299 301 334" />
+    <vehicle id="warm702" type="car" depart="2.77" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-257 258 -256 -245 -240 241 -271 -268 270 -299 -295 298" />
     </vehicle>
-    <vehicle id="warm560" type="car" depart="3.19" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-101 -65 -21 15 24" />
+    <vehicle id="warm703" type="car" depart="2.78" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-317 -280 282 -284 -250 256 -258 -221" />
     </vehicle>
-    <vehicle id="warm561" type="car" depart="3.23" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="328 345 -331" />
+    <vehicle id="warm704" type="car" depart="2.80" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-37 39 75 109 111 146 181 217 248 284 321 -340 -317" />
     </vehicle>
-    <vehicle id="warm562" type="car" depart="3.28" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="245 253" />
+    <vehicle id="warm705" type="car" depart="2.81" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-3 5 53 89 94 126 162 200 -166 168 209 -232" />
     </vehicle>
-    <vehicle id="warm563" type="car" depart="3.32" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="217 -240 -213 -206 -168" />
+    <vehicle id="warm706" type="car" depart="2.82" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="108 141 146 184 -187 -151 154" />
     </vehicle>
-    <vehicle id="warm564" type="car" depart="3.36" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-65 62" />
+    <vehicle id="warm707" type="car" depart="2.83" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-290 -260 -224 -190 -154 -117 -88 85" />
     </vehicle>
-    <vehicle id="warm565" type="car" depart="3.40" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-175 -170 -133 -101 -65 -21 -12" />
+    <vehicle id="warm708" type="car" depart="2.85" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="58 97 128 130 134 139 178 215 -181" />
     </vehicle>
-    <vehicle id="warm566" type="car" depart="3.45" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-194 197 230 -262" />
+    <vehicle id="warm709" type="car" depart="2.86" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="227 264 295 304 -308 311 -314 -313" />
+    </vehicle>
+    <vehicle id="warm710" type="car" depart="2.87" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-168 166 205 232 238 277 -278 282 319 327" />
+    </vehicle>
+    <vehicle id="warm711" type="car" depart="2.89" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="39 75 109 111 146 181 217 -240 241 277" />
+    </vehicle>
+    <vehicle id="warm712" type="car" depart="2.90" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="192 -195 194 -162 -129 128 -101 99 -70 -30 27 32 41 84 85" />
+    </vehicle>
+    <vehicle id="warm713" type="car" depart="2.91" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="200 205 232 238 277 -278 282 319" />
+    </vehicle>
+    <vehicle id="warm714" type="car" depart="2.92" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="159 162 200 205 232 238 277 -278 282 321 -322 -319" />
+    </vehicle>
+    <vehicle id="warm715" type="car" depart="2.94" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="225 -197 199 231 232 -211 213 240 245 256 -258 -222" />
+    </vehicle>
+    <vehicle id="warm716" type="car" depart="2.95" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="295 299 -270 -235 -205 -200 -162 -129 -97 -60 -18" />
+    </vehicle>
+    <vehicle id="warm717" type="car" depart="2.96" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="35 75 109 111 -141 -136 -134 135 170 175" />
+    </vehicle>
+    <vehicle id="warm718" type="car" depart="2.97" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="-274 271 -241 240 245 256 -258 -222 -218" />
+    </vehicle>
+    <vehicle id="warm719" type="car" depart="2.99" departLane="best" departSpeed="max" departPos="random_free">
+        <route edges="164 -133 -101 -65 -21 -12 -7" />
     </vehicle>
     <vehicle id="4" type="car" depart="3.47" departLane="best" departSpeed="max">
         <route edges="-120 -92 94 121 128 130 134 136 141 146 184 -187 -149 -115" />
     </vehicle>
-    <vehicle id="warm567" type="car" depart="3.49" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="213 240 248 284" />
-    </vehicle>
-    <vehicle id="warm568" type="car" depart="3.53" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="257" />
-    </vehicle>
-    <vehicle id="warm569" type="car" depart="3.57" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-217 -181 -146 -111 -80 77 109" />
-    </vehicle>
-    <vehicle id="warm570" type="car" depart="3.62" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="313 317" />
-    </vehicle>
-    <vehicle id="warm571" type="car" depart="3.66" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-241 240 -217 -181 184 221 258" />
-    </vehicle>
-    <vehicle id="warm572" type="car" depart="3.70" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="292" />
-    </vehicle>
-    <vehicle id="warm573" type="car" depart="3.74" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="94 123 160 192 227 264 295 301 334" />
-    </vehicle>
-    <vehicle id="warm574" type="car" depart="3.79" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-268 270 -299 -295" />
-    </vehicle>
-    <vehicle id="warm575" type="car" depart="3.83" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="27 35 -39 -32" />
-    </vehicle>
-    <vehicle id="warm576" type="car" depart="3.87" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="280 317" />
-    </vehicle>
-    <vehicle id="warm577" type="car" depart="3.91" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="274 311 -314" />
-    </vehicle>
-    <vehicle id="warm578" type="car" depart="3.96" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="170 175" />
-    </vehicle>
-    <vehicle id="warm579" type="car" depart="4.00" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="121 128 133 170 175 213 243 282 319 327 -328 331 -345" />
-    </vehicle>
-    <vehicle id="warm580" type="car" depart="4.04" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="141 -111 -80 82" />
-    </vehicle>
-    <vehicle id="warm581" type="car" depart="4.09" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="67 72 108 141 146 184 221 -222" />
-    </vehicle>
-    <vehicle id="warm582" type="car" depart="4.13" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-27 30 70 -99 -65" />
-    </vehicle>
-    <vehicle id="warm583" type="car" depart="4.17" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="128 133 170 175 213 241 -238" />
-    </vehicle>
-    <vehicle id="warm584" type="car" depart="4.21" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="130 134 136 141 146 184 218 222" />
-    </vehicle>
-    <vehicle id="warm585" type="car" depart="4.26" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-241 240 245 256 -258 -222" />
-    </vehicle>
-    <vehicle id="warm586" type="car" depart="4.30" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="195 225 -197" />
-    </vehicle>
-    <vehicle id="warm587" type="car" depart="4.34" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="284 319 322" />
-    </vehicle>
     <vehicle id="5" type="car" depart="4.34" departLane="best" departSpeed="max">
         <route edges="-82 80 111 -141 -136 -134 135 -164 166 205 235 270 -299" />
-    </vehicle>
-    <vehicle id="warm588" type="car" depart="4.38" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="197 230 265 295" />
-    </vehicle>
-    <vehicle id="warm589" type="car" depart="4.43" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-146 -141" />
-    </vehicle>
-    <vehicle id="warm590" type="car" depart="4.47" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-256 -245 -240 -213 -206 -168" />
-    </vehicle>
-    <vehicle id="warm591" type="car" depart="4.51" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="308 -334 -301 304" />
-    </vehicle>
-    <vehicle id="warm592" type="car" depart="4.55" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="284 319 327" />
-    </vehicle>
-    <vehicle id="warm593" type="car" depart="4.60" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="134 136 141 146 184 -187 -149 -114" />
-    </vehicle>
-    <vehicle id="warm594" type="car" depart="4.64" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="270 -299 301 334" />
-    </vehicle>
-    <vehicle id="warm595" type="car" depart="4.68" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="172 209 238 -271 -268" />
-    </vehicle>
-    <vehicle id="warm596" type="car" depart="4.72" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-24 -15 18 -54 56 92 120 157" />
-    </vehicle>
-    <vehicle id="warm597" type="car" depart="4.77" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="109 111 146 181 217 248" />
-    </vehicle>
-    <vehicle id="warm598" type="car" depart="4.81" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-32 -27 28 -24 -15 -12 -7 -3 5 53" />
-    </vehicle>
-    <vehicle id="warm599" type="car" depart="4.85" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="149 187 221" />
-    </vehicle>
-    <vehicle id="warm600" type="car" depart="4.89" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-170 -135 -104 -72 -67 -28 30" />
-    </vehicle>
-    <vehicle id="warm601" type="car" depart="4.94" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="197 230 265 295 301 -333 -298" />
-    </vehicle>
-    <vehicle id="warm602" type="car" depart="4.98" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-200 -194 197 230 -262" />
-    </vehicle>
-    <vehicle id="warm603" type="car" depart="5.02" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="258 -256 250 284 -282 278 -277" />
-    </vehicle>
-    <vehicle id="warm604" type="car" depart="5.06" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-264 -227 -192 -160 -123 -94 -89 91" />
-    </vehicle>
-    <vehicle id="warm605" type="car" depart="5.11" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-240 243 280 314" />
-    </vehicle>
-    <vehicle id="warm606" type="car" depart="5.15" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-211 213 243" />
-    </vehicle>
-    <vehicle id="warm607" type="car" depart="5.19" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-205 -166 164 -135 134 136 142" />
     </vehicle>
     <vehicle id="6" type="car" depart="5.21" departLane="best" departSpeed="max">
         <route edges="-334 -301 304 -308 311 338 340" />
     </vehicle>
-    <vehicle id="warm608" type="car" depart="5.23" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-211 213 240 248 283 288 -290 -260" />
-    </vehicle>
-    <vehicle id="warm609" type="car" depart="5.28" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-213 211 -232 -231" />
-    </vehicle>
-    <vehicle id="warm610" type="car" depart="5.32" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-243 -213 -175 -170 -133 -101 99 -70 72" />
-    </vehicle>
-    <vehicle id="warm611" type="car" depart="5.36" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="133 170 175 213 240 245 256" />
-    </vehicle>
-    <vehicle id="warm612" type="car" depart="5.40" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-136 -134 135 -164 166 -200 -194 197" />
-    </vehicle>
-    <vehicle id="warm613" type="car" depart="5.45" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="181 217 -240 243 280" />
-    </vehicle>
-    <vehicle id="warm614" type="car" depart="5.49" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-241 240 245 256 -258 -222 -190" />
-    </vehicle>
-    <vehicle id="warm615" type="car" depart="5.53" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-72 -30 27 32 41 84" />
-    </vehicle>
-    <vehicle id="warm616" type="car" depart="5.57" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="231 232 238 277 -278 282 321 -340" />
-    </vehicle>
-    <vehicle id="warm617" type="car" depart="5.62" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="130 134 136 141 -111 -80 82 112 115" />
-    </vehicle>
-    <vehicle id="warm618" type="car" depart="5.66" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="270 -299 -295 -264" />
-    </vehicle>
-    <vehicle id="warm619" type="car" depart="5.70" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-136 -134 -130 -128 129 -159" />
-    </vehicle>
-    <vehicle id="warm620" type="car" depart="5.74" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-278 282 321" />
-    </vehicle>
-    <vehicle id="warm621" type="car" depart="5.79" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-227 -192 -157 -120 -91" />
-    </vehicle>
-    <vehicle id="warm622" type="car" depart="5.83" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-130 -101 -65 -21 15" />
-    </vehicle>
-    <vehicle id="warm623" type="car" depart="5.87" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-134 -130 -128 129 -126" />
-    </vehicle>
-    <vehicle id="warm624" type="car" depart="5.91" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="121 128 130 -104 108" />
-    </vehicle>
-    <vehicle id="warm625" type="car" depart="5.96" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="270 305 -334 -333" />
-    </vehicle>
-    <vehicle id="warm626" type="car" depart="6.00" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="162 200 205 235 268 274" />
-    </vehicle>
-    <vehicle id="warm627" type="car" depart="6.04" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="128 -101" />
-    </vehicle>
     <vehicle id="7" type="car" depart="6.07" departLane="best" departSpeed="max">
         <route edges="-245 -217 -181 184 -187 -149 -114" />
-    </vehicle>
-    <vehicle id="warm628" type="car" depart="6.09" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="159 -129 -97 -62 -21" />
-    </vehicle>
-    <vehicle id="warm629" type="car" depart="6.13" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-282 278 -277 -238 -209 206" />
-    </vehicle>
-    <vehicle id="warm630" type="car" depart="6.17" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-238 -232 -231 -199 194" />
-    </vehicle>
-    <vehicle id="warm631" type="car" depart="6.21" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-211 213 240 -217 -181 184 -187 -149 147" />
-    </vehicle>
-    <vehicle id="warm632" type="car" depart="6.26" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="170 175 213 240 245 253" />
-    </vehicle>
-    <vehicle id="warm633" type="car" depart="6.30" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="111 -141 -136 -134 -130 -128 -121 123 160 -157 -120" />
-    </vehicle>
-    <vehicle id="warm634" type="car" depart="6.34" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-146 -141 -136 -134 -130 -128 -121 -94 92 -91 89" />
-    </vehicle>
-    <vehicle id="warm635" type="car" depart="6.38" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="224 260 292" />
-    </vehicle>
-    <vehicle id="warm636" type="car" depart="6.43" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="111 146 184 221 258 289 -288" />
-    </vehicle>
-    <vehicle id="warm637" type="car" depart="6.47" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="154 190 224 260 292 328 -327 324 343" />
-    </vehicle>
-    <vehicle id="warm638" type="car" depart="6.51" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="224 260 292 328 -343" />
-    </vehicle>
-    <vehicle id="warm639" type="car" depart="6.55" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="232 -211 213 240 -217 -181 184 221 258" />
-    </vehicle>
-    <vehicle id="warm640" type="car" depart="6.60" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-92 94 121 128 130 134 139 -144" />
-    </vehicle>
-    <vehicle id="warm641" type="car" depart="6.64" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="243 280 317" />
-    </vehicle>
-    <vehicle id="warm642" type="car" depart="6.68" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-213 -175 -170 -133 -128 -97 -58 -10 -3" />
-    </vehicle>
-    <vehicle id="warm643" type="car" depart="6.72" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-32 -27 28 -24 -15 21 65" />
-    </vehicle>
-    <vehicle id="warm644" type="car" depart="6.77" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="271 -241 240 -217 -181 -146 -111 -109 -77" />
-    </vehicle>
-    <vehicle id="warm645" type="car" depart="6.81" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="235 270 -299 301" />
-    </vehicle>
-    <vehicle id="warm646" type="car" depart="6.85" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-308 311 338 340" />
-    </vehicle>
-    <vehicle id="warm647" type="car" depart="6.89" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="306 -278 282 319 327 345 -331" />
-    </vehicle>
-    <vehicle id="warm648" type="car" depart="6.94" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-274 -268 -235 -205 -200 -162 -129 -97 -58" />
     </vehicle>
     <vehicle id="8" type="car" depart="6.94" departLane="best" departSpeed="max">
         <route edges="250 -248 -217 -181 -146 -111 -109 -75 -39 37" />
     </vehicle>
-    <vehicle id="warm649" type="car" depart="6.98" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-238 -209 -172 -170 -133 -101 -65 -21" />
-    </vehicle>
-    <vehicle id="warm650" type="car" depart="7.02" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-136 -134 -130 -128 -121 126 -129 128" />
-    </vehicle>
-    <vehicle id="warm651" type="car" depart="7.06" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="215 217 248 284 321 -340" />
-    </vehicle>
-    <vehicle id="warm652" type="car" depart="7.11" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="181 217 -240 -213 211 -232 -231 -199 197 230 265 295" />
-    </vehicle>
-    <vehicle id="warm653" type="car" depart="7.15" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-319 -282 -243 -213 -175 -170 -135 134" />
-    </vehicle>
-    <vehicle id="warm654" type="car" depart="7.19" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-184 -146 -111 -109 -75 -39 41" />
-    </vehicle>
-    <vehicle id="warm655" type="car" depart="7.23" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="190 222 258 -256 -245 -240 -213 211 -232 -205 -166" />
-    </vehicle>
-    <vehicle id="warm656" type="car" depart="7.28" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="80 111 -141 -136 -134 135 -164 166 203 -199" />
-    </vehicle>
-    <vehicle id="warm657" type="car" depart="7.32" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-268 -235 -205 -200 -162 -126 -94 -89 91" />
-    </vehicle>
-    <vehicle id="warm658" type="car" depart="7.36" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="181 217 -240 243 278 313" />
-    </vehicle>
-    <vehicle id="warm659" type="car" depart="7.40" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-243 -213 -175 -170 -133 -128 -97 -58 54" />
-    </vehicle>
-    <vehicle id="warm660" type="car" depart="7.45" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="111 146 181 217 -240 241 -271 274 308 -305" />
-    </vehicle>
-    <vehicle id="warm661" type="car" depart="7.49" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-240 241 -271 -268 270" />
-    </vehicle>
-    <vehicle id="warm662" type="car" depart="7.53" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-211 213 240 245 256 -258 -222" />
-    </vehicle>
-    <vehicle id="warm663" type="car" depart="7.57" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="121 128 130 135" />
-    </vehicle>
-    <vehicle id="warm664" type="car" depart="7.62" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="88 117 154 190 224 260 292 328 -327" />
-    </vehicle>
-    <vehicle id="warm665" type="car" depart="7.66" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="168 -172 -170 -135 -104 -72 -30 27 32 41 84" />
-    </vehicle>
-    <vehicle id="warm666" type="car" depart="7.70" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-136 -134 135 -164 166 205" />
-    </vehicle>
-    <vehicle id="warm667" type="car" depart="7.74" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-235 -205 -166 164 -135 -104 -72 -67 -28 30" />
-    </vehicle>
-    <vehicle id="warm668" type="car" depart="7.79" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-235 -205 -166 164 -135 -104 -72 -30 27 32 41" />
-    </vehicle>
     <vehicle id="9" type="car" depart="7.81" departLane="best" departSpeed="max">
         <route edges="27 35 75 109 111 146 181 217 -240 243 278" />
-    </vehicle>
-    <vehicle id="warm669" type="car" depart="7.83" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-170 -133 -128 -97 -58" />
-    </vehicle>
-    <vehicle id="warm670" type="car" depart="7.87" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="62 97 129 162 -194" />
-    </vehicle>
-    <vehicle id="warm671" type="car" depart="7.91" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="190 224 260 292 328 -343 -324" />
-    </vehicle>
-    <vehicle id="warm672" type="car" depart="7.96" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-260 -257 -221 -184 -146 -141 -108 -72 -67 -24 -15 -12 -7 -3" />
-    </vehicle>
-    <vehicle id="warm673" type="car" depart="8.00" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-292 -260 -224 -190 -154 -147" />
-    </vehicle>
-    <vehicle id="warm674" type="car" depart="8.04" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="3 10 58 97 128 133 170 175 213 243 280 314" />
-    </vehicle>
-    <vehicle id="warm675" type="car" depart="8.09" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="65 101 133 170 175 213 243 280 317" />
-    </vehicle>
-    <vehicle id="warm676" type="car" depart="8.13" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-243 -213 -175 -170 -135 -104 -72 -67 -28" />
-    </vehicle>
-    <vehicle id="warm677" type="car" depart="8.17" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-109 -77 80 111 -141 -136 -134 135 -164 166 -200 -194 199" />
-    </vehicle>
-    <vehicle id="warm678" type="car" depart="8.21" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-319 -282 -243 -213 -175 -170 -133 -128 -97 -62" />
-    </vehicle>
-    <vehicle id="warm679" type="car" depart="8.26" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-195 194 200 -166 164 -135 -104 106 -134" />
-    </vehicle>
-    <vehicle id="warm680" type="car" depart="8.30" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-245 -240 241 -271 274 308 -334 -333" />
-    </vehicle>
-    <vehicle id="warm681" type="car" depart="8.34" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="178 215 217 -240 241 -271" />
-    </vehicle>
-    <vehicle id="warm682" type="car" depart="8.38" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="231 232 -211 213 240 248 283 288 -290 -260" />
-    </vehicle>
-    <vehicle id="warm683" type="car" depart="8.43" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="46 84 85 114 149 187 221 258 -256 250 284 321 -340 -317" />
-    </vehicle>
-    <vehicle id="warm684" type="car" depart="8.47" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-211 213 240 -217 -181 -146" />
-    </vehicle>
-    <vehicle id="warm685" type="car" depart="8.51" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="337 -314 -280 -243 240 -217 -181 -146 -111 -109 -75 -39" />
-    </vehicle>
-    <vehicle id="warm686" type="car" depart="8.55" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="109 111 -141 -136 -134 135 -164 166 -200 -194 195 227 262" />
-    </vehicle>
-    <vehicle id="warm687" type="car" depart="8.60" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-245 -240 241 -271 274 308 -334 -301" />
-    </vehicle>
-    <vehicle id="warm688" type="car" depart="8.64" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-136 -134 135 -164 166 -200 -194 197 230 -262" />
-    </vehicle>
-    <vehicle id="warm689" type="car" depart="8.68" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="88 115 149 187 -184 181 217 -240 -213 -206 -168 164" />
     </vehicle>
     <vehicle id="10" type="car" depart="8.68" departLane="best" departSpeed="max">
         <route edges="-319 -284 -248 -217 -181 184 -187 -149 -114 -85 88" />
     </vehicle>
-    <vehicle id="warm690" type="car" depart="8.72" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-338 -314 -280 -243 -213 -175 -170 -133 -101 -65 -21 -12 -7" />
-    </vehicle>
-    <vehicle id="warm691" type="car" depart="8.77" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-274 271 -238 -209 -172 -170 -135 -104 -72 70" />
-    </vehicle>
-    <vehicle id="warm692" type="car" depart="8.81" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="295 304 -308 311 338 -317" />
-    </vehicle>
-    <vehicle id="warm693" type="car" depart="8.85" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-82 77 -75 -35 -27 28 -24 -15 18 -54" />
-    </vehicle>
-    <vehicle id="warm694" type="car" depart="8.89" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="62 97 129 162 -194 197 230 265 295 301 -333" />
-    </vehicle>
-    <vehicle id="warm695" type="car" depart="8.94" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-123 121 128 130 134 136 141" />
-    </vehicle>
-    <vehicle id="warm696" type="car" depart="8.98" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="120 157 192 -195 199 231 232 -211 213 240 248 284 -282" />
-    </vehicle>
-    <vehicle id="warm697" type="car" depart="9.02" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-304 -295 -265 -230 -197 194 -162 -129 -97 -62 -59" />
-    </vehicle>
-    <vehicle id="warm698" type="car" depart="9.06" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="147 154 190 222 258 -256 250 284 -282 278 -277" />
-    </vehicle>
-    <vehicle id="warm699" type="car" depart="9.11" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-130 -128 -121 -94 -89 -53 -5" />
-    </vehicle>
-    <vehicle id="warm700" type="car" depart="9.15" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="39 -35 -27 28 -24 -15 18 59" />
-    </vehicle>
-    <vehicle id="warm701" type="car" depart="9.19" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-250 -245 -240 -213 211 -232 -231 -199 197 228 -227" />
-    </vehicle>
-    <vehicle id="warm702" type="car" depart="9.23" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-257 258 -256 -245 -240 241 -271 -268 270 -299 -295 298" />
-    </vehicle>
-    <vehicle id="warm703" type="car" depart="9.28" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-317 -280 282 -284 -250 256 -258 -221" />
-    </vehicle>
-    <vehicle id="warm704" type="car" depart="9.32" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-37 39 75 109 111 146 181 217 248 284 321 -340 -317" />
-    </vehicle>
-    <vehicle id="warm705" type="car" depart="9.36" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-3 5 53 89 94 126 162 200 -166 168 209 -232" />
-    </vehicle>
-    <vehicle id="warm706" type="car" depart="9.40" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="108 141 146 184 -187 -151 154" />
-    </vehicle>
-    <vehicle id="warm707" type="car" depart="9.45" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-290 -260 -224 -190 -154 -117 -88 85" />
-    </vehicle>
-    <vehicle id="warm708" type="car" depart="9.49" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="58 97 128 130 134 139 178 215 -181" />
-    </vehicle>
-    <vehicle id="warm709" type="car" depart="9.53" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="227 264 295 304 -308 311 -314 -313" />
-    </vehicle>
     <vehicle id="11" type="car" depart="9.54" departLane="best" departSpeed="max">
         <route edges="72 104 135 -164 166 203 -201" />
-    </vehicle>
-    <vehicle id="warm710" type="car" depart="9.57" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-168 166 205 232 238 277 -278 282 319 327" />
-    </vehicle>
-    <vehicle id="warm711" type="car" depart="9.62" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="39 75 109 111 146 181 217 -240 241 277" />
-    </vehicle>
-    <vehicle id="warm712" type="car" depart="9.66" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="192 -195 194 -162 -129 128 -101 99 -70 -30 27 32 41 84 85" />
-    </vehicle>
-    <vehicle id="warm713" type="car" depart="9.70" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="200 205 232 238 277 -278 282 319" />
-    </vehicle>
-    <vehicle id="warm714" type="car" depart="9.74" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="159 162 200 205 232 238 277 -278 282 321 -322 -319" />
-    </vehicle>
-    <vehicle id="warm715" type="car" depart="9.79" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="225 -197 199 231 232 -211 213 240 245 256 -258 -222" />
-    </vehicle>
-    <vehicle id="warm716" type="car" depart="9.83" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="295 299 -270 -235 -205 -200 -162 -129 -97 -60 -18" />
-    </vehicle>
-    <vehicle id="warm717" type="car" depart="9.87" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="35 75 109 111 -141 -136 -134 135 170 175" />
-    </vehicle>
-    <vehicle id="warm718" type="car" depart="9.91" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="-274 271 -241 240 245 256 -258 -222 -218" />
-    </vehicle>
-    <vehicle id="warm719" type="car" depart="9.96" departLane="best" departSpeed="max" departPos="random_free">
-        <route edges="164 -133 -101 -65 -21 -12 -7" />
     </vehicle>
     <vehicle id="12" type="car" depart="10.41" departLane="best" departSpeed="max">
         <route edges="-97 -60 -18 15 24 -28 27 32 41 -48 51" />
