@@ -107,7 +107,8 @@ class OsmImportConfig:
     coverage: bool = True
 
     def __post_init__(self) -> None:
-        if isinstance(self.vehicles, bool) or not isinstance(self.vehicles, int) or self.vehicles < 1:
+        if (isinstance(self.vehicles, bool) or not isinstance(self.vehicles, int)
+                or self.vehicles < 1):
             raise ConfigError(f"import vehicles must be an integer >= 1, got {self.vehicles!r}")
         for name in ("end_s", "duration_s", "fill_s", "fringe_factor", "max_length_m",
                      "antenna_height_m"):

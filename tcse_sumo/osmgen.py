@@ -226,7 +226,8 @@ class _Grid:
 def _tags_for_height(rng: np.random.Generator, cfg: CityMapConfig) -> dict[str, str]:
     height = float(rng.uniform(*cfg.height_m))
     if rng.random() < cfg.levels_share:
-        return {"building": "yes", "building:levels": str(max(1, round(height / cfg.level_height_m)))}
+        levels = max(1, round(height / cfg.level_height_m))
+        return {"building": "yes", "building:levels": str(levels)}
     return {"building": "yes", "height": f"{height:.1f}"}
 
 
@@ -273,7 +274,8 @@ def generate_city(config: CityMapConfig | None = None, seed: int = 1) -> CityMap
                     setback = half + float(rng.uniform(*cfg.setback_m))
                     n = side * normal
                     p0 = a + s * u + setback * n
-                    ring = np.array([p0, p0 + front * u, p0 + front * u + depth * n, p0 + depth * n])
+                    ring = np.array([p0, p0 + front * u, p0 + front * u + depth * n,
+                                     p0 + depth * n])
                     poly = Polygon(ring)
                     if not poly.exterior.is_ccw:
                         ring = ring[::-1]
@@ -300,7 +302,8 @@ def generate_city(config: CityMapConfig | None = None, seed: int = 1) -> CityMap
 def _latlon(cfg: CityMapConfig, xy: np.ndarray) -> np.ndarray:
     """(N, 2) local [m] -> (N, 2) (lat, lon) [deg] (equirectangular around the origin)."""
     lat = cfg.origin_lat + np.degrees(xy[:, 1] / EARTH_RADIUS_M)
-    lon = cfg.origin_lon + np.degrees(xy[:, 0] / (EARTH_RADIUS_M * math.cos(math.radians(cfg.origin_lat))))
+    metres_per_rad_lon = EARTH_RADIUS_M * math.cos(math.radians(cfg.origin_lat))
+    lon = cfg.origin_lon + np.degrees(xy[:, 0] / metres_per_rad_lon)
     return np.stack([lat, lon], axis=1)
 
 

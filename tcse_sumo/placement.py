@@ -48,6 +48,7 @@ __all__ = [
     "lane_samples",
     "coverage",
     "place_for_scenario",
+    "station_tables",
     "stations_toml",
     "scenario_with_stations",
     "COVERAGE_BINS",
@@ -94,7 +95,8 @@ class PlacementConfig:
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0):
                 raise ConfigError(f"placement {name} must be a number >= 0, got {value!r}")
-        if self.spacing_m is not None and not (math.isfinite(self.spacing_m) and self.spacing_m > 0):
+        if self.spacing_m is not None and not (
+                math.isfinite(self.spacing_m) and self.spacing_m > 0):
             raise ConfigError(f"placement spacing_m must be > 0, got {self.spacing_m!r}")
         if self.count is not None and (isinstance(self.count, bool) or self.count < 1):
             raise ConfigError(f"placement count must be an integer >= 1, got {self.count!r}")
@@ -167,9 +169,7 @@ class Placement:
     coverage: Coverage | None
 
     def to_dict(self) -> dict[str, Any]:
-        out: dict[str, Any] = {"base_stations": [
-            {"id": i, "position": [round(float(v), 2) for v in p]}
-            for i, p in zip(self.ids, self.positions)]}
+        out: dict[str, Any] = {"base_stations": station_tables(self.ids, self.positions)}
         if self.coverage is not None:
             out["coverage"] = self.coverage.to_dict()
         return out
@@ -197,7 +197,8 @@ def _walk(shape: np.ndarray, step_m: float) -> tuple[np.ndarray, np.ndarray]:
         return np.zeros((0, 2)), np.zeros((0, 2))
     seg, length, start = seg[keep], length[keep], shape[:-1][keep]
     cum = np.concatenate([[0.0], np.cumsum(length)])
-    s = np.arange(0.5 * step_m, cum[-1], step_m) if cum[-1] > 0.5 * step_m else np.array([cum[-1] / 2])
+    s = (np.arange(0.5 * step_m, cum[-1], step_m) if cum[-1] > 0.5 * step_m
+         else np.array([cum[-1] / 2]))
     k = np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(seg) - 1)
     unit = seg[k] / length[k, None]
     return start[k] + (s - cum[k])[:, None] * unit, unit
@@ -320,7 +321,8 @@ def _poisson_disk(sites: np.ndarray, spacing: float, taken: np.ndarray,
     return chosen
 
 
-def _kmeans(points: np.ndarray, k: int, rng: np.random.Generator, iterations: int = 30) -> np.ndarray:
+def _kmeans(points: np.ndarray, k: int, rng: np.random.Generator,
+            iterations: int = 30) -> np.ndarray:
     """(k, 2) k-means centres of points (N, 2) [m], k-means++ start."""
     centres = [points[rng.integers(len(points))]]
     for _ in range(1, k):
@@ -466,6 +468,12 @@ def place_for_scenario(config, placement: PlacementConfig,
 # -- TOML ------------------------------------------------------------------------------------
 
 
+def station_tables(ids: Sequence[str], positions: np.ndarray) -> list[dict[str, Any]]:
+    """``[[base_stations]]`` entries ``{"id", "position"}`` (positions [m] rounded to cm)."""
+    return [{"id": i, "position": [round(float(v), 2) for v in p]}
+            for i, p in zip(ids, np.asarray(positions, dtype=float).reshape(-1, 3))]
+
+
 def stations_toml(ids: Sequence[str], positions: np.ndarray) -> str:
     """The ``[[base_stations]]`` tables of the stations (positions rounded to cm)."""
     blocks = []
@@ -511,8 +519,7 @@ def scenario_with_stations(scenario_path: str | Path, out_path: str | Path,
             elif isinstance(value, list):
                 section[key] = [_rebase(v, src.parent, out.parent) if isinstance(v, str) else v
                                 for v in value]
-    data["base_stations"] = [{"id": i, "position": [round(float(v), 2) for v in p]}
-                             for i, p in zip(ids, np.asarray(positions, dtype=float).reshape(-1, 3))]
+    data["base_stations"] = station_tables(ids, positions)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(tomli_w.dumps(data), encoding="utf-8")
     return out
