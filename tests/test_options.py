@@ -105,7 +105,6 @@ NON_DEFAULT = {
     "wakeup.std_m": 2.0,
     "wakeup.refine": False,
     "wakeup.snapshots": 1,
-    "mapping.plane_anchor": "facade",
     "relock.enabled": False,
     "relock.gate_m": 100.0,  # suppresses the run's relock (0.2 m acted only at one step phase)
     "relock.window_steps": 0,

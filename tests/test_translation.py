@@ -20,6 +20,8 @@ from tcse_sumo.rundir import ODOMETRY, read_estimates, read_map_json, read_table
 
 #: an OSM import keeps UTM eastings and northings of this size
 UTM = np.array([6.5e5, 5.5e6])
+#: and not a whole number of kilometres: the local frame's origin moves relative to the street
+ODD = UTM + np.array([123.4, -56.7])
 
 
 def translate_run(src, dst, shift_xy):
@@ -42,22 +44,24 @@ def translate_run(src, dst, shift_xy):
 def runs(tmp_path_factory, paper_config):
     root = tmp_path_factory.mktemp("translation")
     simulate(paper_config, root / "run", seconds=25.0, seed=2)
-    return root / "run", translate_run(root / "run", root / "utm", UTM)
+    return {"plain": root / "run", "utm": translate_run(root / "run", root / "utm", UTM),
+            "odd": translate_run(root / "run", root / "odd", ODD)}
 
 
 @pytest.mark.parametrize("method", ["dead-reckoning", "coop-slam", "tcse"])
-def test_translated_run_gives_the_same_estimates(runs, tmp_path, method):
-    plain, utm = runs
-    estimate(plain, tmp_path / "a", method=method, seed=4)
-    estimate(utm, tmp_path / "b", method=method, seed=4)
+@pytest.mark.parametrize("where", ["utm", "odd"])
+def test_translated_run_gives_the_same_estimates(runs, tmp_path, method, where):
+    shift_xy = UTM if where == "utm" else ODD
+    estimate(runs["plain"], tmp_path / "a", method=method, seed=4)
+    estimate(runs[where], tmp_path / "b", method=method, seed=4)
     a, b = read_estimates(tmp_path / "a"), read_estimates(tmp_path / "b")
     np.testing.assert_array_equal(a["source"], b["source"])
-    np.testing.assert_allclose(b["x"] - UTM[0], a["x"], rtol=0, atol=1e-6)
-    np.testing.assert_allclose(b["y"] - UTM[1], a["y"], rtol=0, atol=1e-6)
+    np.testing.assert_allclose(b["x"] - shift_xy[0], a["x"], rtol=0, atol=1e-6)
+    np.testing.assert_allclose(b["y"] - shift_xy[1], a["y"], rtol=0, atol=1e-6)
     np.testing.assert_allclose(b["clock_bias_m"], a["clock_bias_m"], rtol=0, atol=1e-6)
     ma, mb = read_map_json(tmp_path / "a" / "map.json"), read_map_json(tmp_path / "b" / "map.json")
     assert len(ma["cvts"]) == len(mb["cvts"]) and len(ma["surfaces"]) == len(mb["surfaces"])
-    shift = np.r_[UTM, 0.0]
+    shift = np.r_[shift_xy, 0.0]
     for ca, cb in zip(ma["cvts"], mb["cvts"]):
         np.testing.assert_allclose(np.asarray(cb["position"]) - shift, ca["position"], atol=1e-6)
     for sa, sb in zip(ma["surfaces"], mb["surfaces"]):

@@ -16,7 +16,7 @@ from typing import Literal
 
 import numpy as np
 
-from ...configtools import check_choice, check_min_int, check_positive, check_probability
+from ...configtools import check_min_int, check_positive, check_probability
 from ...errors import ConfigError
 from ...geometry import reflect_points, wrap_angle
 from ..gaussian import wrap_small
@@ -58,9 +58,6 @@ class MappingConfig:
         criterion of eq. 32, whose literal form under-reaches in sectors spanning a corner)
     edge_every_steps : the edges (and the density factor) are re-estimated this often
     element_gate_m : reflecting elements farther than this from the current plane are ignored
-    plane_anchor : where a plane's offset is measured from: ``"facade"`` (the point where the
-        reflector was founded, on its facade: a step's effect is independent of the frame's
-        origin) or ``"origin"`` (the frame's origin, the paper's n.x + d = 0)
     """
 
     enabled: bool = True
@@ -77,10 +74,8 @@ class MappingConfig:
     edge_quantile: float = 0.98
     edge_every_steps: int = 50
     element_gate_m: float = 1.0
-    plane_anchor: Literal["facade", "origin"] = "origin"
 
     def __post_init__(self) -> None:
-        check_choice(self, "plane_anchor", ("facade", "origin"))
         check_min_int(self, 0, "reflector_min_observations", "min_elements")
         check_min_int(self, 3, "edge_directions")
         check_min_int(self, 1, "edge_every_steps")
@@ -309,14 +304,14 @@ class Reflector:
     @classmethod
     def from_cvt(cls, cvt: np.ndarray, bs: np.ndarray, config: MappingConfig,
                  offset_scale: float) -> "Reflector":
-        """Start from the perpendicular bisector of the base station and the CVT (anchored at
-        their midpoint with ``plane_anchor = "facade"``)."""
+        """Start from the perpendicular bisector of the base station and the CVT, anchored at
+        their midpoint (on the facade): the plane's offset and its FTRL steps are measured from
+        there, so that they do not depend on where the frame's origin is (the paper's n.x + d
+        = 0 measures d from the origin, which turns a small step of the normal into a large
+        swing of the plane far from the origin)."""
         n = (bs - cvt) / np.linalg.norm(bs - cvt)
-        mid = 0.5 * (bs + cvt)
-        anchor = mid if config.plane_anchor == "facade" else np.zeros(3)
-        d = -float(n @ (mid - anchor))
-        w = np.array([np.arctan2(n[1], n[0]), np.arccos(np.clip(n[2], -1, 1)), d])
-        return cls(w=w, config=config, offset_scale=offset_scale, anchor=anchor)
+        w = np.array([np.arctan2(n[1], n[0]), np.arccos(np.clip(n[2], -1, 1)), 0.0])
+        return cls(w=w, config=config, offset_scale=offset_scale, anchor=0.5 * (bs + cvt))
 
     @property
     def normal(self) -> np.ndarray:
