@@ -9,7 +9,9 @@ CPU, so its peak resident memory (``ru_maxrss``) is its own:
 * ``city``: the shipped city scenario (several base stations), ``--seconds`` simulated s;
 * ``urban_grid_rooftop``: ``urban_grid`` with its base station raised to 40 m (above every
   roof), the case that exhausted memory before the tracer worked within a budget;
-* ``urban_grid``: as shipped, for its coverage.
+* ``urban_grid``: as shipped (one base station), for its coverage;
+* ``urban_grid_placed``: ``urban_grid`` with the base stations ``tcse-sumo place-bs
+  urban_grid --spacing 150 --height 10`` places (13), for the coverage of a network.
 
 Reported per case: real-time factor (simulated s / wall s, setup included), ms per step per
 stage and SUMO's share of the wall time (the floor), peak RSS, vehicles per step, the share of
@@ -39,7 +41,7 @@ import time  # noqa: E402
 
 from _common import emit, log, machine_info, median, pin_to_one_cpu  # noqa: E402
 
-CASES = ("city", "urban_grid_rooftop", "urban_grid")
+CASES = ("city", "urban_grid_rooftop", "urban_grid", "urban_grid_placed")
 ROOFTOP_Z_M = 40.0
 
 
@@ -50,6 +52,17 @@ def case_config(name: str):
         config = load_scenario("urban_grid")
         x, y, _ = config.base_station.position
         return with_overrides(config, {"base_station.position": [x, y, ROOFTOP_Z_M]})
+    if name == "urban_grid_placed":
+        import dataclasses
+
+        from tcse_sumo.contract import BaseStation
+        from tcse_sumo.placement import PlacementConfig, place_for_scenario
+
+        config = load_scenario("urban_grid")
+        placed = place_for_scenario(config, PlacementConfig(spacing_m=150.0, height_m=10.0),
+                                    with_coverage=False)
+        stations = tuple(BaseStation(i, tuple(p)) for i, p in zip(placed.ids, placed.positions))
+        return dataclasses.replace(config, base_station=None, base_stations=stations)
     return load_scenario(name)
 
 
