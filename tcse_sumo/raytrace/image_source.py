@@ -54,6 +54,9 @@ _PAIR_TEST_BYTES = 200  # per (first plane, surface) entry of the order-2 pair t
 # shares of RadioConfig.memory_mb: pair blocks, inside-test rows, legs awaiting Embree
 _PAIR_SHARE, _INSIDE_SHARE, _LEG_SHARE = 0.4, 0.2, 0.2
 _MAX_BLOCK_ROWS = 1 << 18  # larger blocks are no faster (cache), whatever the budget
+#: Side [m] of the xy grid cells of the reflection-wedge culling (:class:`_CellIndex`).
+CELL_M = 15.0
+_CELL_TEST_BYTES = 64  # per (cell, candidate) entry of the wedge rasterisation
 
 
 @dataclass(frozen=True)
@@ -163,6 +166,35 @@ class _Images:
         return self.images.shape[0]
 
 
+class _CellIndex:
+    """Candidates per cell of a uniform xy grid (CSR), a conservative superset of the
+    candidates that can give a valid path to a receiver in the cell.
+
+    origin : (2,) float [m], lower corner; cell : float [m]; shape : (nx, ny);
+    indptr : (nx * ny + 1,) int, indices : int, candidates of cell k = ix * ny + iy are
+    ``indices[indptr[k]:indptr[k + 1]]`` in increasing order.
+    """
+
+    def __init__(self, origin, cell, shape, indptr, indices) -> None:
+        self.origin, self.cell, self.shape = origin, float(cell), shape
+        self.indptr, self.indices = indptr, indices
+
+    def pairs(self, rx: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(ri, ci) of every receiver with every candidate of its cell, receiver-major and
+        candidates in increasing order within a receiver; receivers off the grid get none."""
+        nx, ny = self.shape
+        q = np.floor((rx[:, :2] - self.origin) / self.cell)
+        on = (q[:, 0] >= 0) & (q[:, 0] < nx) & (q[:, 1] >= 0) & (q[:, 1] < ny)
+        k = np.where(on, q[:, 0] * ny + q[:, 1], 0).astype(np.int64)
+        start = self.indptr[k]
+        counts = np.where(on, self.indptr[k + 1] - start, 0)
+        total = int(counts.sum())
+        ri = np.repeat(np.arange(rx.shape[0]), counts)
+        first = np.cumsum(counts) - counts
+        ci = self.indices[np.repeat(start - first, counts) + np.arange(total)]
+        return ri, ci
+
+
 class ImageSourceTracer:
     """Trace paths from one transmitter to many receivers in a fixed scene.
 
@@ -172,6 +204,8 @@ class ImageSourceTracer:
         pre-computation is shared by every tracer of the scene)
     tx : (3,) float [m], transmitter position (world frame)
     config : RadioConfig
+    cell_m : float [m], cell side of the reflection-wedge culling (:meth:`_cell_index`); None:
+        only the distance culling (the same paths, slower)
 
     Attributes
     ----------
@@ -183,7 +217,8 @@ class ImageSourceTracer:
     images2 : (P, 3) float [m], the transmitter mirrored by the first, then the second plane
     """
 
-    def __init__(self, scene: Scene, tx: np.ndarray, config: RadioConfig | None = None) -> None:
+    def __init__(self, scene: Scene, tx: np.ndarray, config: RadioConfig | None = None,
+                 cell_m: float | None = CELL_M) -> None:
         self.scene = scene
         self.config = config or RadioConfig()
         tx = np.asarray(tx, dtype=float).reshape(-1)
@@ -242,6 +277,10 @@ class ImageSourceTracer:
                      self._limit["ground2"], self._limit["reflection2"]),
             _ROW_BYTES[2],
         )
+        self._cells1 = self._cells2 = None
+        if cell_m is not None:
+            self._cells1 = self._cell_index(self._cand1, self.order1, cell_m)
+            self._cells2 = self._cell_index(self._cand2, self.order2[:, 1], cell_m)
         log.debug(
             "tracer: %d surfaces, %d order-1 candidates, %d order-2 pairs",
             n_surf, self.order1.size, len(self.order2),
@@ -397,6 +436,85 @@ class ImageSourceTracer:
             & (np.where(valid, pv, -np.inf).max(axis=1) >= r[:, 2] - tol)
         )
 
+    def _cell_index(self, cand: _Images, plane: np.ndarray, cell: float) -> _CellIndex | None:
+        """Rasterise the reflection wedges of the candidates onto an xy grid of ``cell`` [m].
+
+        A candidate with image I whose last bounce is off plane ``plane`` (surface index; the
+        ground or any other index >= ``len(surfaces)`` has no wedge) can only reach a receiver
+        R on the reflecting side of that plane with |I - R| <= its length limit. I is behind the
+        plane (checked per candidate), R in front, so the segment I -> R crosses the plane at
+        a point p inside the surface, hence inside its plane-frame rectangle (``rect``), and
+        R = I + s (p - I) with s > 1: in xy, R lies in the cone from I(xy) through the xy
+        projection of the rectangle, and within the length limit of I(xy). When that cone is
+        narrower than a half-plane it is the intersection of two half-planes (the rays through
+        the extreme corners); otherwise (a roof above or below I, I on the plane) only the
+        disk is used. A cell gets the candidate when its centre passes the tests dilated by the
+        cell's half diagonal (each half-plane and the disk separately, so conservatively: any
+        point of the cell in the wedge makes its centre pass). Every receiver with a path from
+        the transmitter is within the path's length of it, so the grid spans the transmitter
+        +- the longest limit. None without a length limit (unbounded wedges).
+        """
+        n_c = len(cand)
+        if n_c == 0 or not np.isfinite(cand.radius):
+            return None
+        geo = self._geo
+        radius = cand.radius
+        origin = self.tx[:2] - radius
+        n_side = int(np.ceil(2.0 * radius / cell)) + 1  # covers tx +- radius, edges included
+        shape = (n_side, n_side)
+        centres = (np.arange(n_side) + 0.5) * cell
+        cx = np.repeat(origin[0] + centres, n_side)  # cell k = ix * n_side + iy
+        cy = np.tile(origin[1] + centres, n_side)
+        h = cell * np.sqrt(0.5) * (1.0 + 1e-9) + 1e-6  # half diagonal, with a margin
+        img = cand.images[:, :2]
+        facade = plane < geo.n_surfaces
+        wedge = np.zeros(n_c, dtype=bool)
+        lo_dir = np.zeros((n_c, 2))
+        hi_dir = np.zeros((n_c, 2))
+        if facade.any():
+            f = np.flatnonzero(facade)
+            s = plane[f]
+            behind = (np.einsum("ij,ij->i", self._normals[s], cand.images[f])
+                      + self._offsets[s] < -_SIDE_EPS_M)
+            e = geo.rect[s][:, :, :2] - img[f][:, None, :]  # (F, 4, 2) I -> corners
+            m = e.mean(axis=1)
+            dot = np.einsum("ikj,ij->ik", e, m)
+            crs = m[:, None, 0] * e[..., 1] - m[:, None, 1] * e[..., 0]
+            norm_m = np.linalg.norm(m, axis=1)
+            ok = behind & (norm_m > 1e-6) & (dot > 1e-9 * norm_m[:, None] ** 2).all(axis=1)
+            ang = np.arctan2(crs, dot)  # corner angles from m, counter-clockwise, in (-pi/2, pi/2)
+            rows = np.arange(f.size)
+            d_lo = e[rows, ang.argmin(axis=1)]
+            d_hi = e[rows, ang.argmax(axis=1)]
+            with np.errstate(invalid="ignore", divide="ignore"):
+                d_lo = d_lo / np.linalg.norm(d_lo, axis=1, keepdims=True)
+                d_hi = d_hi / np.linalg.norm(d_hi, axis=1, keepdims=True)
+            ok &= np.isfinite(d_lo).all(axis=1) & np.isfinite(d_hi).all(axis=1)
+            wedge[f] = ok
+            lo_dir[f[ok]] = d_lo[ok]
+            hi_dir[f[ok]] = d_hi[ok]
+        reach2 = (cand.max_len + h) ** 2
+        cells_out, cand_out = [], []
+        step = self._budget * _PAIR_SHARE // (cx.size * _CELL_TEST_BYTES)
+        for lo, hi in _ranges(n_c, step):
+            rx_ = cx[:, None] - img[None, lo:hi, 0]  # (cells, block)
+            ry_ = cy[:, None] - img[None, lo:hi, 1]
+            ok = rx_ * rx_ + ry_ * ry_ <= reach2[None, lo:hi]
+            w = wedge[lo:hi]
+            # left of the low ray, right of the high ray (each dilated by h)
+            ok &= ~w | (lo_dir[None, lo:hi, 0] * ry_ - lo_dir[None, lo:hi, 1] * rx_ >= -h)
+            ok &= ~w | (hi_dir[None, lo:hi, 0] * ry_ - hi_dir[None, lo:hi, 1] * rx_ <= h)
+            k, c = np.nonzero(ok)
+            cells_out.append(k)
+            cand_out.append(c + lo)
+        k = np.concatenate(cells_out)
+        c = np.concatenate(cand_out)
+        srt = np.lexsort((c, k))
+        k, c = k[srt], c[srt]
+        indptr = np.zeros(cx.size + 1, dtype=np.int64)
+        np.cumsum(np.bincount(k, minlength=cx.size), out=indptr[1:])
+        return _CellIndex(origin, cell, shape, indptr, c.astype(np.int64))
+
     # -- per-call tracing ------------------------------------------------------------------------
 
     def trace(self, rx: np.ndarray) -> PathTable:
@@ -423,25 +541,36 @@ class ImageSourceTracer:
             if self.config.ground:
                 batch.add(self._ground(rx, np.arange(lo, hi)))
         if self.config.max_order >= 1:
-            for ri, ci in self._pair_blocks(rx, self._cand1):
+            for ri, ci in self._pair_blocks(rx, self._cand1, self._cells1):
                 batch.add(self._order1(rx, ri, ci))
         if self.config.max_order >= 2:
-            for ri, ci in self._pair_blocks(rx, self._cand2):
+            for ri, ci in self._pair_blocks(rx, self._cand2, self._cells2):
                 batch.add(self._order2(rx, ri, ci))
         return PathTable.concatenate(batch.finish())
 
-    def _pair_blocks(self, rx: np.ndarray, cand: _Images):
+    def _pair_blocks(self, rx: np.ndarray, cand: _Images, cells: _CellIndex | None = None):
         """Blocks (ri, ci) of (receiver, candidate) pairs to test, within the memory budget.
 
         Pairs come receiver-major, candidates in order within a receiver (so ties of equal
         length keep their order whatever the blocking). Without a length limit every pair;
-        with one only the pairs with |image - rx| <= the candidate's limit (KD-tree): receivers
-        are grouped along a Z-order curve so that each group's query stays local.
+        with one only the pairs with |image - rx| <= the candidate's limit: taken from the
+        candidates of the receiver's grid cell (``cells``, the reflection wedges) or else
+        found with a KD-tree, receivers grouped along a Z-order curve so that each group's
+        query stays local. Both give exactly the same pairs.
         """
         n_rx, n_c = rx.shape[0], len(cand)
         if n_c == 0:
             return
         max_rows = max(min(int(self._budget * _PAIR_SHARE // cand.row_bytes), _MAX_BLOCK_ROWS), 1)
+        if cells is not None:
+            for a, b in _ranges(n_rx, max(max_rows // max(n_c, 1), 1)):
+                ri, ci = cells.pairs(rx[a:b])
+                d = rx[a:b][ri] - cand.images[ci]
+                keep = np.einsum("ij,ij->i", d, d) <= cand.max_len[ci] ** 2
+                ri, ci = ri[keep] + a, ci[keep]
+                for lo, hi in _ranges(ri.size, max_rows):
+                    yield ri[lo:hi], ci[lo:hi]
+            return
         if cand.tree is None:
             for lo, hi in _ranges(n_rx * n_c, max_rows):
                 k = np.arange(lo, hi)
