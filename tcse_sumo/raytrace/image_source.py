@@ -22,6 +22,7 @@ pre-selects the candidates of every receiver.
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 from dataclasses import dataclass
 
@@ -55,7 +56,7 @@ _PAIR_TEST_BYTES = 200  # per (first plane, surface) entry of the order-2 pair t
 _PAIR_SHARE, _INSIDE_SHARE, _LEG_SHARE = 0.4, 0.2, 0.2
 _MAX_BLOCK_ROWS = 1 << 18  # larger blocks are no faster (cache), whatever the budget
 #: Side [m] of the xy grid cells of the reflection-wedge culling (:class:`_CellIndex`).
-CELL_M = 15.0
+CELL_M = 10.0
 _CELL_TEST_BYTES = 64  # per (cell, candidate) entry of the wedge rasterisation
 
 
@@ -534,6 +535,19 @@ class ImageSourceTracer:
             raise GeometryError(f"receiver {bad} has a non-finite position {rx[bad].tolist()}")
         if rx.shape[0] == 0:
             return PathTable.empty()
+        # every path is at least as long as |rx - tx|: receivers out of reach get none
+        reach = max(self._limit.values())
+        if np.isfinite(reach):
+            d = rx[:, :2] - self.tx[:2]
+            near = np.flatnonzero(np.einsum("ij,ij->i", d, d) <= reach * reach)
+            if near.size == 0:
+                return PathTable.empty()
+            if near.size < rx.shape[0]:
+                table = self._trace(rx[near])
+                return dataclasses.replace(table, rx_index=near[table.rx_index])
+        return self._trace(rx)
+
+    def _trace(self, rx: np.ndarray) -> PathTable:
         batch = _Validation(self, rx, max(int(self._budget * _LEG_SHARE // _LEG_BYTES), 1))
         step = self._budget * _PAIR_SHARE // _LEG_BYTES
         for lo, hi in _ranges(rx.shape[0], step):
