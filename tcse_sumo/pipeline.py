@@ -35,7 +35,7 @@ from .evaluation import (
 )
 from .evaluation.map_metrics import map_metrics
 from .measurements import MeasurementModel
-from .raytrace import KIND_NAMES, StationTracers
+from .raytrace import KIND_NAMES, StationTracers, coverage_shares, receiver_counts
 from .rundir import (
     MAP_HISTORY_FILE,
     ESTIMATES_STEM,
@@ -70,7 +70,6 @@ __all__ = [
     "estimate",
     "evaluate",
     "run_scenario",
-    "coverage_shares",
 ]
 
 log = logging.getLogger(__name__)
@@ -146,7 +145,7 @@ class SimulationResult:
             "vehicle_steps": self.vehicle_steps,
             "paths_per_position": {str(k): v for k, v in sorted(self.paths_per_position.items())},
             "paths_by_kind": self.paths_by_kind,
-            "coverage": coverage_shares(self.paths_per_position, self.vehicle_steps),
+            "coverage": coverage_shares(self.paths_per_position),
             "covered_by_station": self.covered_by_station,
             "stage_s": self.stage_s,
             "ms_per_step": {k: 1e3 * v / max(self.steps, 1) for k, v in self.stage_s.items()},
@@ -343,10 +342,8 @@ def simulate(
                 for st in chunk:
                     vehicles.update(st.ids)
                 vehicle_steps += len(positions)
-                hist = np.bincount(np.bincount(paths.rx_index, minlength=len(positions)))
-                per_position.update({i: int(c) for i, c in enumerate(hist) if c})
-                heard = np.zeros((len(positions), n_bs), dtype=bool)
-                heard[paths.rx_index, paths.tx_index] = True
+                per_rx, heard = receiver_counts(paths, len(positions), n_bs)
+                per_position.update({i: int(c) for i, c in enumerate(np.bincount(per_rx)) if c})
                 per_station += heard.sum(axis=0)
                 kinds, counts = np.unique(paths.kind, return_counts=True)
                 by_kind.update({KIND_NAMES[k]: int(c) for k, c in zip(kinds, counts)})
@@ -380,25 +377,6 @@ def simulate(
     if sink is not None:
         est_result = EstimateResult(sink.out_dir, method, sink.steps, timer.seconds["estimator"])
     return result, est_result
-
-
-def coverage_shares(paths_per_position: dict[int, int], vehicle_steps: int) -> dict[str, float]:
-    """Share of vehicle-steps with 0, 1, 2, 3 and 4 or more traced paths (all base stations).
-
-    Parameters
-    ----------
-    paths_per_position : {number of paths: vehicle-steps with that many}
-    vehicle_steps : total vehicle-steps
-
-    Returns
-    -------
-    {"0", "1", "2", "3", "4+"} -> share in [0, 1] (all 0 without vehicle-steps)
-    """
-    total = max(int(vehicle_steps), 1) if vehicle_steps else 0
-    out = {str(k): paths_per_position.get(k, 0) / total if total else 0.0 for k in range(4)}
-    more = sum(c for k, c in paths_per_position.items() if k >= 4)
-    out["4+"] = more / total if total else 0.0
-    return out
 
 
 def _map_every_steps(map_history_s: float, slot_s: float) -> int:

@@ -34,6 +34,7 @@ from typing import Any
 import numpy as np
 
 from .errors import ConfigError, GeometryError
+from .raytrace import COVERAGE_BINS, StationTracers, coverage_shares, receiver_counts
 from .sumofiles import RoadNetwork
 
 __all__ = [
@@ -56,8 +57,6 @@ __all__ = [
 
 log = logging.getLogger(__name__)
 
-#: labels of the coverage shares: sample points with 0, 1, 2, 3 and 4 or more paths
-COVERAGE_BINS = ("0", "1", "2", "3", "4+")
 
 
 @dataclass(frozen=True)
@@ -129,8 +128,7 @@ class Coverage:
     @property
     def shares(self) -> dict[str, float]:
         """{bin label: share of sample points}."""
-        n = max(self.samples, 1)
-        return {label: c / n for label, c in zip(COVERAGE_BINS, self.counts)}
+        return coverage_shares(dict(enumerate(self.counts)))
 
     def at_least(self, paths: int) -> float:
         """Share of sample points with at least ``paths`` (1-4) paths."""
@@ -420,14 +418,11 @@ def coverage(scene, positions: np.ndarray, radio, rx: np.ndarray,
     rx : (N, 3) float [m], receiver sample points
     ids : B str (default ``bs0``, ``bs1``, ...)
     """
-    from .raytrace import StationTracers
 
     tracers = StationTracers(scene, positions, radio, ids)
     paths = tracers.trace(rx)
-    per_point = np.bincount(paths.rx_index, minlength=len(rx))
+    per_point, heard = receiver_counts(paths, len(rx), len(tracers))
     counts = [int(np.sum(per_point == k)) for k in range(4)] + [int(np.sum(per_point >= 4))]
-    heard = np.zeros((len(rx), len(tracers)), dtype=bool)
-    heard[paths.rx_index, paths.tx_index] = True
     return Coverage(samples=len(rx), counts=tuple(counts),
                     by_station={i: int(c) for i, c in zip(tracers.ids, heard.sum(axis=0))})
 

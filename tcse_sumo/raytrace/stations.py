@@ -8,7 +8,7 @@ the base station of each path.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 
@@ -17,7 +17,47 @@ from ..scene import Scene
 from .image_source import ImageSourceTracer, RadioConfig
 from .paths import PathTable
 
-__all__ = ["StationTracers", "trace_stations"]
+__all__ = ["StationTracers", "trace_stations", "COVERAGE_BINS", "receiver_counts",
+           "coverage_shares"]
+
+#: labels of coverage shares: receivers with 0, 1, 2, 3 and 4 or more paths
+COVERAGE_BINS = ("0", "1", "2", "3", "4+")
+
+
+def receiver_counts(paths: PathTable, n_rx: int, n_tx: int) -> tuple[np.ndarray, np.ndarray]:
+    """How many paths each receiver got, and from which transmitters.
+
+    Parameters
+    ----------
+    paths : PathTable of ``n_rx`` receivers and ``n_tx`` transmitters
+
+    Returns
+    -------
+    per_rx : (n_rx,) int, paths per receiver (all transmitters)
+    heard : (n_rx, n_tx) bool, at least one path from that transmitter
+    """
+    per_rx = np.bincount(paths.rx_index, minlength=n_rx)
+    heard = np.zeros((n_rx, n_tx), dtype=bool)
+    heard[paths.rx_index, paths.tx_index] = True
+    return per_rx, heard
+
+
+def coverage_shares(hist: Mapping[int, int]) -> dict[str, float]:
+    """Share of receivers with 0, 1, 2, 3 and 4+ paths (:data:`COVERAGE_BINS`).
+
+    Parameters
+    ----------
+    hist : {number of paths: receivers with that many}
+
+    Returns
+    -------
+    {label: share in [0, 1]}, all 0 without receivers
+    """
+    total = sum(int(c) for c in hist.values())
+    out = dict.fromkeys(COVERAGE_BINS, 0.0)
+    for k, c in hist.items():
+        out[COVERAGE_BINS[min(int(k), 4)]] += int(c) / total if total else 0.0
+    return out
 
 
 def trace_stations(tracers: Sequence[ImageSourceTracer], rx: np.ndarray) -> PathTable:
