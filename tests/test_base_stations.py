@@ -13,7 +13,7 @@ from tcse_sumo.errors import ConfigError, GeometryError, RunFormatError
 from tcse_sumo.measurements import GnssConfig, MeasurementModel
 from tcse_sumo.pipeline import build_scene, estimate, evaluate, simulate
 from tcse_sumo.raytrace import KIND_CODES, ImageSourceTracer, StationTracers
-from tcse_sumo.rundir import MEASUREMENTS, TRUTH_PATHS, load_run, read_table
+from tcse_sumo.rundir import MEASUREMENTS, TRUTH_PATHS, load_run, read_map_json, read_table
 from tcse_sumo.scenario import load_scenario, with_overrides
 
 #: paper_road with the shipped station, a second one across the road and a third far away
@@ -179,6 +179,15 @@ def test_estimators_with_several_stations(multi_run, tmp_path, capsys):
     assert est.steps > 0
     metrics = evaluate(run_dir, tmp_path / "dr")
     assert metrics.vehicles > 0
+    # coop-slam and channel-slam take any number of stations; their CVTs name theirs
+    for method in ("coop-slam", "channel-slam"):
+        est = estimate(run_dir, tmp_path / method, method=method)
+        assert est.steps > 0
+        metrics = evaluate(run_dir, tmp_path / method)
+        assert metrics.vehicles > 0 and np.isfinite(metrics.position_error_m.median)
+        cvts = read_map_json(tmp_path / method)["cvts"]
+        assert all(c["base_station"] in ("west", "east") for c in cvts)  # "far": clutter only
+    # tcse still takes one
     code = cli.main(["estimate", str(run_dir), "--method", "tcse", "--out",
                      str(tmp_path / "tcse")])
     err = capsys.readouterr().err

@@ -297,11 +297,11 @@ def test_several_base_stations(tmp_path):
     np.testing.assert_array_equal(info.station_index(["north", "bs0", "north"]), [1, 0, 1])
     with pytest.raises(RunFormatError, match=r"col: unknown base station 'south' at data row 1"):
         info.station_index(["bs0", "south"], "col")
-    for method in ("coop-slam", "channel-slam", "tcse"):  # the radio estimators take one (yet)
-        with pytest.raises(ConfigError, match=rf"{method}' takes one base station; the run "
-                                              r"lists 2 \(bs0, north\)"):
-            make_estimator(method, info, np.random.default_rng(0))
-    make_estimator("dead-reckoning", info, np.random.default_rng(0))
+    with pytest.raises(ConfigError, match=r"'tcse' takes one base station; the run "
+                                          r"lists 2 \(bs0, north\)"):  # tcse takes one (yet)
+        make_estimator("tcse", info, np.random.default_rng(0))
+    for method in ("dead-reckoning", "coop-slam", "channel-slam"):
+        make_estimator(method, info, np.random.default_rng(0))
     write_scenario_toml(tmp_path / "w", info)
     assert tomllib.loads((tmp_path / "w" / "scenario.toml").read_text()) == {
         **info.to_toml_dict()}

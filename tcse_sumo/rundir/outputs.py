@@ -115,7 +115,9 @@ def write_map_json(
     Parameters
     ----------
     path : the ``.json`` file, or a directory (then ``path/map.json``)
-    cvts : each ``{"id": str, "position": (3,) float [m]}`` (a cooperative virtual transmitter)
+    cvts : each ``{"id": str, "position": (3,) float [m]}`` (a cooperative virtual transmitter),
+        with several base stations also ``"base_station": str``, the id of the station the
+        CVT is an image of
     surfaces : each ``{"id": str, "normal": (3,) unit float, "offset": float [m],
         "edge": (K, 3) float [m]}``, the plane ``normal . x + offset = 0``
 
@@ -139,11 +141,23 @@ def _map_doc(cvts: Sequence[Mapping[str, Any]], surfaces: Sequence[Mapping[str, 
         ident = entry_id(c, f"cvts[{i}]", path, seen)
         doc["cvts"].append({"id": ident,
                             "position": vec3(c.get("position"), f"cvts[{i}].position",
-                                             path).tolist()})
+                                             path).tolist(),
+                            **_cvt_station(c, i, path)})
     seen = set()
     for i, s in enumerate(surfaces):
         doc["surfaces"].append(_surface_entry(s, i, path, seen, as_lists=True))
     return doc
+
+
+def _cvt_station(c: Mapping[str, Any], i: int, path: Path | str) -> dict[str, str]:
+    """The optional ``"base_station"`` of CVT entry ``i`` (a non-empty id), as a dict to merge."""
+    if "base_station" not in c:
+        return {}
+    station = c["base_station"]
+    if not isinstance(station, str) or not station:
+        raise RunFormatError(f"{path}: cvts[{i}].base_station must be a non-empty string (a base "
+                             f"station id), got {station!r}")
+    return {"base_station": station}
 
 
 def _surface_entry(s: Mapping[str, Any], i: int, path: Path | str, seen: set,
@@ -171,8 +185,8 @@ def read_map_json(path: str | Path) -> dict[str, list[dict[str, Any]]]:
 
     Returns
     -------
-    ``{"cvts": [{"id": str, "position": (3,) float}], "surfaces": [{"id": str,
-    "normal": (3,) float, "offset": float, "edge": (K, 3) float}]}``
+    ``{"cvts": [{"id": str, "position": (3,) float[, "base_station": str]}],
+    "surfaces": [{"id": str, "normal": (3,) float, "offset": float, "edge": (K, 3) float}]}``
     """
     path = _map_path(path)
     return _parse_map_doc(load_json(path), path)
@@ -189,7 +203,7 @@ def _parse_map_doc(data: Any, path: Path | str) -> dict[str, list[dict[str, Any]
             raise RunFormatError(f"{path}: cvts[{i}] must be an object")
         ident = entry_id(c, f"cvts[{i}]", path, seen)
         cvts.append({"id": ident, "position": vec3(c.get("position"), f"cvts[{i}].position",
-                                                    path)})
+                                                    path), **_cvt_station(c, i, path)})
     seen = set()
     surfaces = [_surface_entry(s, i, path, seen, as_lists=False)
                 for i, s in enumerate(data["surfaces"])]

@@ -33,7 +33,8 @@ __all__ = ["UNASSOCIATED", "BASE_STATION", "Association", "VisibilityModel", "Vt
 
 #: association target of a measurement that belongs to no legacy CVT (clutter or a new VT)
 UNASSOCIATED = -1
-#: association target of a LoS measurement (the base station); CVT rows are >= 0
+#: association target of a LoS measurement: the base station *of that measurement's row*
+#: (:attr:`Association.station`); CVT rows are >= 0
 BASE_STATION = -2
 
 _LOG_2PI = float(np.log(2.0 * np.pi))
@@ -49,13 +50,21 @@ class Association:
     z : (P, 3) float, [toa_m, azimuth_world_rad, polar_rad]
     target : (P,) int, :data:`UNASSOCIATED`, :data:`BASE_STATION` or a CVT row
     possible : (P,) float, probability that the measurement is physically possible (its
-        range d - b not shorter than the LoS range)
+        range d - b not shorter than the LoS range of its base station)
+    station : (P,) int, index into ``RunInfo.base_stations`` of each measurement's base
+        station (default: all the first); a row associates only with that station's LoS or
+        with CVTs of that station
     """
 
     row: np.ndarray
     z: np.ndarray
     target: np.ndarray
     possible: np.ndarray
+    station: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        if self.station is None:
+            object.__setattr__(self, "station", np.zeros(len(self.row), dtype=np.int64))
 
     @classmethod
     def empty(cls) -> "Association":
@@ -78,11 +87,13 @@ class Association:
         return self.target != UNASSOCIATED
 
     def subset(self, mask: np.ndarray) -> "Association":
-        return Association(self.row[mask], self.z[mask], self.target[mask], self.possible[mask])
+        return Association(self.row[mask], self.z[mask], self.target[mask], self.possible[mask],
+                           self.station[mask])
 
 
 class VisibilityModel(Protocol):
-    """p_R of every target for the vehicles at bank ``rows``: (V, 1 + C), base station first."""
+    """p_R of every target for the vehicles at bank ``rows``: (V, 1 + C), the base station
+    first (its column serves the LoS of every base station)."""
 
     def __call__(self, rows: np.ndarray, antenna: np.ndarray, bank: VehicleBank,
                  cvts: CvtMap) -> np.ndarray: ...
@@ -143,35 +154,63 @@ class BpAssociator:
         self.p_d = float(clutter.detection_probability)
 
     def candidates(self, rows: np.ndarray, bank: VehicleBank, cvts: CvtMap) -> np.ndarray:
-        """(V, 1 + C) bool: which targets (base station, then CVTs) each vehicle may observe."""
+        """(V, 1 + C) bool: which targets (the base stations' LoS, then CVTs) each vehicle may
+        observe. Which station's targets a *measurement* may take is
+        :meth:`station_compatible`."""
         mask = np.ones((len(rows), 1 + len(cvts)), dtype=bool)
         if not self.share and len(cvts):
             owners = np.array([bank.ids[r] for r in rows], dtype=object)
             mask[:, 1:] = cvts.owner[None, :] == owners[:, None]
         return mask
 
+    @staticmethod
+    def target_stations(n_stations: int, cvts: CvtMap) -> np.ndarray:
+        """(B + C,) int: the base station of every target, the B stations' LoS first."""
+        return np.concatenate([np.arange(n_stations, dtype=np.int64), cvts.station])
+
+    def station_compatible(self, station: np.ndarray, cvts: CvtMap) -> np.ndarray:
+        """(..., B + C) bool: a measurement of base station ``station`` (...) int may be the
+        LoS of that station or a path of a CVT of that station, nothing else (a VT is the
+        image of one transmitter)."""
+        return self.target_stations(self.geometry.n_stations, cvts) == station[..., None]
+
     def associate(self, row: np.ndarray, z: np.ndarray, bank: VehicleBank, cvts: CvtMap,
-                  prediction: Prediction) -> Association:
-        """BP association of measurements ``z`` (P, 3) of bank rows ``row`` (P,), then a second
-        pass for uncertain vehicles conditioned on their LoS (:meth:`reassociate_uncertain`)."""
-        target, possible = self._associate(row, z, bank, cvts, prediction)
-        return self.reassociate_uncertain(Association(row, z, target, possible), bank, cvts,
-                                          prediction)
+                  prediction: Prediction, station: np.ndarray | None = None) -> Association:
+        """BP association of measurements ``z`` (P, 3) of bank rows ``row`` (P,) from base
+        stations ``station`` (P,) int (default: all the first), then a second pass for
+        uncertain vehicles conditioned on their LoS (:meth:`reassociate_uncertain`)."""
+        if station is None:
+            station = np.zeros(len(row), dtype=np.int64)
+        target, possible = self._associate(row, z, bank, cvts, prediction, station)
+        return self.reassociate_uncertain(Association(row, z, target, possible, station), bank,
+                                          cvts, prediction)
 
     def _associate(self, meas_row: np.ndarray, z: np.ndarray, bank: VehicleBank, cvts: CvtMap,
-                   prediction: Prediction) -> tuple[np.ndarray, np.ndarray]:
+                   prediction: Prediction, station: np.ndarray | None = None
+                   ) -> tuple[np.ndarray, np.ndarray]:
         """The likelihoods of eqs. (7) and (12) integrated over the vehicle's and the CVT's
         uncertainty (eqs. (6), (11)) with Gaussian marginals and a linearised measurement
         model: f(z | n) = N(z; h(mu_m, mu_n), R + H_m P_m H_m^T + J_n P_n J_n^T).
 
+        With B base stations the targets are the B stations' LoS, then the CVTs (N = B + C);
+        a measurement of station s may take only s's LoS or CVTs of s
+        (:meth:`station_compatible`).
+
         Returns target (P,) and possible (P,) as :class:`Association`.
         """
         geo = self.geometry
-        rows, (zp,), mmask, inverse, slot = pad_groups(meas_row, [z])  # (V, K, 3)
+        nb = geo.n_stations
+        multi = nb > 1
+        if multi:
+            rows, (zp, sp), mmask, inverse, slot = pad_groups(
+                meas_row, [z, np.asarray(station, dtype=float)])  # (V, K, 3), (V, K)
+            sp = sp.astype(np.int64)  # padding: station 0, masked out by mmask
+        else:
+            rows, (zp,), mmask, inverse, slot = pad_groups(meas_row, [z])  # (V, K, 3)
         mu, cov = prediction.mean[rows], prediction.cov[rows]
         vt_mean, vt_cov = self.vt_view(cvts)
-        targets = np.concatenate([geo.bs[None], vt_mean])  # (N, 3), BS first
-        tcov = np.concatenate([np.zeros((1, 3, 3)), vt_cov])
+        targets = np.concatenate([geo.stations, vt_mean])  # (N, 3), the stations first
+        tcov = np.concatenate([np.zeros((nb, 3, 3)), vt_cov])
         ant = np.concatenate([mu[:, :2], np.full((len(rows), 1), geo.antenna_height_m)], axis=1)
         hz, jac = predict_measurement(targets[None] - ant[:, None])  # (V, N, 3), (V, N, 3, 3)
         hz[..., 0] += mu[:, None, 2]
@@ -185,28 +224,40 @@ class BpAssociator:
                         + np.log(s_det)[..., None] + 3 * _LOG_2PI)  # (V, N, K)
         p_vis = self.visibility(rows, ant, bank, cvts)
         cand = self.candidates(rows, bank, cvts)
+        if multi:  # the base-station column serves every station's LoS
+            p_vis, cand = (np.concatenate([np.repeat(a[:, :1], nb, axis=1), a[:, 1:]], axis=1)
+                           for a in (p_vis, cand))
         p_obs = np.where(cand, self.p_d * p_vis, 0.0)
         log_beta = np.log(np.maximum(p_obs, 1e-300))[..., None] + log_f - self.log_lambda
         beta = np.exp(np.minimum(log_beta, 700.0))  # eq. (12)
-        beta = beta * (cand[..., None] & mmask[:, None, :])
+        allowed = cand[..., None] & mmask[:, None, :]
+        if multi:
+            allowed &= np.swapaxes(self.station_compatible(sp, cvts), 1, 2)  # (V, N, K)
+        beta = beta * allowed
         beta0 = np.maximum(1.0 - p_obs, 1e-6)  # eq. (10)
         prob, _ = bp_association(beta, beta0)  # eq. (14), (V, K, N + 1)
         best = most_probable_association(prob)[inverse, slot]  # eq. (15)
         target = np.full(len(meas_row), UNASSOCIATED, dtype=np.int64)
-        target[best == 1] = BASE_STATION
-        has_cvt = best >= 2
-        target[has_cvt] = best[has_cvt] - 2
-        # any path is at least as long as the LoS: P(toa - b - |bs - r| > -3 sigma_d)
-        margin = resid[:, 0, :, 0] + 3.0 * geo.noise.sigma_toa_m
-        possible = ndtr(margin / np.sqrt(s_cov[:, 0, 0, 0])[:, None])[inverse, slot]
+        target[(best >= 1) & (best <= nb)] = BASE_STATION  # the LoS of the row's station
+        has_cvt = best >= nb + 1
+        target[has_cvt] = best[has_cvt] - nb - 1
+        # any path is at least as long as its station's LoS: P(toa - b - |bs - r| > -3 sigma_d)
+        if multi:
+            los_resid = np.take_along_axis(resid[..., 0], sp[:, None, :], axis=1)[:, 0]
+            los_var = np.take_along_axis(s_cov[..., 0, 0], sp, axis=1)  # (V, K)
+            margin = los_resid + 3.0 * geo.noise.sigma_toa_m
+            possible = ndtr(margin / np.sqrt(los_var))[inverse, slot]
+        else:
+            margin = resid[:, 0, :, 0] + 3.0 * geo.noise.sigma_toa_m
+            possible = ndtr(margin / np.sqrt(s_cov[:, 0, 0, 0])[:, None])[inverse, slot]
         return target, possible
 
     def reassociate_uncertain(self, assoc: Association, bank: VehicleBank, cvts: CvtMap,
                               prediction: Prediction) -> Association:
         """Second association pass for uncertain vehicles (e.g. newcomers with a 5 m GNSS prior).
 
-        Their LoS (the known base station) is unambiguous; conditioning their Gaussian on it
-        (:func:`~.kernels.gauss_newton`, moments only) collapses the position along the line
+        Their LoS (the known base station of each LoS row) is unambiguous; conditioning their
+        Gaussian on it (:func:`~.kernels.gauss_newton`, moments only) collapses the position along the line
         of sight, and associating again with those moments resolves which CVT each reflection
         belongs to. The particle update itself (eq. 28) then starts from the predicted prior
         with the final association, so nothing is counted twice.
@@ -217,14 +268,20 @@ class BpAssociator:
         unsure = (std[m_row] > self.config.reassociate_std_m) & assoc.to_base_station
         if not unsure.any():
             return assoc
-        rows, (zp,), mask, _, _ = pad_groups(m_row[unsure], [z[unsure]])
-        lin = geo.vehicle_lin(np.broadcast_to(geo.bs, zp.shape).copy(),
-                              np.zeros(zp.shape[:2] + (3, 3)))
+        if geo.n_stations > 1:
+            rows, (zp, sp), mask, _, _ = pad_groups(
+                m_row[unsure], [z[unsure], assoc.station[unsure].astype(float)])
+            los = geo.stations[sp.astype(np.int64)]  # (V, K, 3), each row its station
+        else:
+            rows, (zp,), mask, _, _ = pad_groups(m_row[unsure], [z[unsure]])
+            los = np.broadcast_to(geo.bs, zp.shape).copy()
+        lin = geo.vehicle_lin(los, np.zeros(zp.shape[:2] + (3, 3)))
         mean, cov, _, _ = gauss_newton(prediction.mean[rows], prediction.cov[rows], zp, mask, lin,
                                        iterations=self.los_iterations)
         conditioned = prediction.with_moments(rows, mean, cov + 1e-6 * np.eye(3))
         redo = bank.row_mask(rows)[m_row]
-        t2, p2 = self._associate(m_row[redo], z[redo], bank, cvts, conditioned)
+        t2, p2 = self._associate(m_row[redo], z[redo], bank, cvts, conditioned,
+                                 assoc.station[redo])
         target, possible = assoc.target.copy(), assoc.possible.copy()
         target[redo], possible[redo] = t2, p2
-        return Association(m_row, z, target, possible)
+        return Association(m_row, z, target, possible, assoc.station)

@@ -7,9 +7,9 @@ position. :class:`CoopSlamFilter` runs one step as a pipeline of roles, each in 
 1. vehicles that left are dropped; newcomers with a GNSS fix start from it (the eq. 26
    prior); further vehicle initiators (tcse's wake-up) may start the others;
 2. :mod:`.predictor`: the vehicle particles move with the noisy odometry (eq. 26);
-3. :mod:`.associator`: each vehicle's measurements are associated with the base station and
-   the CVTs by loopy BP (eqs. 5-16); implausible unassociated measurements are false alarms
-   (delta_FA), the others of LoS-anchored vehicles are recast as VTs (eq. 2) into the buffer;
+3. :mod:`.associator`: each vehicle's measurements are associated with the base stations'
+   LoS and the CVTs by loopy BP (eqs. 5-16), a row of station s only with s's LoS and CVTs;
+   implausible unassociated measurements are false alarms (delta_FA), the others of LoS-anchored vehicles are recast as VTs (eq. 2) into the buffer;
 4. :mod:`.updater`: the team update of vehicles and observed CVTs (eqs. 27-28);
 5. :mod:`.resampler`: regularised resampling of degenerate particle sets;
 6. map extensions (tcse's reflector learning) see the step's associations;
@@ -19,7 +19,8 @@ position. :class:`CoopSlamFilter` runs one step as a pipeline of roles, each in 
 
 ``channel-slam`` (:class:`ChannelSlam`) is the same pipeline with no sharing: every VT
 cluster and CVT belongs to the one vehicle that observed it and is dropped when that vehicle
-leaves; only the base station (known) is common.
+leaves; only the base stations (known) are common. Both take any number of base stations
+(one clock bias per vehicle: the network is synchronised; every CVT belongs to one station).
 """
 
 from __future__ import annotations
@@ -32,7 +33,7 @@ from typing import Protocol
 import numpy as np
 
 from ...contract import RunInfo, StepInput
-from ..base import Estimator, MapEstimate, StepEstimate, single_base_station
+from ..base import Estimator, MapEstimate, StepEstimate
 from .associator import (
     Association, BpAssociator, MemoryVisibility, VisibilityModel, VtView, cvt_moments,
 )
@@ -157,11 +158,11 @@ class CoopSlamFilter:
         world = inp.world_measurements()
         m_row = prediction.odometry_row_of[world.odometry_row]
         use = m_row >= 0  # vehicles with no state are not positioned yet
-        m_row, z = m_row[use], world.z[use]
+        m_row, z, station = m_row[use], world.z[use], world.base_station[use]
         if len(m_row) == 0:
             return Association.empty(), {}
         bank, stats = self.bank, self.stats
-        assoc = self.associator.associate(m_row, z, bank, self.cvts, prediction)
+        assoc = self.associator.associate(m_row, z, bank, self.cvts, prediction, station)
         target = assoc.target
         los_rows = np.unique(m_row[assoc.to_base_station])
         with_meas = np.unique(m_row)
@@ -181,7 +182,7 @@ class CoopSlamFilter:
         if cand.any():
             stats["new"] += self.initiator.collect(
                 self.buffer, prediction.mean[m_row[cand]], z[cand],
-                [bank.ids[r] for r in m_row[cand]], inp.step)
+                [bank.ids[r] for r in m_row[cand]], inp.step, station[cand])
         return assoc.subset(ok), seen_now
 
     def step(self, inp: StepInput) -> StepEstimate:
@@ -241,8 +242,13 @@ class CoopSlamFilter:
         out."""
         mature = self.cvts.n_obs >= self.config.deletion.mature_observations
         mean, _ = self.vt_view(self.cvts)
-        return [{"id": f"cvt{int(i)}", "position": [float(v) for v in m]}
-                for i, m in zip(self.cvts.ids[mature], mean[mature])]
+        out = [{"id": f"cvt{int(i)}", "position": [float(v) for v in m]}
+               for i, m in zip(self.cvts.ids[mature], mean[mature])]
+        if len(self.info.base_stations) > 1:  # each CVT names the station it is an image of
+            ids = self.info.station_ids
+            for entry, s in zip(out, self.cvts.station[mature]):
+                entry["base_station"] = ids[int(s)]
+        return out
 
 
 class CoopSlam(Estimator):
@@ -255,7 +261,6 @@ class CoopSlam(Estimator):
     def __init__(self, info: RunInfo, rng: np.random.Generator,
                  config: CoopSlamConfig | None = None) -> None:
         super().__init__(info, rng)
-        single_base_station(info, self.name)
         config = config or CoopSlamConfig()
         if not self.share:  # one vehicle's VTs make a CVT: record the setting that is used
             config = dataclasses.replace(config, initiation=dataclasses.replace(

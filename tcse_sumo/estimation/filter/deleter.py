@@ -20,7 +20,8 @@ __all__ = ["merge_cvts", "stale_cvts", "CvtDeleter"]
 
 def merge_cvts(cvts: CvtMap, distance_m: float, share: bool, rng: np.random.Generator) -> int:
     """Merge CVTs whose means are closer than ``distance_m`` (pooling their particles by
-    observation count); without sharing only CVTs of one owner merge. Returns the merges."""
+    observation count); without sharing only CVTs of one owner merge, and CVTs of different
+    base stations never merge. Returns the merges."""
     merged = 0
     i = 0
     while i < len(cvts):
@@ -28,6 +29,7 @@ def merge_cvts(cvts: CvtMap, distance_m: float, share: bool, rng: np.random.Gene
         same = (d < distance_m) & (np.arange(len(cvts)) > i)
         if not share:
             same &= cvts.owner == cvts.owner[i]
+        same &= cvts.station == cvts.station[i]
         for j in np.flatnonzero(same)[::-1]:
             wi, wj = max(cvts.n_obs[i], 1), max(cvts.n_obs[j], 1)
             pool = np.concatenate([cvts.x[i], cvts.x[j]])

@@ -36,7 +36,10 @@ class RadioGeometry:
 
     Attributes
     ----------
-    bs : (3,) float [m], the base station (the known anchor of LoS paths)
+    stations : (B, 3) float [m], the base stations (the known anchors of LoS paths), in
+        ``RunInfo.base_stations`` order
+    bs : (3,) float [m], the only base station of a one-station run (None with several;
+        tcse, which takes one, reads it)
     antenna_height_m : float [m]
     noise : NoiseModel, stds of (ToA, world azimuth, polar)
     R : (3, 3) float, measurement covariance of eq. (8)
@@ -46,8 +49,14 @@ class RadioGeometry:
         self.noise = NoiseModel.from_noise(info.noise)
         self.R = np.diag([self.noise.sigma_toa_m, self.noise.sigma_azimuth_rad,
                           self.noise.sigma_polar_rad]) ** 2  # eq. (8)
-        self.bs = single_base_station(info, "radio geometry")
+        self.stations = np.asarray(info.station_positions, dtype=float).reshape(-1, 3)
+        self.bs = (single_base_station(info, "radio geometry") if len(self.stations) == 1
+                   else None)
         self.antenna_height_m = float(info.antenna_height_m)
+
+    @property
+    def n_stations(self) -> int:
+        return len(self.stations)
 
     def antenna(self, xyb: np.ndarray) -> np.ndarray:
         """(..., 3) antenna positions [m] of (..., 3) [x, y, b] states."""

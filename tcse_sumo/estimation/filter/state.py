@@ -98,12 +98,14 @@ class CvtMap:
     n_obs : (C,) int, associated measurements so far
     last_seen : (C,) int, step of the last associated measurement
     owner : (C,) object, None for a shared CVT, else the id of the one vehicle that owns it
+    station : (C,) int, index (into ``RunInfo.base_stations``) of the base station whose
+        image the CVT is (a virtual transmitter belongs to exactly one transmitter)
     mean, cov : (C, 3), (C, 3, 3) the particles' moments (``refresh`` keeps them current)
     version : int, bumped whenever the rows or their moments change (a key for caches of
         views of the map; ``n_obs`` and ``last_seen`` changes do not bump it)
     """
 
-    _FIELDS = ("ids", "x", "logw", "n_obs", "last_seen", "owner", "mean", "cov")
+    _FIELDS = ("ids", "x", "logw", "n_obs", "last_seen", "owner", "station", "mean", "cov")
 
     def __init__(self, n_particles: int) -> None:
         self.n_particles = n_particles
@@ -113,6 +115,7 @@ class CvtMap:
         self.n_obs = np.zeros(0, dtype=np.int64)
         self.last_seen = np.zeros(0, dtype=np.int64)
         self.owner = np.zeros(0, dtype=object)
+        self.station = np.zeros(0, dtype=np.int64)
         self.mean = np.zeros((0, 3))
         self.cov = np.zeros((0, 3, 3))
         self._next_id = 0
@@ -134,8 +137,10 @@ class CvtMap:
         self.cov[which] = cov + 1e-8 * np.eye(3)
         self.version += 1
 
-    def add(self, particles: np.ndarray, step: int, owner: str | None, n_obs: int) -> None:
-        """A new CVT from equally weighted ``particles`` (N_C, 3) with ``n_obs`` observations."""
+    def add(self, particles: np.ndarray, step: int, owner: str | None, n_obs: int,
+            station: int = 0) -> None:
+        """A new CVT of base station ``station`` from equally weighted ``particles`` (N_C, 3)
+        with ``n_obs`` observations."""
         self.ids = np.append(self.ids, self._next_id)
         self._next_id += 1
         self.x = np.concatenate([self.x, particles[None]], axis=0)
@@ -146,6 +151,7 @@ class CvtMap:
         owner_arr = np.empty(1, dtype=object)
         owner_arr[0] = owner
         self.owner = np.concatenate([self.owner, owner_arr])
+        self.station = np.append(self.station, np.int64(station))
         self.mean = np.concatenate([self.mean, np.zeros((1, 3))])
         self.cov = np.concatenate([self.cov, np.zeros((1, 3, 3))])
         self.refresh(np.array([len(self) - 1]))
@@ -172,24 +178,33 @@ class VtBuffer:
     vt : (B, 3) float [m], world frame
     vehicle : (B,) object, the id of the vehicle that recast each
     step : (B,) int, when
+    station : (B,) int, the base station (index into ``RunInfo.base_stations``) of the
+        measurement each was recast from
     """
 
     def __init__(self) -> None:
         self.vt = np.zeros((0, 3))
         self.vehicle = np.zeros(0, dtype=object)
         self.step = np.zeros(0, dtype=np.int64)
+        self.station = np.zeros(0, dtype=np.int64)
 
     def __len__(self) -> int:
         return len(self.vt)
 
-    def add(self, vt: np.ndarray, vehicles: Sequence[str], step: int) -> None:
-        """Append VTs (k, 3) recast by ``vehicles`` (k,) at ``step``."""
+    def add(self, vt: np.ndarray, vehicles: Sequence[str], step: int,
+            station: np.ndarray | None = None) -> None:
+        """Append VTs (k, 3) recast by ``vehicles`` (k,) at ``step`` from measurements of base
+        stations ``station`` (k,) int (default: all the first)."""
         veh = np.empty(len(vt), dtype=object)
         veh[:] = list(vehicles)
         self.vt = np.concatenate([self.vt, vt])
         self.vehicle = np.concatenate([self.vehicle, veh])
         self.step = np.concatenate([self.step, np.full(len(vt), step, dtype=np.int64)])
+        station = (np.zeros(len(vt), dtype=np.int64) if station is None
+                   else np.asarray(station, dtype=np.int64).reshape(len(vt)))
+        self.station = np.concatenate([self.station, station])
 
     def keep(self, mask: np.ndarray) -> None:
         """Keep the entries where ``mask`` (B,) bool is True."""
         self.vt, self.vehicle, self.step = self.vt[mask], self.vehicle[mask], self.step[mask]
+        self.station = self.station[mask]

@@ -50,7 +50,8 @@ class TeamUpdater:
             return
         row, z, target = assoc.row, assoc.z, assoc.target
         is_bs = assoc.to_base_station
-        t_mean = np.broadcast_to(geo.bs, (len(row), 3)).copy()
+        los = geo.stations[assoc.station]  # (P, 3), each row's base station (a copy)
+        t_mean = los.copy()
         t_cov = np.zeros((len(row), 3, 3))
         vt_mean, vt_cov = vt_view(cvts)
         t_mean[~is_bs] = vt_mean[target[~is_bs]]
@@ -60,7 +61,7 @@ class TeamUpdater:
         if batch:  # the particles of the other party, as predicted (before this update)
             v_parts, v_logw = bank.x[row].copy(), bank.logw[row].copy()
             nc = cvts.n_particles
-            t_parts = np.broadcast_to(geo.bs, (len(row), nc, 3)).copy()
+            t_parts = np.broadcast_to(los[:, None, :], (len(row), nc, 3)).copy()
             t_logw = np.full((len(row), nc), -np.log(nc))
             t_parts[~is_bs] = cvts.x[target[~is_bs]]
             t_logw[~is_bs] = cvts.logw[target[~is_bs]]
