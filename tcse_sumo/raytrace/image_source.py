@@ -38,7 +38,7 @@ from ..scene import Scene
 from ..scene.surfaces import INSIDE_ROW_BYTES
 from .paths import KIND_CODES, PathTable
 
-__all__ = ["RadioConfig", "ImageSourceTracer", "free_space_gain_db", "max_path_length_m"]
+__all__ = ["RadioConfig", "ImageSourceTracer", "trace_transmitters", "free_space_gain_db", "max_path_length_m"]
 
 log = logging.getLogger(__name__)
 
@@ -528,27 +528,29 @@ class ImageSourceTracer:
         Returns
         -------
         PathTable, sorted by receiver, kind and length; ``rx_index`` indexes ``rx``
+        (:func:`trace_transmitters` of this one tracer)
         """
-        rx = np.asarray(rx, dtype=float).reshape(-1, 3)
-        if not np.all(np.isfinite(rx)):
-            bad = int(np.flatnonzero(~np.all(np.isfinite(rx), axis=1))[0])
-            raise GeometryError(f"receiver {bad} has a non-finite position {rx[bad].tolist()}")
-        if rx.shape[0] == 0:
-            return PathTable.empty()
-        # every path is at least as long as |rx - tx|: receivers out of reach get none
+        return trace_transmitters([self], rx)
+
+    def _collect(self, rx: np.ndarray, tx_index: int, batch: "_Validation") -> None:
+        """Add every candidate path from this transmitter to ``batch``.
+
+        rx : (N, 3) float [m], all receivers of the call; tx_index : int, this tracer's index
+        in the call (``tx_index`` of its paths). Every path is at least as long as
+        |rx - tx|: receivers out of reach are dropped first, the rest traced as a subset.
+        """
+        near = None
         reach = max(self._limit.values())
         if np.isfinite(reach):
             d = rx[:, :2] - self.tx[:2]
             near = np.flatnonzero(np.einsum("ij,ij->i", d, d) <= reach * reach)
             if near.size == 0:
-                return PathTable.empty()
-            if near.size < rx.shape[0]:
-                table = self._trace(rx[near])
-                return dataclasses.replace(table, rx_index=near[table.rx_index])
-        return self._trace(rx)
-
-    def _trace(self, rx: np.ndarray) -> PathTable:
-        batch = _Validation(self, rx, max(int(self._budget * _LEG_SHARE // _LEG_BYTES), 1))
+                return
+            if near.size == rx.shape[0]:
+                near = None
+            else:
+                rx = rx[near]
+        batch.start(self, rx, near, tx_index)
         step = self._budget * _PAIR_SHARE // _LEG_BYTES
         for lo, hi in _ranges(rx.shape[0], step):
             batch.add(self._los(rx, np.arange(lo, hi)))
@@ -560,7 +562,6 @@ class ImageSourceTracer:
         if self.config.max_order >= 2:
             for ri, ci in self._pair_blocks(rx, self._cand2, self._cells2):
                 batch.add(self._order2(rx, ri, ci))
-        return PathTable.concatenate(batch.finish())
 
     def _pair_blocks(self, rx: np.ndarray, cand: _Images, cells: _CellIndex | None = None):
         """Blocks (ri, ci) of (receiver, candidate) pairs to test, within the memory budget.
@@ -628,23 +629,14 @@ class ImageSourceTracer:
             out[facade] = self._geo.inside(points[facade], plane[facade], rows)
         return out
 
-    @staticmethod
-    def _legs(*points: np.ndarray) -> tuple[tuple[np.ndarray, np.ndarray], np.ndarray]:
-        """Legs between consecutive points of C candidates, grouped per candidate."""
-        n = points[0].shape[0]
-        n_legs = len(points) - 1
-        starts = np.stack(points[:-1], axis=1).reshape(-1, 3)
-        ends = np.stack(points[1:], axis=1).reshape(-1, 3)
-        return (starts, ends), np.arange(n) * n_legs
-
     def _candidate(self, kind, rx_index, surfaces, vt, points, rx, loss_db) -> dict:
+        """C candidates of one kind; ``chain`` holds the C points of each vertex of their
+        polylines (transmitter, bounces, receiver): leg k runs from chain[k] to chain[k + 1]."""
         tx = np.broadcast_to(self.tx, (rx_index.size, 3))
         chain = [tx] + [points[:, i] for i in range(points.shape[1])] + [rx[rx_index]]
-        legs, leg_starts = self._legs(*chain)
         return {
             "kind": kind, "rx_index": rx_index, "surfaces": surfaces, "vt": vt,
-            "points": points, "legs": legs, "leg_starts": leg_starts, "n": rx_index.size,
-            "loss_db": loss_db,
+            "points": points, "chain": chain, "n": rx_index.size, "loss_db": loss_db,
         }
 
     def _within(self, vt: np.ndarray, rx: np.ndarray, limit: float) -> np.ndarray:
@@ -717,73 +709,141 @@ class ImageSourceTracer:
             KIND_CODES["reflection2"], ri, surfaces, vt, np.stack([p1, p2], axis=1), rx, loss
         )
 
-    def _finish(self, c: dict, ok: np.ndarray, rx: np.ndarray) -> PathTable:
-        """Angles, lengths and gains of the unobstructed candidates."""
-        ri = c["rx_index"][ok]
-        vt = c["vt"][ok]
-        pts = c["points"][ok]
-        n_bounce = pts.shape[1]
-        arr_az, arr_pol, length = direction_angles(vt - rx[ri])
-        first = pts[:, 0] if n_bounce else rx[ri]
-        dep_az, dep_pol, _ = direction_angles(first - self.tx)
-        loss = c["loss_db"]
-        gain = free_space_gain_db(length, self.config.carrier_hz) - (
-            loss[ok] if np.ndim(loss) else loss)
-        padded = np.full((ri.size, 2, 3), np.nan)
-        padded[:, :n_bounce] = pts
-        table = PathTable(
-            rx_index=ri.astype(np.int64),
-            kind=np.full(ri.size, c["kind"], dtype=np.int64),
-            surfaces=np.asarray(c["surfaces"], dtype=object)[ok],
-            length_m=length,
-            vt=vt,
-            points=padded,
-            arrival_azimuth_rad=arr_az,
-            arrival_polar_rad=arr_pol,
-            departure_azimuth_rad=dep_az,
-            departure_polar_rad=dep_pol,
-            gain_db=gain,
-        )
-        keep = np.ones(ri.size, dtype=bool)
-        if self.config.min_gain_db is not None:
-            keep &= gain >= self.config.min_gain_db
-        if self.config.max_length_m is not None:
-            keep &= length <= self.config.max_length_m
-        return table if keep.all() else table.select(keep)
+def trace_transmitters(tracers, rx: np.ndarray) -> PathTable:
+    """Every valid path from every transmitter to every receiver, in one pass.
+
+    The tracers (one per transmitter, same scene) add their candidates to one
+    :class:`_Validation`, so Embree is queried for the legs of all transmitters at once and
+    the paths are sorted once. The result does not depend on how the work is batched.
+
+    Parameters
+    ----------
+    tracers : B ImageSourceTracer over the same Scene (index = ``tx_index`` of the result);
+        the first one's ``memory_mb`` bounds the legs awaiting Embree
+    rx : (N, 3) float [m], receiver positions, world frame
+
+    Returns
+    -------
+    PathTable sorted by receiver, transmitter, kind and length (:meth:`PathTable.concatenate`)
+    """
+    rx = np.asarray(rx, dtype=float).reshape(-1, 3)
+    if not np.all(np.isfinite(rx)):
+        bad = int(np.flatnonzero(~np.all(np.isfinite(rx), axis=1))[0])
+        raise GeometryError(f"receiver {bad} has a non-finite position {rx[bad].tolist()}")
+    if rx.shape[0] == 0 or not len(tracers):
+        return PathTable.empty()
+    first = tracers[0]
+    if any(t.config != first.config or t.scene is not first.scene for t in tracers):
+        raise ConfigError("the tracers of one call must share their scene and RadioConfig")
+    batch = _Validation(first.scene, first.config, max(int(first._budget * _LEG_SHARE // _LEG_BYTES), 1))
+    for b, tracer in enumerate(tracers):
+        tracer._collect(rx, b, batch)
+    return PathTable.concatenate(batch.finish())
 
 
 class _Validation:
-    """Candidates awaiting their Embree check: legs are queried in batches of at most
-    ``max_legs`` (one query for a whole small call), the unobstructed candidates finished."""
+    """Candidates awaiting their Embree check, of one or several transmitters.
 
-    def __init__(self, tracer: ImageSourceTracer, rx: np.ndarray, max_legs: int) -> None:
-        self.tracer, self.rx, self.max_legs = tracer, rx, max_legs
-        self.pending: list[dict] = []
+    Legs are queried in batches of at most about ``max_legs`` (one batch for a whole small
+    call), leg by leg from the receiver back to the transmitter: a leg is only queried when
+    the legs after it are clear (a candidate is valid iff every leg is, so this only saves
+    queries; the receiver-side legs are the more often blocked). The unobstructed candidates
+    of a batch are finished together (:meth:`_finish`).
+    """
+
+    def __init__(self, scene: Scene, config: RadioConfig, max_legs: int) -> None:
+        self.scene, self.config, self.max_legs = scene, config, max_legs
+        self.context: tuple = ()
+        self.pending: list[tuple[tuple, dict]] = []
         self.n_legs = 0
         self.tables: list[PathTable] = []
+
+    def start(self, tracer: ImageSourceTracer, rx: np.ndarray, near: np.ndarray | None,
+              tx_index: int) -> None:
+        """The candidates added next are ``tracer``'s, over receivers ``rx`` ((N', 3) float [m])
+        that are rows ``near`` ((N',) int; None: all) of the call's receivers, and their paths
+        get ``tx_index``."""
+        self.context = (tracer, rx, near, tx_index)
 
     def add(self, c: dict) -> None:
         if not c["n"]:
             return
-        self.pending.append(c)
-        self.n_legs += c["legs"][0].shape[0]
+        self.pending.append((self.context, c))
+        self.n_legs += c["n"] * (len(c["chain"]) - 1)
         if self.n_legs >= self.max_legs:
             self.flush()
 
     def flush(self) -> None:
         if not self.pending:
             return
-        legs_start = np.concatenate([c["legs"][0] for c in self.pending])
-        legs_end = np.concatenate([c["legs"][1] for c in self.pending])
-        blocked = self.tracer.scene.occluded(legs_start, legs_end)
-        pos = 0
-        for c in self.pending:
-            n_legs = c["legs"][0].shape[0]
-            ok = ~np.bitwise_or.reduceat(blocked[pos:pos + n_legs], c["leg_starts"])
-            pos += n_legs
-            if ok.any():
-                self.tables.append(self.tracer._finish(c, ok, self.rx))
+        alive = [np.arange(c["n"]) for _, c in self.pending]
+        for j in range(max(len(c["chain"]) for _, c in self.pending) - 1):
+            live = [i for i, (_, c) in enumerate(self.pending)
+                    if len(c["chain"]) > j + 1 and alive[i].size]
+            if not live:
+                break
+            chains = [self.pending[i][1]["chain"] for i in live]
+            blocked = self.scene.occluded(
+                np.concatenate([ch[-2 - j][alive[i]] for i, ch in zip(live, chains)]),
+                np.concatenate([ch[-1 - j][alive[i]] for i, ch in zip(live, chains)]))
+            pos = 0
+            for i in live:
+                n = alive[i].size
+                alive[i] = alive[i][~blocked[pos:pos + n]]
+                pos += n
+        done = [(ctx, c, idx) for (ctx, c), idx in zip(self.pending, alive) if idx.size]
+        if done:
+            self.tables.append(self._finish(done))
         self.pending, self.n_legs = [], 0
+
+    def _finish(self, done: list) -> PathTable:
+        """Angles, lengths and gains of the unobstructed candidates, in the order given.
+
+        done : list of (context of :meth:`start`, candidate dict, (k,) int rows of the
+        candidate that are unobstructed); the paths are not sorted yet
+        """
+        cfg = self.config
+        parts = []
+        for (tracer, rx, near, tx_index), c, idx in done:
+            ri = c["rx_index"][idx]
+            pts = c["points"][idx]
+            padded = np.full((idx.size, 2, 3), np.nan)
+            padded[:, :pts.shape[1]] = pts
+            loss = c["loss_db"]
+            parts.append({
+                "rx_index": ri if near is None else near[ri], "rx": rx[ri],
+                "tx_index": np.full(idx.size, tx_index, dtype=np.int64),
+                "kind": np.full(idx.size, c["kind"], dtype=np.int64),
+                "surfaces": np.asarray(c["surfaces"], dtype=object)[idx],
+                "vt": c["vt"][idx], "points": padded,
+                "first": pts[:, 0] if pts.shape[1] else rx[ri],
+                "tx": np.broadcast_to(tracer.tx, (idx.size, 3)),
+                "loss": loss[idx] if np.ndim(loss) else np.full(idx.size, float(loss)),
+            })
+        m = {key: np.concatenate([q[key] for q in parts]) for key in parts[0]}
+        arr_az, arr_pol, length = direction_angles(m["vt"] - m["rx"])
+        dep_az, dep_pol, _ = direction_angles(m["first"] - m["tx"])
+        gain = free_space_gain_db(length, cfg.carrier_hz) - m["loss"]
+        table = PathTable(
+            rx_index=m["rx_index"].astype(np.int64),
+            kind=m["kind"],
+            surfaces=m["surfaces"],
+            length_m=length,
+            vt=m["vt"],
+            points=m["points"],
+            arrival_azimuth_rad=arr_az,
+            arrival_polar_rad=arr_pol,
+            departure_azimuth_rad=dep_az,
+            departure_polar_rad=dep_pol,
+            gain_db=gain,
+            tx_index=m["tx_index"],
+        )
+        keep = np.ones(len(table), dtype=bool)
+        if cfg.min_gain_db is not None:
+            keep &= gain >= cfg.min_gain_db
+        if cfg.max_length_m is not None:
+            keep &= length <= cfg.max_length_m
+        return table if keep.all() else table.select(keep)
 
     def finish(self) -> list[PathTable]:
         self.flush()

@@ -14,7 +14,7 @@ import numpy as np
 
 from ..errors import ConfigError, GeometryError
 from ..scene import Scene
-from .image_source import ImageSourceTracer, RadioConfig
+from .image_source import ImageSourceTracer, RadioConfig, trace_transmitters
 from .paths import PathTable
 
 __all__ = ["StationTracers", "trace_stations", "COVERAGE_BINS", "receiver_counts",
@@ -72,10 +72,7 @@ def trace_stations(tracers: Sequence[ImageSourceTracer], rx: np.ndarray) -> Path
     -------
     PathTable sorted by receiver, transmitter, kind and length
     """
-    tables = [t.trace(rx) for t in tracers]
-    if len(tables) == 1:
-        return tables[0]
-    return PathTable.concatenate([tab.with_tx_index(b) for b, tab in enumerate(tables)])
+    return trace_transmitters(tracers, rx)
 
 
 class StationTracers:
