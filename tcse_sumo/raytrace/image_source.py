@@ -22,7 +22,6 @@ pre-selects the candidates of every receiver.
 
 from __future__ import annotations
 
-import dataclasses
 import logging
 from dataclasses import dataclass
 

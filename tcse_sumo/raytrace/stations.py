@@ -3,7 +3,9 @@
 One :class:`~tcse_sumo.raytrace.ImageSourceTracer` per base station, all sharing the same
 :class:`~tcse_sumo.scene.Scene` (its mesh and Embree index are built once); a call traces every
 receiver from every base station and returns one :class:`PathTable` whose ``tx_index`` names
-the base station of each path.
+the base station of each path. The stations are validated together
+(:func:`~tcse_sumo.raytrace.image_source.trace_transmitters`: one Embree pass for the legs of
+all of them, one sort), with exactly the paths of tracing them one by one.
 """
 
 from __future__ import annotations
@@ -70,7 +72,8 @@ def trace_stations(tracers: Sequence[ImageSourceTracer], rx: np.ndarray) -> Path
 
     Returns
     -------
-    PathTable sorted by receiver, transmitter, kind and length
+    PathTable sorted by receiver, transmitter, kind and length (the same as each tracer's
+    table with its ``tx_index``, stacked and sorted)
     """
     return trace_transmitters(tracers, rx)
 
