@@ -64,6 +64,20 @@ def load_toml(path: str | Path) -> dict[str, Any]:
     return load_file(path, lambda data: tomllib.loads(data.decode("utf-8")), "TOML")
 
 
+def load_xml(path: str | Path, kind: str = "XML"):
+    """Parse an XML file into its root element, raising :class:`InputFileError` naming the
+    file on any failure (``kind``, e.g. "SUMO configuration XML", names it in the message)."""
+    import xml.etree.ElementTree as ET
+
+    def parse(data: bytes):
+        try:
+            return ET.fromstring(data)
+        except ET.ParseError as exc:
+            raise ValueError(str(exc)) from None
+
+    return load_file(path, parse, kind)
+
+
 def load_json(path: str | Path) -> Any:
     """Parse a JSON file, raising :class:`InputFileError` naming the file on any failure."""
     import json

@@ -35,7 +35,6 @@ import json
 import logging
 import math
 import re
-import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -48,7 +47,7 @@ import trimesh
 from shapely.geometry import Polygon
 from shapely.geometry.polygon import orient
 
-from ..configtools import check_positive
+from ..configtools import check_positive, load_xml
 from ..errors import ConfigError, InputFileError
 from .projection import NetProjection
 
@@ -378,12 +377,7 @@ def _read_mesh(path: Path, min_area: float) -> tuple[list[tuple[str, trimesh.Tri
 def _read_poly_xml(
     path: Path, config: BuildingsConfig, projection: NetProjection | None
 ) -> list[tuple[str, trimesh.Trimesh]]:
-    try:
-        root = ET.parse(path).getroot()
-    except ET.ParseError as exc:
-        raise InputFileError(f"{path}: invalid XML: {exc}") from None
-    except OSError as exc:
-        raise InputFileError(f"{path}: cannot read: {exc}") from None
+    root = load_xml(path)
     out = []
     n_poly = 0
     to_xy: XY | None = None

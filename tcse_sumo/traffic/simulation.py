@@ -45,7 +45,6 @@ import os
 import sys
 import tempfile
 import weakref
-import xml.etree.ElementTree as ET
 import xml.parsers.expat
 from collections import deque
 from collections.abc import Iterator
@@ -55,6 +54,7 @@ from typing import Any, Literal
 
 import numpy as np
 
+from ..configtools import load_xml
 from ..errors import ConfigError, InputFileError, SumoError
 from ..geometry import wrap_angle
 from ..sumofiles import read_sumocfg, sumocfg_net_file
@@ -192,12 +192,7 @@ def _drop_options(args: tuple[str, ...] | list[str], names: tuple[str, ...]) -> 
 
 def _sumocfg_times(path: Path) -> dict[str, str]:
     """The ``begin`` / ``end`` values of a ``.sumocfg``'s ``<time>`` section (as written)."""
-    try:
-        root = ET.parse(path).getroot()
-    except ET.ParseError as exc:
-        raise InputFileError(f"{path}: malformed SUMO configuration XML: {exc}") from None
-    except OSError as exc:
-        raise InputFileError(f"{path}: cannot read: {exc}") from None
+    root = load_xml(path, "SUMO configuration XML")
     found: dict[str, str] = {}
     for section in root:
         if section.tag != "time":
