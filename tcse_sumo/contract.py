@@ -105,7 +105,7 @@ class ClutterConfig:
 
     Attributes
     ----------
-    false_alarm_mean : float, Poisson mean of false alarms per vehicle and step
+    false_alarm_mean : float, Poisson mean of false alarms per vehicle, step and base station
     detection_probability : float in [0, 1], probability that a traced path is measured
     toa_max_m : float [m], false-alarm ToA is uniform on [0, toa_max_m]
     """
@@ -237,12 +237,11 @@ class RunInfo:
             return np.zeros(0, np.int64)
         uniq, inverse = np.unique(ids.astype(str), return_inverse=True)
         known = {b: i for i, b in enumerate(self.station_ids)}
-        bad = [u for u in uniq.tolist() if u not in known]
-        if bad:
-            row = int(np.flatnonzero(ids.astype(str) == bad[0])[0])
+        if any(u not in known for u in uniq.tolist()):
+            row = int(np.flatnonzero(~np.isin(ids.astype(str), list(self.station_ids)))[0])
             raise RunFormatError(
-                f"{where}: unknown base station {bad[0]!r} at data row {row} (0-based, first "
-                f"offending row); scenario.toml lists {list(self.station_ids)}")
+                f"{where}: unknown base station {str(ids[row])!r} at data row {row} (0-based, "
+                f"first offending row); scenario.toml lists {list(self.station_ids)}")
         return np.array([known[u] for u in uniq.tolist()], np.int64)[inverse.reshape(-1)]
 
     @property

@@ -48,7 +48,7 @@ from .rundir import (
     read_map_json,
     read_run_info,
     read_surfaces_json,
-    read_truth,
+    read_truth_paths,
     read_truth_vehicles,
     resolve_table,
     write_map_json,
@@ -460,7 +460,7 @@ def evaluate(run_dir: str | Path, est_dir: str | Path, skip_vehicles: int = 0) -
 def _truth_paths(run_dir: Path) -> dict[str, np.ndarray] | None:
     """``truth/paths`` of a run, or None when the run has none (a batch may drop it)."""
     try:
-        return read_truth(run_dir).paths
+        return read_truth_paths(run_dir)
     except InputFileError:
         return None
 
@@ -469,7 +469,9 @@ def _map_judge(run_dir: Path, info, paths: dict[str, np.ndarray] | None):
     """A function map document -> map metrics, or None when the run lacks the truth to judge."""
     if paths is None or not (run_dir / "truth" / "surfaces.json").is_file():
         return None
-    if info.base_station is None:  # the estimators' maps are of one base station (yet)
+    if info.base_station is None:  # the map metrics judge the maps of one base station (yet)
+        log.info("%s: several base stations: the map is not judged (map metrics take one)",
+                 run_dir)
         return None
     sel = (paths["kind"] != "los") & (paths["kind"] != "clutter") & (paths["detected"] == 1)
     vts = np.unique(np.round(np.c_[paths["vt_x"], paths["vt_y"], paths["vt_z"]][sel], 6), axis=0)

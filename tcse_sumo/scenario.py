@@ -158,10 +158,7 @@ class ScenarioConfig:
         if self.base_station is None and not self.base_stations:
             raise ConfigError("base_station: missing; give [base_station] position = [x, y, z], "
                               "or one [[base_stations]] table (id, position) per base station")
-        ids = [b.id for b in self.base_stations]
-        dup = next((i for n, i in enumerate(ids) if i in ids[:n]), None)
-        if dup is not None:
-            raise ConfigError(f"base_stations: id {dup!r} is duplicated")
+        self.run_info()  # the contract's own checks (e.g. a repeated base-station id)
 
     @property
     def name(self) -> str:

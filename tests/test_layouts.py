@@ -37,7 +37,9 @@ def test_layouts_are_valid(seed):
     assert 1 <= len(s.base_stations) <= 3
     assert np.all(np.abs(s.base_stations[:, 1]) < MIN_SETBACK_M)  # at the kerb
     assert np.all((s.speeds_mps >= 8.0) & (s.speeds_mps <= 13.0))
-    assert np.all(np.diff(s.departs_s, axis=0) >= 1.5 - 1e-9) and s.departs_s.max() < 300.0
+    for d in range(2):  # per direction: headways of at least 1.5 s, all before the end
+        t = s.departs_s[:, d][np.isfinite(s.departs_s[:, d])]
+        assert t.size and np.all(np.diff(t) >= 1.5 - 1e-9) and t.max() < 300.0
 
 
 def test_bad_ranges_are_named():

@@ -87,8 +87,10 @@ class LocalFrame:
         for s in m.surfaces:
             n = np.asarray(s["normal"], dtype=float)
             edge = np.asarray(s.get("edge", []), dtype=float).reshape(-1, 3)
-            surfaces.append({**s, "offset": float(s["offset"] - n @ o),
-                             "edge": (edge + o).tolist()})
+            moved = {**s, "offset": float(s["offset"] - n @ o), "edge": (edge + o).tolist()}
+            if "image_point" in s:  # tcse's R_l of eq. (4)
+                moved["image_point"] = (np.asarray(s["image_point"], dtype=float) + o).tolist()
+            surfaces.append(moved)
         return MapEstimate(cvts, surfaces)
 
 

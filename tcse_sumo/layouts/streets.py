@@ -36,6 +36,8 @@ __all__ = ["StreetBuilding", "StreetLayout", "StreetRanges", "sample_street", "w
 
 #: lane width [m]; the eastbound lane centre is at y = -LANE_WIDTH_M / 2 (right-hand traffic)
 LANE_WIDTH_M = 3.2
+#: the lanes' speed limit [m/s] (a vehicle's desired speed is its speedFactor times this)
+LANE_SPEED_MPS = 13.89
 #: no building footprint comes closer to the centre line than this [m]
 MIN_SETBACK_M = 6.0
 
@@ -79,6 +81,9 @@ class StreetRanges:
     detection_probability: tuple[float, float] = (1.0, 1.0)
 
     def __post_init__(self) -> None:
+        for name in ("facades_per_side", "base_stations"):
+            if not all(isinstance(v, int) and not isinstance(v, bool) for v in getattr(self, name)):
+                raise ConfigError(f"{name} must be two integers (lo, hi), got {getattr(self, name)}")
         for name in ("road_length_m", "setback_m", "width_m", "depth_m", "height_m",
                      "bs_height_m", "speed_mps", "false_alarm_mean", "detection_probability",
                      "facades_per_side", "base_stations"):
@@ -126,7 +131,7 @@ class StreetLayout:
     buildings : tuple of StreetBuilding
     base_stations : (B, 3) float [m], street frame
     speeds_mps : (V, 2) float [m/s], each vehicle's speed (per direction column)
-    departs_s : (V, 2) float [s], each vehicle's departure time per direction
+    departs_s : (V, 2) float [s], each vehicle's departure time per direction (NaN: no vehicle)
     ground, max_order : the ray tracer's ground reflection and order
     false_alarm_mean, detection_probability : clutter
     rotation_deg : float [deg], the street frame rotated about its origin (counter-clockwise)
@@ -233,7 +238,8 @@ def sample_street(rng: np.random.Generator, ranges: StreetRanges | None = None,
     departs = np.cumsum(gaps, axis=0) - gaps[0]
     speeds = rng.uniform(*r.speed_mps, (n_max, 2)) if r.speed_mps[1] > r.speed_mps[0] \
         else np.full((n_max, 2), r.speed_mps[0])
-    keep = int(np.count_nonzero(np.all(departs < duration_s, axis=1)))
+    departs = np.where(departs < duration_s, departs, np.nan)  # per direction (NaN: none)
+    keep = int(np.count_nonzero(np.any(np.isfinite(departs), axis=1)))
     return StreetLayout(
         seed=seed, road_length_m=length, buildings=buildings, base_stations=stations,
         speeds_mps=speeds[:keep], departs_s=departs[:keep],
@@ -249,9 +255,12 @@ def _routes_xml(layout: StreetLayout) -> str:
     rows = []
     for d, name in enumerate(("eastbound", "westbound")):
         for i, (t, v) in enumerate(zip(layout.departs_s[:, d], layout.speeds_mps[:, d])):
+            if not np.isfinite(t):
+                continue
+            # SUMO's desired speed is speedFactor x the lane's limit (LANE_SPEED_MPS)
             rows.append((float(t), f'    <vehicle id="{name[0]}{i}" type="car" route="r_{name}" '
                                    f'depart="{t:.2f}" departLane="0" departPos="0" '
-                                   f'departSpeed="{v:.3f}" speedFactor="{v / vmax:.6f}" '
+                                   f'departSpeed="{v:.3f}" speedFactor="{v / LANE_SPEED_MPS:.6f}" '
                                    f'arrivalPos="max"/>'))
     rows.sort(key=lambda row: row[0])  # SUMO wants departures in order
     body = "\n".join(text for _, text in rows)
@@ -295,9 +304,9 @@ def write_street(layout: StreetLayout, out_dir: str | Path, name: str | None = N
         + "</nodes>\n")
     (out / "street.edg.xml").write_text(
         "<edges>\n"
-        '    <edge id="eastbound" from="west" to="east" numLanes="1" speed="13.89" '
+        f'    <edge id="eastbound" from="west" to="east" numLanes="1" speed="{LANE_SPEED_MPS}" '
         f'width="{LANE_WIDTH_M}"/>\n'
-        '    <edge id="westbound" from="east" to="west" numLanes="1" speed="13.89" '
+        f'    <edge id="westbound" from="east" to="west" numLanes="1" speed="{LANE_SPEED_MPS}" '
         f'width="{LANE_WIDTH_M}"/>\n'
         "</edges>\n")
     cmd = [str(binary("netconvert")), "--node-files", "street.nod.xml", "--edge-files",

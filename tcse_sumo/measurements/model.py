@@ -210,10 +210,13 @@ class MeasurementModel:
         n_bs = len(self.station_ids)
         if len(tx) != p:
             raise MeasurementInputError(f"paths.tx_index has {len(tx)} rows for {p} paths")
-        if p and (tx.dtype.kind not in "iu" or tx.min() < 0 or tx.max() >= n_bs):
-            i = int(np.flatnonzero((tx < 0) | (tx >= n_bs))[0]) if tx.dtype.kind in "iu" else 0
+        if p and tx.dtype.kind not in "iu":
+            raise MeasurementInputError(f"paths.tx_index must be integers, got dtype {tx.dtype}")
+        if p and (tx.min() < 0 or tx.max() >= n_bs):
+            i = int(np.flatnonzero((tx < 0) | (tx >= n_bs))[0])
             raise MeasurementInputError(
-                f"path {i} has tx_index {tx[i]!r} outside the {n_bs} base stations")
+                f"step {row_step[rx[i]]}: path {i} of vehicle {ids[rx[i]]!r} has tx_index "
+                f"{int(tx[i])} outside the {n_bs} base stations")
         kind = np.asarray(paths.kind)
         if p and (kind.min() < 0 or kind.max() >= len(TRACED_PATH_KINDS)):
             i = int(np.flatnonzero((kind < 0) | (kind >= len(TRACED_PATH_KINDS)))[0])

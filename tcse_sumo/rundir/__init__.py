@@ -36,6 +36,7 @@ from .run import (
     read_run_info,
     read_surfaces_json,
     read_truth,
+    read_truth_paths,
     read_truth_vehicles,
     write_scenario_toml,
     write_surfaces_json,
@@ -98,6 +99,7 @@ __all__ = [
     # truth / evaluation
     "TruthTables",
     "read_truth",
+    "read_truth_paths",
     "read_truth_vehicles",
     "write_surfaces_json",
     "read_surfaces_json",

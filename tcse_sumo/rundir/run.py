@@ -54,6 +54,7 @@ __all__ = [
     "load_run",
     "TruthTables",
     "read_truth",
+    "read_truth_paths",
     "read_truth_vehicles",
     "write_surfaces_json",
     "read_surfaces_json",
@@ -350,8 +351,13 @@ def read_truth(run_dir: str | Path) -> TruthTables:
     Validates the schemas, ``kind`` in :data:`~tcse_sumo.contract.PATH_KINDS` and
     ``detected`` in {0, 1}.
     """
+    return TruthTables(read_truth_vehicles(run_dir), read_truth_paths(run_dir))
+
+
+def read_truth_paths(run_dir: str | Path) -> dict[str, np.ndarray]:
+    """Read ``truth/paths.*`` alone (with ``path_id`` and ``base_station`` when the file has
+    them), validated as :func:`read_truth` says."""
     run_dir = Path(run_dir)
-    veh = read_truth_vehicles(run_dir)
     paths_stem = run_dir / TRUTH_PATHS_STEM
     present = table_columns(paths_stem)
     extra = tuple(c for c in ("path_id", BASE_STATION_COLUMN) if c in present)
@@ -365,7 +371,7 @@ def read_truth(run_dir: str | Path) -> TruthTables:
     if bad_det.any():
         i = first_row(bad_det)
         raise RunFormatError(row_message(path, "detected", "must be 0 or 1", i))
-    return TruthTables(veh, paths)
+    return paths
 
 
 def write_surfaces_json(run_dir: str | Path, surfaces: Sequence[Mapping[str, Any]]) -> Path:

@@ -18,7 +18,6 @@ from collections.abc import Callable
 import numpy as np
 
 from ...contract import RunInfo
-from ..base import single_base_station
 from ..gaussian import (
     chol3, inv3, predict_measurement, quad_form_sym, vehicle_jacobian, wrap_residual, wrap_small,
 )
@@ -50,8 +49,7 @@ class RadioGeometry:
         self.R = np.diag([self.noise.sigma_toa_m, self.noise.sigma_azimuth_rad,
                           self.noise.sigma_polar_rad]) ** 2  # eq. (8)
         self.stations = np.asarray(info.station_positions, dtype=float).reshape(-1, 3)
-        self.bs = (single_base_station(info, "radio geometry") if len(self.stations) == 1
-                   else None)
+        self.bs = self.stations[0] if len(self.stations) == 1 else None  # single-station code
         self.antenna_height_m = float(info.antenna_height_m)
 
     @property
