@@ -105,6 +105,8 @@ NON_DEFAULT = {
     "wakeup.std_m": 2.0,
     "wakeup.refine": False,
     "wakeup.snapshots": 1,
+    "wakeup.margin": 3.0,
+    "wakeup.max_std_m": 0.3,
     "relock.enabled": False,
     "relock.gate_m": 100.0,  # suppresses the run's relock (0.2 m acted only at one step phase)
     "relock.window_steps": 0,
@@ -122,6 +124,7 @@ NEEDS = {
     "mapping.f0": {"feedback.reflective_probability": True},
     "feedback.edge_softness_m": {"feedback.reflective_probability": True},
     "feedback.reflective_floor": {"feedback.reflective_probability": True},
+    "wakeup.max_std_m": {"wakeup.margin": 3.0},  # the std test is part of the margin's decision
 }
 
 #: options that coop-slam has too (the tcse-only tables are not)

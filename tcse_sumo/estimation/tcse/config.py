@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Literal
 
@@ -79,6 +80,15 @@ class WakeupConfig:
     refine : refine the CWLS solution by maximum likelihood (Gauss-Newton on eq. 8)
     snapshots : decoded snapshots (steps with enough paths) combined, through the odometry,
         before waking a vehicle up: 1 is the paper's single-shot wake-up
+    margin : log-likelihood ratio the wake-up hypothesis must have over the best *different*
+        one (other reflector assignments of the first snapshot, each followed through the
+        later ones by the odometry and scored on all their paths: ToA with the bias, world
+        AoA, polar angle at the known antenna height); below it the newcomer waits for the
+        next snapshot. 0 (off): the Viterbi decoding is taken as is
+    max_std_m : with ``margin`` > 0, the largest position std [m] of the maximum-likelihood
+        solution over the snapshots (with the mapped points' covariances) that may wake a
+        vehicle up; a vaguer one waits (far from every point the range / clock-bias trade-off
+        leaves the position along the road loose). inf: no limit
     """
 
     min_paths: int = 4
@@ -89,12 +99,18 @@ class WakeupConfig:
     std_m: float = 0.5
     refine: bool = True
     snapshots: int = 5
+    margin: float = 0.0
+    max_std_m: float = math.inf
 
     def __post_init__(self) -> None:
         check_min_int(self, 3, "min_paths", "min_points")
         check_min_int(self, 0, "min_observations")
         check_min_int(self, 1, "snapshots")
         check_positive(self, "bias_step_m", "max_rms", "std_m")
+        check_nonnegative(self, "margin")
+        if not self.max_std_m > 0:  # inf allowed, nan and <= 0 not
+            raise ConfigError(f"max_std_m must be a number > 0 (inf: no limit), got "
+                              f"{self.max_std_m!r}")
 
 
 @dataclass(frozen=True)

@@ -79,7 +79,8 @@ def _unit(azimuth: np.ndarray, polar: np.ndarray) -> np.ndarray:
 
 
 def viterbi_decode(
-    z: np.ndarray, points: np.ndarray, sigma_m: float, bias_grid_m: np.ndarray
+    z: np.ndarray, points: np.ndarray, sigma_m: float, bias_grid_m: np.ndarray,
+    allowed: np.ndarray | None = None,
 ) -> ViterbiResult:
     """Viterbi reflector decoding (eqs. 35-43) with the clock bias searched on a grid.
 
@@ -89,10 +90,13 @@ def viterbi_decode(
     points : (L, 3) float [m], candidate VT positions (base station, CVTs / image points), L >= 3
     sigma_m : std of the relative-geometry mismatch varpi of eq. (37) [m]
     bias_grid_m : (G,) float [m], clock-bias values tried
+    allowed : (P, L) bool, the (path, point) pairs the decoding may use (input order of z), or
+        None for all; used to find the best assignment *different* from a given one
 
     Returns
     -------
-    ViterbiResult (assignment in the input order of z)
+    ViterbiResult (assignment in the input order of z; ``log_prob`` is -inf when ``allowed``
+    leaves no assignment)
     """
     z = np.asarray(z, dtype=float)
     points = np.asarray(points, dtype=float)
@@ -123,6 +127,11 @@ def viterbi_decode(
         varpi2 = np.maximum(qq[None] - 2.0 * (o_flat @ q_flat.T)
                             + np.sum(o_flat * o_flat, axis=1)[:, None], 0.0)  # (G, U)
         log_b[:, d] = -0.5 * varpi2 / sigma_m**2  # eq. (37), Gaussian in varpi
+    if allowed is not None:
+        ok = np.asarray(allowed, dtype=bool)[order]  # (P, L) in the ToA order
+        for d in range(n_layers):
+            keep = ok[d, triples[:, 0]] & ok[d + 1, triples[:, 1]] & ok[d + 2, triples[:, 2]]
+            log_b[:, d, ~keep] = -np.inf
     # Viterbi over layers on the dense (i, j, k) cube; -inf marks invalid (repeated) states
     neg = -np.inf
     cube = np.full((len(bias), n, n, n), neg)

@@ -33,12 +33,19 @@ from ..particles import weighted_mean_cov
 from .config import RelockConfig, WakeupConfig
 from .geometrization import WakeupResult, cwls_position, viterbi_decode
 
-__all__ = ["Snapshot", "RadioFix", "RadioPositioner", "WakeupInitiator", "RelockCheck"]
+__all__ = ["Snapshot", "RadioFix", "Hypothesis", "RadioPositioner", "WakeupInitiator", "RelockCheck"]
 
 #: std of the relative-geometry mismatch of the Viterbi emission (eq. 37) [m]: it scales
 #: every log-emission alike, so the decoded assignment does not depend on it (it was an option,
 #: and the option test showed that no value changed a run)
 VITERBI_SIGMA_M = 1.0
+#: chi^2 (3 degrees of freedom) at which a path's term in a hypothesis' log-likelihood is cut:
+#: a path the hypothesis cannot explain costs at most this much (a robust, outlier-tolerant
+#: score), so one unmapped reflection does not decide between two hypotheses on its own
+OUTLIER_CHI2 = 25.0
+#: a newcomer whose wake-up is refused (``margin``, ``max_std_m``) keeps collecting snapshots,
+#: up to this many times ``snapshots`` (then the oldest is dropped)
+WINDOW_FACTOR = 4
 
 
 @dataclass
@@ -100,6 +107,32 @@ def carry_snapshots(stored: dict[str, list[Snapshot]], odo: OdometryStep, slot_s
     return stored
 
 
+def _largest_std(cov: np.ndarray) -> float:
+    """The largest horizontal std [m] of a (3, 3) covariance of (x, y, b)."""
+    return float(np.sqrt(max(np.linalg.eigvalsh(cov[:2, :2])[-1], 0.0)))
+
+
+@dataclass(frozen=True)
+class Hypothesis:
+    """A reflector assignment scored on all the stored snapshots (:meth:`RadioPositioner.score`).
+
+    Attributes
+    ----------
+    loglik : float, the truncated log-likelihood of all the snapshots' paths at ``est``
+    est : (3,) float, the (x, y, b) now
+    key : the points of every path of every snapshot (hypotheses with equal keys are one)
+    cwls_rms : float, the first snapshot's CWLS residual RMS (in measurement stds)
+    std_m : float [m], the largest position std of the maximum-likelihood solution and of
+        the solutions without each of its mapped points (with ``max_std_m`` set)
+    """
+
+    loglik: float
+    est: np.ndarray
+    key: tuple
+    cwls_rms: float
+    std_m: float
+
+
 class RadioPositioner:
     """Positions one vehicle against the mapped points of a filter (see the module doc)."""
 
@@ -154,6 +187,119 @@ class RadioPositioner:
         idx = decoded.assignment
         return RadioFix(sol, points[idx], self._point_cov(filt, idx))
 
+    def _gate_cost(self, filt, z: np.ndarray, guess: np.ndarray) -> np.ndarray:
+        """(P, L) squared normalised distances of paths ``z`` to the mapped points' predicted
+        (ToA, azimuth, polar) from ``guess`` (x, y, b), with a spread for a guess ~1 m off."""
+        geo = filt.geometry
+        points = self.mapped_points(filt)
+        ant = np.array([guess[0], guess[1], geo.antenna_height_m])
+        hz, _ = predict_measurement(points - ant, jacobian=False)
+        hz[:, 0] += guess[2]
+        noise = geo.noise
+        spread = np.array([1.0 + noise.sigma_toa_m, noise.sigma_azimuth_rad + 0.05,
+                           noise.sigma_polar_rad + 0.05])  # the guess is ~1 m off
+        r = wrap_residual(z[:, None, :] - hz[None, :, :]) / spread
+        return np.sum(r * r, axis=-1)
+
+    def candidates(self, filt, z: np.ndarray) -> list[np.ndarray]:
+        """Assignments (P,) of snapshot ``z`` worth scoring: the Viterbi decoding and, for
+        every path, the best decoding that assigns that path another point (the best
+        assignments *different* from the first one, over the assignments and the bias grid);
+        assignments that use a point twice are left out."""
+        points = self.mapped_points(filt)
+        best = viterbi_decode(z, points, VITERBI_SIGMA_M, self.bias_grid)
+        out = [best.assignment]
+        for p in range(len(z)):
+            allowed = np.ones((len(z), len(points)), dtype=bool)
+            allowed[p, best.assignment[p]] = False
+            alt = viterbi_decode(z, points, VITERBI_SIGMA_M, self.bias_grid, allowed=allowed)
+            if np.isfinite(alt.log_prob):
+                out.append(alt.assignment)
+        seen, unique = set(), []
+        for a in out:
+            key = tuple(a.tolist())
+            if key not in seen and len(set(key)) == len(key):
+                seen.add(key)
+                unique.append(a)
+        return unique
+
+    def score(self, filt, snaps: list[Snapshot], assignment: np.ndarray) -> Hypothesis | None:
+        """One hypothesis scored on all the stored snapshots: the first snapshot's paths
+        assigned by ``assignment`` (CWLS), every later one associated from that solution
+        carried by the odometry, (x, y, b) now refined over all of them; each path's
+        log-likelihood term is -chi^2 / 2 with the innovation covariance R + J P J^T (ToA
+        with the bias, absolute world AoA, polar angle at the known antenna height),
+        truncated at ``OUTLIER_CHI2`` (a path the hypothesis cannot explain). None when the
+        first snapshot's CWLS fails."""
+        points = self.mapped_points(filt)
+        first = snaps[0]
+        z0 = first.z
+        order = np.argsort(z0[:, 0], kind="stable")
+        try:
+            sol = cwls_position(z0[order], points[assignment[order]], filt.geometry.noise,
+                                antenna_height_m=filt.geometry.antenna_height_m)
+        except GeometryError:
+            return None
+        if not np.isfinite(sol.residual_rms):
+            return None
+        start = np.array([sol.position[0], sol.position[1], sol.bias_m])
+        chain = [Snapshot(z0, points[assignment], self._point_cov(filt, assignment), start,
+                          first.offset_m.copy())]
+        key = [tuple(assignment.tolist())]
+        for snap in snaps[1:]:
+            guess = start + np.r_[first.offset_m - snap.offset_m, 0.0]
+            rows, cols = linear_sum_assignment(self._gate_cost(filt, snap.z, guess))
+            if len(rows) < len(snap.z):
+                return None
+            idx = np.empty(len(snap.z), dtype=np.int64)
+            idx[rows] = cols
+            chain.append(Snapshot(snap.z, points[idx], self._point_cov(filt, idx), guess,
+                                  snap.offset_m.copy()))
+            key.append(tuple(idx.tolist()))
+        z = np.concatenate([s.z for s in chain])[None]
+        pts = np.concatenate([s.shifted_points() for s in chain])[None]
+        cov = np.concatenate([s.point_cov for s in chain])[None]
+        lin = filt.geometry.vehicle_lin(pts, cov)
+        mask = np.ones(z.shape[:2], dtype=bool)
+        mean, post, _, _ = gauss_newton(chain[0].guess_now()[None], np.eye(3)[None] * 100.0**2,
+                                        z, mask, lin, iterations=5)
+        est = mean[0] if self.config.refine else chain[0].guess_now()
+        h, _, S = lin(est[None, None])
+        r = wrap_residual(z - h[:, 0])[0]  # (K, 3)
+        chi2 = np.einsum("ki,kij,kj->k", r, np.linalg.inv(S[0, 0]), r)
+        std = _largest_std(post[0])
+        # the solution must not hinge on one mapped point: the std without each one's paths
+        used = np.concatenate([np.asarray(k) for k in key])
+        if np.isfinite(self.config.max_std_m):
+            for point in np.unique(used):
+                keep = (used != point)[None]
+                if keep.any():
+                    _, post_l, _, _ = gauss_newton(est[None], np.eye(3)[None] * 100.0**2, z,
+                                                   keep, lin, iterations=1)
+                    std = max(std, _largest_std(post_l[0]))
+        return Hypothesis(-0.5 * float(np.sum(np.minimum(chi2, OUTLIER_CHI2))), est,
+                          tuple(key), float(sol.residual_rms), std)
+
+    def decide(self, filt, snaps: list[Snapshot]) -> np.ndarray | None:
+        """The wake-up estimate (x, y, b) now from the stored snapshots, or None (wait): the
+        best hypothesis (over :meth:`candidates` of the first snapshot) must beat the best
+        *different* one by a log-likelihood ratio of at least ``margin``, its first CWLS must
+        pass ``max_rms`` and its position std must be at most ``max_std_m``."""
+        scored: dict[tuple, Hypothesis] = {}
+        for a in self.candidates(filt, snaps[0].z):
+            hyp = self.score(filt, snaps, a)
+            if hyp is not None and (hyp.key not in scored or hyp.loglik > scored[hyp.key].loglik):
+                scored[hyp.key] = hyp
+        if not scored:
+            return None
+        ranked = sorted(scored.values(), key=lambda h: -h.loglik)
+        best = ranked[0]
+        if len(ranked) > 1 and best.loglik - ranked[1].loglik < self.config.margin:
+            return None
+        if best.cwls_rms > self.config.max_rms or best.std_m > self.config.max_std_m:
+            return None
+        return best.est
+
     def follow(self, filt, z: np.ndarray, guess: np.ndarray) -> RadioFix | None:
         """Associate a later snapshot by gating against the first one's solution (no decoding).
 
@@ -164,14 +310,7 @@ class RadioPositioner:
         """
         geo = filt.geometry
         points = self.mapped_points(filt)
-        ant = np.array([guess[0], guess[1], geo.antenna_height_m])
-        hz, _ = predict_measurement(points - ant, jacobian=False)
-        hz[:, 0] += guess[2]
-        noise = geo.noise
-        spread = np.array([1.0 + noise.sigma_toa_m, noise.sigma_azimuth_rad + 0.05,
-                           noise.sigma_polar_rad + 0.05])  # the guess is ~1 m off
-        r = wrap_residual(z[:, None, :] - hz[None, :, :]) / spread
-        cost = np.sum(r * r, axis=-1)  # (P, L)
+        cost = self._gate_cost(filt, z, guess)  # (P, L)
         rows, cols = linear_sum_assignment(cost)
         if len(rows) < len(z) or np.any(cost[rows, cols] > 25.0 * 3):
             return None
@@ -249,8 +388,16 @@ class WakeupInitiator:
             snaps = self.pending.setdefault(vid, [])
             if not pos.add_snapshot(filt, snaps, z, cwls=True) or len(snaps) < cfg.snapshots:
                 continue
-            start = snaps[0].guess_now()
-            est = pos.refine(filt, start, snaps) if cfg.refine else start
+            if cfg.margin > 0:
+                est = pos.decide(filt, snaps)
+                if est is None:  # ambiguous or vague: wait for the next snapshot
+                    if len(snaps) >= WINDOW_FACTOR * cfg.snapshots:
+                        snaps.pop(0)  # keep the newest ones
+                    filt.stats["wakeup_refusals"] += 1
+                    continue
+            else:
+                start = snaps[0].guess_now()
+                est = pos.refine(filt, start, snaps) if cfg.refine else start
             del self.pending[vid]
             filt.bank.add([vid], pos.particles_around(est, filt.bank.n_particles, filt.rng)[None])
             woken.add(vid)
