@@ -87,6 +87,23 @@ class Metrics:
         return asdict(self)
 
 
+def _step_vehicle_keys(a: dict, b: dict):
+    """One int64 key per (step, vehicle) row of two tables, comparable across them.
+
+    Returns
+    -------
+    (key_a, key_b) : (Ra,), (Rb,) int64, step * n_names + vehicle code
+    (code_a, code_b) : the vehicle codes (index into the sorted union of the ids)
+    n_names : number of distinct vehicle ids (at least 1)
+    """
+    va, vb = np.asarray(a["vehicle"]).astype(str), np.asarray(b["vehicle"]).astype(str)
+    names, codes = np.unique(np.concatenate([va, vb]), return_inverse=True)
+    code_a, code_b = codes[: va.size], codes[va.size:]
+    n = max(names.size, 1)
+    return ((np.asarray(a["step"], np.int64) * n + code_a,
+             np.asarray(b["step"], np.int64) * n + code_b), (code_a, code_b), n)
+
+
 def match_estimates(truth: dict, est: dict) -> dict[str, np.ndarray]:
     """Join estimates to truth rows on (step, vehicle).
 
@@ -103,11 +120,7 @@ def match_estimates(truth: dict, est: dict) -> dict[str, np.ndarray]:
     t_step = np.asarray(truth["step"], dtype=np.int64)
     t_vehicle = np.asarray(truth["vehicle"]).astype(str)
     e_vehicle = np.asarray(est["vehicle"]).astype(str)
-    names, codes = np.unique(np.concatenate([t_vehicle, e_vehicle]), return_inverse=True)
-    t_code, e_code = codes[: t_vehicle.size], codes[t_vehicle.size:]
-    n_names = max(names.size, 1)
-    t_key = t_step * n_names + t_code
-    e_key = np.asarray(est["step"], dtype=np.int64) * n_names + e_code
+    (t_key, e_key), (t_code, _), n_names = _step_vehicle_keys(truth, est)
     order = np.argsort(e_key, kind="stable")
     e_sorted = e_key[order]
     dup = np.flatnonzero(e_sorted[1:] == e_sorted[:-1])
@@ -195,12 +208,7 @@ def path_coverage(truth: dict, paths: dict, station_ids: tuple[str, ...]
     covered : (R,) bool, at least one detected traced path (false alarms do not count)
     by_station : {id: (R,) bool}, at least one detected traced path from that base station
     """
-    t_vehicle = np.asarray(truth["vehicle"]).astype(str)
-    p_vehicle = np.asarray(paths["vehicle"]).astype(str)
-    names, codes = np.unique(np.concatenate([t_vehicle, p_vehicle]), return_inverse=True)
-    n = max(names.size, 1)
-    t_key = np.asarray(truth["step"], np.int64) * n + codes[:t_vehicle.size]
-    p_key = np.asarray(paths["step"], np.int64) * n + codes[t_vehicle.size:]
+    (t_key, p_key), _, _ = _step_vehicle_keys(truth, paths)
     real = (np.asarray(paths["detected"]) == 1) & (np.asarray(paths["kind"]).astype(str) != "clutter")
     station = (np.asarray(paths["base_station"]).astype(str) if "base_station" in paths
                else np.full(p_key.size, station_ids[0]))
