@@ -525,6 +525,11 @@ class WorldMeasurements:
         """
         return self.z[self.odometry_row == row]
 
+    def stations_of(self, row: int) -> np.ndarray:
+        """(P_v,) int64, the base station of each measurement of one vehicle (the rows of
+        :meth:`of_vehicle`, in the same order)."""
+        return self.base_station[self.odometry_row == row]
+
 
 @dataclass(frozen=True, eq=False)
 class StepInput:

@@ -179,20 +179,14 @@ def test_estimators_with_several_stations(multi_run, tmp_path, capsys):
     assert est.steps > 0
     metrics = evaluate(run_dir, tmp_path / "dr")
     assert metrics.vehicles > 0
-    # coop-slam and channel-slam take any number of stations; their CVTs name theirs
-    for method in ("coop-slam", "channel-slam"):
+    # every radio estimator takes any number of stations; their CVTs name theirs
+    for method in ("coop-slam", "channel-slam", "tcse"):
         est = estimate(run_dir, tmp_path / method, method=method)
         assert est.steps > 0
         metrics = evaluate(run_dir, tmp_path / method)
         assert metrics.vehicles > 0 and np.isfinite(metrics.position_error_m.median)
         cvts = read_map_json(tmp_path / method)["cvts"]
         assert all(c["base_station"] in ("west", "east") for c in cvts)  # "far": clutter only
-    # tcse still takes one
-    code = cli.main(["estimate", str(run_dir), "--method", "tcse", "--out",
-                     str(tmp_path / "tcse")])
-    err = capsys.readouterr().err
-    assert code == 2 and "Traceback" not in err
-    assert "'tcse' takes one base station" in err and "west, east, far" in err
 
 
 def _write_csv_run(root, measurements: str, stations: str):

@@ -297,10 +297,7 @@ def test_several_base_stations(tmp_path):
     np.testing.assert_array_equal(info.station_index(["north", "bs0", "north"]), [1, 0, 1])
     with pytest.raises(RunFormatError, match=r"col: unknown base station 'south' at data row 1"):
         info.station_index(["bs0", "south"], "col")
-    with pytest.raises(ConfigError, match=r"'tcse' takes one base station; the run "
-                                          r"lists 2 \(bs0, north\)"):  # tcse takes one (yet)
-        make_estimator("tcse", info, np.random.default_rng(0))
-    for method in ("dead-reckoning", "coop-slam", "channel-slam"):
+    for method in ("dead-reckoning", "coop-slam", "channel-slam", "tcse"):
         make_estimator(method, info, np.random.default_rng(0))
     write_scenario_toml(tmp_path / "w", info)
     assert tomllib.loads((tmp_path / "w" / "scenario.toml").read_text()) == {

@@ -24,7 +24,8 @@ def fake_filter(cvts: np.ndarray):
     return SimpleNamespace(
         geometry=RadioGeometry(info),
         cvts=SimpleNamespace(mean=cvts, cov=np.tile(np.eye(3) * 1e-4, (len(cvts), 1, 1)),
-                             n_obs=np.full(len(cvts), 1000)))
+                             n_obs=np.full(len(cvts), 1000),
+                             station=np.zeros(len(cvts), dtype=np.int64)))
 
 
 def measure(points: np.ndarray, rx: np.ndarray, bias: float) -> np.ndarray:
@@ -121,3 +122,51 @@ def test_vague_solution_waits():
     loose = positioner(filt, margin=3.0)
     est = loose.decide(filt, snaps)
     assert est is not None and np.hypot(*(est[:2] - rx[:2])) < 0.5
+
+
+def _relock_world(margin):
+    """Two correctly tracked GNSS newcomers on a map that is symmetric under a 30 m shift:
+    each one's paths are exactly the other's, so the relock's decoding is right for one and
+    wrong for the other (whichever way the tie goes)."""
+    from collections import Counter
+
+    from tcse_sumo.contract import MeasurementStep, OdometryStep, StepInput
+    from tcse_sumo.estimation.filter.state import VehicleBank
+    from tcse_sumo.estimation.tcse.config import RelockConfig
+    from tcse_sumo.estimation.tcse.wakeup import RelockCheck
+
+    shift = np.array([30.0, 0.0, 0.0])
+    first = np.array([BS, [6.0, 14.0, 8.0], [-9.0, -12.0, 8.0]])
+    filt = fake_filter(np.concatenate([first[1:], first + shift]))
+    filt.info = SimpleNamespace(slot_s=0.1)
+    filt.rng = np.random.default_rng(5)
+    filt.stats = Counter()
+    filt.bank = VehicleBank(200)
+    truth = {"a": np.array([4.0, 2.0, 1.3]), "b": np.array([34.0, 2.0, 1.3])}
+    for vid, state in truth.items():
+        filt.bank.add([vid], (state + 0.05 * filt.rng.standard_normal((200, 3)))[None])
+    pos = RadioPositioner(WakeupConfig(min_paths=3), NoiseConfig().sigma_clock_m)
+    check = RelockCheck(RelockConfig(margin=margin), pos)
+    for k in range(pos.config.snapshots):
+        now = {v: s + np.r_[1.0 * k, 0.0, 0.0] for v, s in truth.items()}
+        z = np.concatenate([measure(first, np.r_[now["a"][:2], HEIGHT], 1.3),
+                            measure(first + shift, np.r_[now["b"][:2], HEIGHT], 1.3)])
+        odo = OdometryStep(np.array(["a", "b"], dtype=object), np.full(2, 10.0), np.zeros(2),
+                           np.full((2, 2), np.nan))
+        meas = MeasurementStep(np.array(["a"] * 3 + ["b"] * 3, dtype=object), z[:, 0], z[:, 1],
+                               z[:, 2])
+        for r, v in enumerate(filt.bank.ids):  # the filter tracks them right (dead on)
+            filt.bank.x[r, :, :2] = now[v][:2] + 0.05 * filt.rng.standard_normal((200, 2))
+        check.check(StepInput(k, 0.1 * k, odo, meas), filt)
+    means = filt.bank.estimate(np.arange(2))
+    errors = [np.hypot(*(means[r, :2] - now[v][:2])) for r, v in enumerate(filt.bank.ids)]
+    return filt.stats, errors
+
+
+def test_relock_never_moves_a_vehicle_whose_filter_is_right():
+    stats, errors = _relock_world(margin=3.0)
+    assert stats["relock_checks"] == 2
+    assert stats["relocks"] == 0 and max(errors) < 0.5
+    # without the margin the same check moves one of the two 30 m away (the test can fail)
+    stats, errors = _relock_world(margin=0.0)
+    assert stats["relocks"] == 1 and max(errors) > 20.0

@@ -16,18 +16,7 @@ import numpy as np
 from ..contract import SOURCES, RunInfo, StepInput
 from ..errors import ConfigError
 
-__all__ = ["SOURCES", "StepEstimate", "MapEstimate", "Estimator", "single_base_station"]
-
-
-def single_base_station(info: RunInfo, method: str) -> np.ndarray:
-    """(3,) float [m], the run's only base station, or a ConfigError naming the method when the
-    run lists several (the radio estimators of this version take one)."""
-    if info.base_station is None:
-        raise ConfigError(
-            f"method {method!r} takes one base station; the run lists "
-            f"{len(info.base_stations)} ({', '.join(info.station_ids)}). Use 'dead-reckoning', "
-            f"or a run with one base station")
-    return np.asarray(info.base_station, dtype=float)
+__all__ = ["SOURCES", "StepEstimate", "MapEstimate", "Estimator"]
 
 
 @dataclass(frozen=True)

@@ -119,15 +119,23 @@ class RelockConfig:
     geometrization (the wake-up's ``snapshots``) during their first ``window_steps``; if the
     filter's estimate is farther than ``gate_m`` (and 3 of its own std) from that map-based
     solution, the filter locked onto a wrong solution from a bad fix and its particles restart
-    around the radio solution."""
+    around the radio solution.
+
+    ``margin``: the radio solution must also explain the check's paths better than the
+    filter's own estimate does, by this log-likelihood ratio (each estimate scored on all the
+    snapshots' paths, associated from it; :meth:`~.wakeup.RadioPositioner.explain`), so that
+    a decoding that fits as well as the filter (a symmetric map) never moves a vehicle whose
+    filter is right. 0: off."""
 
     enabled: bool = True
     gate_m: float = 3.0
     window_steps: int = 30
+    margin: float = 0.0
 
     def __post_init__(self) -> None:
         check_positive(self, "gate_m")
         check_min_int(self, 0, "window_steps")
+        check_nonnegative(self, "margin")
 
 
 @dataclass(frozen=True)

@@ -46,15 +46,18 @@ class ReflectorMap:
     Parameters
     ----------
     config : TcseConfig (its mapping, feedback, initiation and deletion tables)
-    bs : (3,) float [m], the base station
+    stations : (S, 3) float [m], the base stations (``RunInfo.base_stations`` order); a
+        reflector is one plane for all of them, and the CVT of base station s linked to it
+        has the image of s about the plane (eq. 4)
     p_d : detection probability (eq. 20)
     offset_scale : sigma_d / sigma_theta [m/rad] of the run's noise (FTRL scaling, Table I)
     rng : the estimator's generator (the sampling strategy)
     """
 
-    def __init__(self, config: TcseConfig, bs: np.ndarray, p_d: float, offset_scale: float,
-                 rng: np.random.Generator) -> None:
-        self.config, self.bs, self.p_d, self.rng = config, bs, p_d, rng
+    def __init__(self, config: TcseConfig, stations: np.ndarray, p_d: float,
+                 offset_scale: float, rng: np.random.Generator) -> None:
+        self.config, self.p_d, self.rng = config, p_d, rng
+        self.stations = np.asarray(stations, dtype=float).reshape(-1, 3)
         self.offset_scale = offset_scale
         self.reflectors: list[Reflector] = []
         self.rho: dict[int, int] = {}  # CVT id -> reflector index (the rho_n of eq. 22)
@@ -66,6 +69,15 @@ class ReflectorMap:
 
     def _changed(self) -> None:
         self._version += 1
+
+    def images(self) -> np.ndarray:
+        """(S, L, 3) float [m]: every base station's image about every reflector (eq. 4)."""
+        return image_points(self.reflectors, self.stations)
+
+    def cvt_images(self, cvts: CvtMap, rows: np.ndarray, refl: np.ndarray) -> np.ndarray:
+        """(K, 3) float [m]: the image points of reflectors ``refl`` (K,) for the base stations
+        of CVT rows ``rows`` (K,)."""
+        return self.images()[cvts.station[rows], refl]
 
     def view(self, cvts: CvtMap) -> MapView:
         """Reflector index, reliability and image point of every CVT row (cached until the
@@ -80,10 +92,10 @@ class ReflectorMap:
         if self.reflectors and has.any():
             dens = np.array([r.density_factor() for r in self.reflectors])
             count = np.array([r.count for r in self.reflectors])
-            pts = image_points(self.reflectors, self.bs)
             reliable[has] = (dens[refl[has]] >= 0.5) & (
                 count[refl[has]] >= self.config.mapping.min_elements)
-            images[reliable] = pts[refl[reliable]]
+            j = np.flatnonzero(reliable)
+            images[j] = self.cvt_images(cvts, j, refl[j])
         view = MapView(refl, reliable, images)
         self._view = (key, view)
         return view
@@ -126,7 +138,8 @@ class ReflectorMap:
             return
         l = refl[j]
         fb = self.config.feedback
-        p_r = reflective_probabilities([self.reflectors[i] for i in l], antenna, self.bs,
+        p_r = reflective_probabilities([self.reflectors[i] for i in l], antenna,
+                                       self.stations[cvts.station[j]],
                                        fb.edge_softness_m, fb.reflective_floor)
         live = np.array([self.reflectors[i].density_factor() > 0 for i in l])
         p_vis[:, 1 + j[live]] = p_r[:, live]
@@ -149,7 +162,9 @@ class ReflectorMap:
             if use.any():
                 rows = assoc.row[cv][use]
                 ant = filt.geometry.antenna(weighted_mean(filt.bank.x[rows], filt.bank.logw[rows]))
-                pts, th, ph = reflecting_elements(cvts.mean[target[cv][use]], ant, self.bs)
+                rows_c = target[cv][use]
+                pts, th, ph = reflecting_elements(cvts.mean[rows_c], ant,
+                                                  self.stations[cvts.station[rows_c]])
                 learn_many(self.reflectors, refl[use], pts, th, ph)  # eqs. (29)-(30)
                 self._changed()
                 filt.stats["elements"] += int(use.sum())
@@ -169,23 +184,28 @@ class ReflectorMap:
         rows, refl = rows[refl >= 0], refl[refl >= 0]
         if rows.size == 0:
             return
-        d2 = np.sum((image_points(self.reflectors, self.bs)[refl] - cvts.mean[rows]) ** 2, axis=1)
+        d2 = np.sum((self.cvt_images(cvts, rows, refl) - cvts.mean[rows]) ** 2, axis=1)
         a = self.config.feedback.image_point_misfit_rate
         for l, v in zip(refl.tolist(), d2.tolist()):
             r = self.reflectors[l]
             r.misfit_m2 = v if np.isnan(r.misfit_m2) else (1 - a) * r.misfit_m2 + a * v
 
     def _associate_reflectors(self, filt, prediction: Prediction, assoc: Association) -> None:
-        """Reflector-CVT association by BP (Sec. III-B, eqs. 17-22); new reflectors."""
+        """Reflector-CVT association by BP (Sec. III-B, eqs. 17-22); new reflectors.
+
+        A reflector is one plane for every base station: it is associated with at most one
+        CVT *of each base station* (eq. 22 per station), that CVT compared with the image of
+        its own station."""
         cfg, cvts = self.config, filt.cvts
         mature = np.flatnonzero((cvts.n_obs >= cfg.mapping.reflector_min_observations)
                                 & (cvts.mean[:, 2] > 0.0))  # below ground: ground-type, rho=0
         if mature.size == 0:
             return
         merge_m = cfg.deletion.merge_distance_m
+        station = cvts.station[mature]
         if self.reflectors:
-            images = image_points(self.reflectors, self.bs)  # R_l (eq. 4)
-            d2 = np.sum((cvts.mean[mature][:, None] - images[None]) ** 2, axis=-1)
+            images = self.images()[station]  # (C, L, 3): R_l (eq. 4) of each CVT's station
+            d2 = np.sum((cvts.mean[mature][:, None] - images) ** 2, axis=-1)
             var = cfg.mapping.reflector_sigma_m**2 + np.trace(
                 cvts.cov[mature], axis1=1, axis2=2)[:, None] / 3
             # xi(gamma_l = n) of eqs. (18)-(19): Gaussian similarity of the CVT and the image
@@ -195,21 +215,27 @@ class ReflectorMap:
             if cfg.feedback.reflective_probability:
                 eta0 = self._no_reflector_belief(filt, prediction, mature,
                                                  np.argmax(beta, axis=1), assoc)
-            prob, _ = bp_association(beta, eta0)  # (L, C + 1), eq. (21)
-            best = most_probable_association(prob)  # eq. (22), one CVT per reflector
-            self.rho = {int(cvts.ids[mature[n - 1]]): l for l, n in enumerate(best) if n > 0}
+            rho: dict[int, int] = {}
+            for s in np.unique(station):
+                k = np.flatnonzero(station == s)
+                prob, _ = bp_association(beta[k], eta0[k])  # (L, C_s + 1), eq. (21)
+                best = most_probable_association(prob)  # eq. (22), one CVT per reflector
+                rho.update({int(cvts.ids[mature[k[n - 1]]]): l
+                            for l, n in enumerate(best) if n > 0})
+            self.rho = rho
         self._merge_reflectors(merge_m)
-        images = image_points(self.reflectors, self.bs)
+        images = self.images()
         for n in mature:
             cid = int(cvts.ids[n])
             if cid in self.rho:
                 continue
-            near = np.linalg.norm(images - cvts.mean[n], axis=1) if len(images) else []
+            s = int(cvts.station[n])
+            near = np.linalg.norm(images[s] - cvts.mean[n], axis=1) if self.reflectors else []
             if len(near) and near.min() < merge_m:
                 continue  # its reflector exists (taken by a closer CVT): no duplicate
             # a mature CVT that no reflector explains: a new reflector
-            self.reflectors.append(Reflector.from_cvt(cvts.mean[n], self.bs, cfg.mapping,
-                                                      self.offset_scale))
+            self.reflectors.append(Reflector.from_cvt(cvts.mean[n], self.stations[s],
+                                                      cfg.mapping, self.offset_scale, station=s))
             self.rho[cid] = len(self.reflectors) - 1
             filt.stats["reflectors"] += 1
 
@@ -233,31 +259,41 @@ class ReflectorMap:
             return out
         k, rows = k[seen], assoc.row[obs][seen]
         fb = self.config.feedback
-        p_r = reflective_probabilities(self.reflectors, filt.geometry.antenna(prediction.mean[rows]),
-                                       self.bs, fb.edge_softness_m, fb.reflective_floor
-                                       )[np.arange(len(k)), candidate[k]]  # eq. (34)
+        antenna = filt.geometry.antenna(prediction.mean[rows])
+        station = filt.cvts.station[mature[k]]
+        p_r = np.empty(len(k))
+        for s in np.unique(station):  # eq. (34), with the image of each CVT's base station
+            m = np.flatnonzero(station == s)
+            p_r[m] = reflective_probabilities(self.reflectors, antenna[m], self.stations[s],
+                                              fb.edge_softness_m, fb.reflective_floor
+                                              )[np.arange(m.size), candidate[k[m]]]
         p_o = np.bincount(k, weights=1.0 - self.p_d * p_r, minlength=len(mature))
         count = np.bincount(k, minlength=len(mature))
         has = count > 0
         out[has] = np.maximum(p_o[has] / count[has], 0.01)
         return out
 
+    def _reference_image(self, i: int, of: int) -> np.ndarray:
+        """The image of reflector ``i``'s own base station about reflector ``of``'s plane."""
+        return self.reflectors[of].image_point(self.stations[self.reflectors[i].station])
+
     def _merge_reflectors(self, distance_m: float) -> None:
-        """Reflectors whose image points converged within ``distance_m`` are one surface:
-        keep the one with more elements (CVT links to the other move to it)."""
+        """Reflectors whose image points (of the first one's base station) converged within
+        ``distance_m`` are one surface: keep the one with more elements (CVT links to the
+        other move to it)."""
         i = 0
         while i < len(self.reflectors):
-            img = self.reflectors[i].image_point(self.bs)
+            img = self._reference_image(i, i)
             j = i + 1
             while j < len(self.reflectors):
-                if np.linalg.norm(self.reflectors[j].image_point(self.bs) - img) < distance_m:
+                if np.linalg.norm(self._reference_image(i, j) - img) < distance_m:
                     keep, drop = (i, j) if self.reflectors[i].count >= self.reflectors[j].count else (j, i)
                     self.reflectors[keep].count += self.reflectors[drop].count
                     self.reflectors[i] = self.reflectors[keep]
                     del self.reflectors[j]
                     self.rho = {c: (i if l in (i, j) else (l - 1 if l > j else l))
                                 for c, l in self.rho.items()}
-                    img = self.reflectors[i].image_point(self.bs)
+                    img = self._reference_image(i, i)
                 else:
                     j += 1
             i += 1
@@ -280,6 +316,6 @@ class ReflectorMap:
         """``map.json`` surface entries of the reflectors that learned from any element."""
         return [{"id": f"reflector{l}", "normal": [float(v) for v in r.normal],
                  "offset": r.offset, "edge": [[float(v) for v in p] for p in r.edge],
-                 "image_point": [float(v) for v in r.image_point(self.bs)],
+                 "image_point": [float(v) for v in r.image_point(self.stations[r.station])],
                  "elements": int(r.count)}
                 for l, r in enumerate(self.reflectors) if r.count > 0]

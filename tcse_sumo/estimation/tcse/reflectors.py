@@ -108,7 +108,8 @@ def reflecting_elements(cvt: np.ndarray, vehicle: np.ndarray, bs: np.ndarray):
 
     Parameters
     ----------
-    cvt : (A, 3) VT positions; vehicle : (A, 3) antenna positions; bs : (3,) base station
+    cvt : (A, 3) VT positions; vehicle : (A, 3) antenna positions; bs : (3,) or (A, 3), the
+        base station (of each path)
 
     Returns
     -------
@@ -116,9 +117,10 @@ def reflecting_elements(cvt: np.ndarray, vehicle: np.ndarray, bs: np.ndarray):
         kappa^-1(x_bs - r_n) (pointing from the image to the base station, i.e. to the
         reflecting side)
     """
-    n = bs[None] - cvt
+    bs = np.broadcast_to(bs, cvt.shape)
+    n = bs - cvt
     n = n / np.linalg.norm(n, axis=1, keepdims=True)
-    mid = 0.5 * (bs[None] + cvt)
+    mid = 0.5 * (bs + cvt)
     d = vehicle - cvt
     denom = np.einsum("ij,ij->i", d, n)
     t = np.einsum("ij,ij->i", mid - cvt, n) / np.where(np.abs(denom) > 1e-9, denom, np.nan)
@@ -151,14 +153,25 @@ def point_in_polygon_2d(pt: np.ndarray, poly: np.ndarray) -> np.ndarray:
 
 
 def image_points(reflectors: list, bs: np.ndarray) -> np.ndarray:
-    """(L, 3): the image points R_l of eq. (4) of several reflectors at once (the base station
-    mirrored about each plane); same values as :meth:`Reflector.image_point`, one pass."""
+    """The image points R_l of eq. (4) of several reflectors at once (each base station
+    mirrored about each plane); same values as :meth:`Reflector.image_point`, one pass.
+
+    Parameters
+    ----------
+    reflectors : list of Reflector (L)
+    bs : (..., 3) float [m], base stations: (3,) one, (S, 3) several
+
+    Returns
+    -------
+    (..., L, 3) float [m]: (L, 3) for one base station, (S, L, 3) for several
+    """
+    bs = np.asarray(bs, dtype=float)
     if not reflectors:
-        return np.zeros((0, 3))
+        return np.zeros(bs.shape[:-1] + (0, 3))
     w = np.array([r.w for r in reflectors])
     n = plane_normal(w[:, 0], w[:, 1])
     anchor = np.array([r.anchor for r in reflectors])
-    return reflect_points(bs, n, w[:, 2] - np.einsum("ld,ld->l", n, anchor))
+    return reflect_points(bs[..., None, :], n, w[:, 2] - np.einsum("ld,ld->l", n, anchor))
 
 
 def reflective_probabilities(reflectors: list, antenna: np.ndarray, bs: np.ndarray,
@@ -171,7 +184,8 @@ def reflective_probabilities(reflectors: list, antenna: np.ndarray, bs: np.ndarr
 
     Parameters
     ----------
-    reflectors : list of Reflector (L); antenna : (Q, 3) [m]; bs : (3,) [m]
+    reflectors : list of Reflector (L); antenna : (Q, 3) [m]; bs : (3,) or (L, 3) [m], the
+        base station (whose image each reflector's path comes from)
     softness_m : > 0: the 0/1 inside test of eq. (33) is 1 inside the edge polygon and
         exp(-d^2 / (2 s^2)) at a distance d outside it (s this scale [m]), so reflections just
         outside a learned edge (a vehicle in another lane than those that drew it) are not
@@ -195,7 +209,8 @@ def reflective_probabilities(reflectors: list, antenna: np.ndarray, bs: np.ndarr
     u = np.array([b[1] for b in basis])
     v = np.array([b[2] for b in basis])
     off = np.array([r.offset for r in refl])
-    img = np.array([r.image_point(bs) for r in refl])
+    bs = np.broadcast_to(np.asarray(bs, dtype=float), (l, 3))
+    img = np.array([r.image_point(bs[i]) for r, i in zip(refl, live)])
     v_max = max(len(r.edge) for r in refl)  # pad by repeating the last vertex (no crossing)
     edge = np.array([np.concatenate([r.edge, np.repeat(r.edge[-1:], v_max - len(r.edge), 0)])
                      for r in refl])  # (L', V, 3)
@@ -243,6 +258,9 @@ class Reflector:
     offset_scale : sigma_d / sigma_theta [m/rad] (sets lambda_ref and the default offset rate)
     misfit_m2 : running mean squared distance [m^2] between the image point and the mean of
         the CVT it explains (kept by the estimator; NaN until first measured)
+    station : int, the base station (index) whose CVT founded the reflector: the plane is one
+        surface for every base station; this one's image point is its reference (merges,
+        ``map.json``)
     """
 
     w: np.ndarray
@@ -261,6 +279,7 @@ class Reflector:
     _pending: list = field(default_factory=list)
     _n_pending: int = 0
     misfit_m2: float = float("nan")
+    station: int = 0
 
     @property
     def points(self) -> np.ndarray:
@@ -303,7 +322,7 @@ class Reflector:
 
     @classmethod
     def from_cvt(cls, cvt: np.ndarray, bs: np.ndarray, config: MappingConfig,
-                 offset_scale: float) -> "Reflector":
+                 offset_scale: float, station: int = 0) -> "Reflector":
         """Start from the perpendicular bisector of the base station and the CVT, anchored at
         their midpoint (on the facade): the plane's offset and its FTRL steps are measured from
         there, so that they do not depend on where the frame's origin is (the paper's n.x + d
@@ -311,7 +330,8 @@ class Reflector:
         swing of the plane far from the origin)."""
         n = (bs - cvt) / np.linalg.norm(bs - cvt)
         w = np.array([np.arctan2(n[1], n[0]), np.arccos(np.clip(n[2], -1, 1)), 0.0])
-        return cls(w=w, config=config, offset_scale=offset_scale, anchor=0.5 * (bs + cvt))
+        return cls(w=w, config=config, offset_scale=offset_scale, anchor=0.5 * (bs + cvt),
+                   station=station)
 
     @property
     def normal(self) -> np.ndarray:

@@ -18,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 
 from ...contract import RunInfo, StepInput
-from ..base import Estimator, MapEstimate, StepEstimate, single_base_station
+from ..base import Estimator, MapEstimate, StepEstimate
 from ..filter.associator import MemoryVisibility, cvt_moments
 from ..filter.coop_slam import CoopSlamFilter
 from .config import TcseConfig
@@ -38,7 +38,6 @@ class Tcse(Estimator):
     def __init__(self, info: RunInfo, rng: np.random.Generator,
                  config: TcseConfig | None = None) -> None:
         super().__init__(info, rng)
-        bs = single_base_station(info, self.name)
         cfg = self.config = config or TcseConfig()
         noise = info.noise
         a, fb = cfg.association, cfg.feedback
@@ -47,7 +46,7 @@ class Tcse(Estimator):
         self.map: ReflectorMap | None = None
         if cfg.mapping.enabled:
             offset_scale = noise.sigma_toa_m / max(np.deg2rad(noise.sigma_aoa_deg), 1e-6)
-            self.map = ReflectorMap(cfg, bs,
+            self.map = ReflectorMap(cfg, info.station_positions,
                                     info.clutter.detection_probability, offset_scale, rng)
             if fb.reflective_probability:
                 visibility = ReflectiveVisibility(visibility, self.map)

@@ -33,7 +33,7 @@ from ..particles import weighted_mean_cov
 from .config import RelockConfig, WakeupConfig
 from .geometrization import WakeupResult, cwls_position, viterbi_decode
 
-__all__ = ["Snapshot", "RadioFix", "Hypothesis", "RadioPositioner", "WakeupInitiator", "RelockCheck"]
+__all__ = ["Snapshot", "RadioFix", "MappedPoints", "Hypothesis", "RadioPositioner", "WakeupInitiator", "RelockCheck"]
 
 #: std of the relative-geometry mismatch of the Viterbi emission (eq. 37) [m]: it scales
 #: every log-emission alike, so the decoded assignment does not depend on it (it was an option,
@@ -55,6 +55,7 @@ class Snapshot:
     Attributes
     ----------
     z : (P, 3) float, [toa_m, azimuth_world_rad, polar_rad]
+    station : (P,) int, the base station of each path
     points : (P, 3) float [m], the mapped point (base station or CVT) each path decoded to
     point_cov : (P, 3, 3) float [m^2], their covariances
     start : (3,) float, the snapshot's own solution (x m, y m, b m) at its time
@@ -63,6 +64,7 @@ class Snapshot:
     """
 
     z: np.ndarray
+    station: np.ndarray
     points: np.ndarray
     point_cov: np.ndarray
     start: np.ndarray
@@ -86,10 +88,42 @@ class RadioFix:
     points: np.ndarray
     point_cov: np.ndarray
 
-    def snapshot(self, z: np.ndarray) -> Snapshot:
+    def snapshot(self, z: np.ndarray, station: np.ndarray | None = None) -> Snapshot:
         sol = self.solution
-        return Snapshot(z, self.points, self.point_cov,
+        return Snapshot(z, _stations(z, station), self.points, self.point_cov,
                         np.array([sol.position[0], sol.position[1], sol.bias_m]), np.zeros(2))
+
+
+def _stations(z: np.ndarray, station: np.ndarray | None) -> np.ndarray:
+    """(P,) int, the base station of each path of ``z`` (P, 3) (None: all the first)."""
+    return (np.zeros(len(z), dtype=np.int64) if station is None
+            else np.asarray(station, dtype=np.int64).reshape(len(z)))
+
+
+@dataclass(frozen=True)
+class MappedPoints:
+    """The points a vehicle's paths may decode to: the base stations it hears and the mature
+    CVTs of those base stations.
+
+    Attributes
+    ----------
+    points : (L, 3) float [m], the base stations first, then the CVTs
+    cov : (L, 3, 3) float [m^2], their covariances (0 for the base stations)
+    station : (L,) int, the base station of each point (a CVT is the image of one)
+    """
+
+    points: np.ndarray
+    cov: np.ndarray
+    station: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.points)
+
+    def allowed(self, station: np.ndarray) -> np.ndarray | None:
+        """(P, L) bool, the points each path of base stations ``station`` (P,) may decode to
+        (those of its own base station), or None when every path may take every point."""
+        ok = np.asarray(station)[:, None] == self.station[None, :]
+        return None if ok.all() else ok
 
 
 def carry_snapshots(stored: dict[str, list[Snapshot]], odo: OdometryStep, slot_s: float
@@ -133,8 +167,19 @@ class Hypothesis:
     std_m: float
 
 
+#: cost of an impossible (path, point) pair in the optimal one-to-one assignments (a path
+#: of one base station and a point of another)
+IMPOSSIBLE = 1e12
+
+
 class RadioPositioner:
-    """Positions one vehicle against the mapped points of a filter (see the module doc)."""
+    """Positions one vehicle against the mapped points of a filter (see the module doc).
+
+    With several base stations each path decodes to its own base station or to one of that
+    station's CVTs; the clock bias is one for all (the network is synchronised), so the ToA
+    differences between the base stations' LoS paths are TDoA equations like any other
+    (eqs. 44-45).
+    """
 
     def __init__(self, config: WakeupConfig, sigma_clock_m: float) -> None:
         self.config = config
@@ -144,20 +189,31 @@ class RadioPositioner:
     def _mapped(self, filt) -> np.ndarray:
         return np.flatnonzero(filt.cvts.n_obs >= self.config.min_observations)
 
+    def mapped(self, filt, stations=None) -> MappedPoints:
+        """The base stations ``stations`` (indices; None: all) and their CVTs mature enough
+        to decode against."""
+        geo = filt.geometry
+        heard = (np.arange(len(geo.stations)) if stations is None
+                 else np.unique(np.asarray(stations, dtype=np.int64)))
+        rows = self._mapped(filt)
+        if len(heard) < len(geo.stations):
+            rows = rows[np.isin(filt.cvts.station[rows], heard)]
+        cov = np.zeros((len(heard) + len(rows), 3, 3))
+        cov[len(heard):] = filt.cvts.cov[rows]
+        return MappedPoints(np.concatenate([geo.stations[heard], filt.cvts.mean[rows]]), cov,
+                            np.concatenate([heard, filt.cvts.station[rows]]))
+
     def mapped_points(self, filt) -> np.ndarray:
-        """(L, 3): the base station and the CVTs mature enough to decode against."""
-        return np.concatenate([filt.geometry.bs[None], filt.cvts.mean[self._mapped(filt)]])
+        """(L, 3): the base stations and the CVTs mature enough to decode against."""
+        return self.mapped(filt).points
 
     def map_ready(self, filt) -> bool:
-        return len(self.mapped_points(filt)) >= self.config.min_points
+        return len(self.mapped(filt)) >= self.config.min_points
 
-    def _point_cov(self, filt, idx: np.ndarray) -> np.ndarray:
-        tcov = np.zeros((len(idx), 3, 3))
-        tcov[idx > 0] = filt.cvts.cov[self._mapped(filt)[idx[idx > 0] - 1]]
-        return tcov
-
-    def decode(self, filt, z: np.ndarray, cwls: bool = True) -> RadioFix | None:
-        """Viterbi decoding and CWLS for one snapshot (P, 3) (world azimuth).
+    def decode(self, filt, z: np.ndarray, cwls: bool = True, station: np.ndarray | None = None
+               ) -> RadioFix | None:
+        """Viterbi decoding and CWLS for one snapshot (P, 3) (world azimuth) of paths from
+        base stations ``station`` (P,) (None: all from the first).
 
         With ``cwls=False`` the position is the mean of the paths recast (eq. 2) from their
         decoded points with the decoded grid bias, a start for :meth:`refine` only (no CWLS,
@@ -165,14 +221,18 @@ class RadioPositioner:
         None when the decoding is inconsistent.
         """
         cfg, geo = self.config, filt.geometry
-        points = self.mapped_points(filt)
-        decoded = viterbi_decode(z, points, VITERBI_SIGMA_M, self.bias_grid)
-        if len(set(decoded.assignment.tolist())) < len(z):
+        station = _stations(z, station)
+        mp = self.mapped(filt, station)
+        if len(mp) < 3:
+            return None
+        decoded = viterbi_decode(z, mp.points, VITERBI_SIGMA_M, self.bias_grid,
+                                 allowed=mp.allowed(station))
+        if not np.isfinite(decoded.log_prob) or len(set(decoded.assignment.tolist())) < len(z):
             return None  # two paths decoded to one point: not a consistent geometry
         if cwls:
             order = np.argsort(z[:, 0], kind="stable")  # the shortest path is the reference
             try:
-                sol = cwls_position(z[order], points[decoded.assignment[order]], geo.noise,
+                sol = cwls_position(z[order], mp.points[decoded.assignment[order]], geo.noise,
                                     antenna_height_m=geo.antenna_height_m)
             except GeometryError:
                 return None
@@ -181,38 +241,50 @@ class RadioPositioner:
         else:  # r = VT_p - kappa(d_p - b, theta_p, phi_p) for each path (eq. 2 inverted)
             u = np.stack([np.cos(z[:, 1]) * np.sin(z[:, 2]), np.sin(z[:, 1]) * np.sin(z[:, 2]),
                           np.cos(z[:, 2])], axis=1)
-            pos = np.mean(points[decoded.assignment] - (z[:, :1] - decoded.bias_m) * u, axis=0)
+            pos = np.mean(mp.points[decoded.assignment] - (z[:, :1] - decoded.bias_m) * u,
+                          axis=0)
             sol = WakeupResult(np.array([pos[0], pos[1], geo.antenna_height_m]), decoded.bias_m,
                                0.0, 0, 0.0)
         idx = decoded.assignment
-        return RadioFix(sol, points[idx], self._point_cov(filt, idx))
+        return RadioFix(sol, mp.points[idx], mp.cov[idx])
 
-    def _gate_cost(self, filt, z: np.ndarray, guess: np.ndarray) -> np.ndarray:
+    def _gate_cost(self, filt, mp: MappedPoints, z: np.ndarray, station: np.ndarray,
+                   guess: np.ndarray) -> np.ndarray:
         """(P, L) squared normalised distances of paths ``z`` to the mapped points' predicted
-        (ToA, azimuth, polar) from ``guess`` (x, y, b), with a spread for a guess ~1 m off."""
+        (ToA, azimuth, polar) from ``guess`` (x, y, b), with a spread for a guess ~1 m off;
+        :data:`IMPOSSIBLE` for a point of another base station."""
         geo = filt.geometry
-        points = self.mapped_points(filt)
         ant = np.array([guess[0], guess[1], geo.antenna_height_m])
-        hz, _ = predict_measurement(points - ant, jacobian=False)
+        hz, _ = predict_measurement(mp.points - ant, jacobian=False)
         hz[:, 0] += guess[2]
         noise = geo.noise
         spread = np.array([1.0 + noise.sigma_toa_m, noise.sigma_azimuth_rad + 0.05,
                            noise.sigma_polar_rad + 0.05])  # the guess is ~1 m off
         r = wrap_residual(z[:, None, :] - hz[None, :, :]) / spread
-        return np.sum(r * r, axis=-1)
+        cost = np.sum(r * r, axis=-1)
+        allowed = mp.allowed(station)
+        if allowed is not None:
+            cost[~allowed] = IMPOSSIBLE
+        return cost
 
-    def candidates(self, filt, z: np.ndarray) -> list[np.ndarray]:
-        """Assignments (P,) of snapshot ``z`` worth scoring: the Viterbi decoding and, for
-        every path, the best decoding that assigns that path another point (the best
-        assignments *different* from the first one, over the assignments and the bias grid);
-        assignments that use a point twice are left out."""
-        points = self.mapped_points(filt)
-        best = viterbi_decode(z, points, VITERBI_SIGMA_M, self.bias_grid)
-        out = [best.assignment]
+    def candidates(self, filt, z: np.ndarray, station: np.ndarray | None = None,
+                   mp: MappedPoints | None = None) -> list[np.ndarray]:
+        """Assignments (P,) of snapshot ``z`` (indices into ``mp``, by default the points of
+        the snapshot's base stations) worth scoring: the Viterbi decoding and, for every path,
+        the best decoding that assigns that path another point (the best assignments
+        *different* from the first one, over the assignments and the bias grid); assignments
+        that use a point twice are left out."""
+        station = _stations(z, station)
+        mp = mp if mp is not None else self.mapped(filt, station)
+        base = mp.allowed(station)
+        base = np.ones((len(z), len(mp)), dtype=bool) if base is None else base
+        best = viterbi_decode(z, mp.points, VITERBI_SIGMA_M, self.bias_grid,
+                              allowed=None if base.all() else base)
+        out = [best.assignment] if np.isfinite(best.log_prob) else []
         for p in range(len(z)):
-            allowed = np.ones((len(z), len(points)), dtype=bool)
+            allowed = base.copy()
             allowed[p, best.assignment[p]] = False
-            alt = viterbi_decode(z, points, VITERBI_SIGMA_M, self.bias_grid, allowed=allowed)
+            alt = viterbi_decode(z, mp.points, VITERBI_SIGMA_M, self.bias_grid, allowed=allowed)
             if np.isfinite(alt.log_prob):
                 out.append(alt.assignment)
         seen, unique = set(), []
@@ -223,56 +295,62 @@ class RadioPositioner:
                 unique.append(a)
         return unique
 
-    def score(self, filt, snaps: list[Snapshot], assignment: np.ndarray) -> Hypothesis | None:
+    def score(self, filt, snaps: list[Snapshot], assignment: np.ndarray,
+              mp: MappedPoints | None = None) -> Hypothesis | None:
         """One hypothesis scored on all the stored snapshots: the first snapshot's paths
-        assigned by ``assignment`` (CWLS), every later one associated from that solution
+        assigned by ``assignment`` (indices into ``mp``, by default the points of the
+        snapshots' base stations) (CWLS), every later one associated from that solution
         carried by the odometry, (x, y, b) now refined over all of them; each path's
         log-likelihood term is -chi^2 / 2 with the innovation covariance R + J P J^T (ToA
         with the bias, absolute world AoA, polar angle at the known antenna height),
         truncated at ``OUTLIER_CHI2`` (a path the hypothesis cannot explain). None when the
         first snapshot's CWLS fails."""
-        points = self.mapped_points(filt)
+        mp = mp if mp is not None else self.mapped(filt, np.concatenate([s.station for s in snaps]))
         first = snaps[0]
         z0 = first.z
         order = np.argsort(z0[:, 0], kind="stable")
         try:
-            sol = cwls_position(z0[order], points[assignment[order]], filt.geometry.noise,
+            sol = cwls_position(z0[order], mp.points[assignment[order]], filt.geometry.noise,
                                 antenna_height_m=filt.geometry.antenna_height_m)
         except GeometryError:
             return None
         if not np.isfinite(sol.residual_rms):
             return None
         start = np.array([sol.position[0], sol.position[1], sol.bias_m])
-        chain = [Snapshot(z0, points[assignment], self._point_cov(filt, assignment), start,
+        chain = [Snapshot(z0, first.station, mp.points[assignment], mp.cov[assignment], start,
                           first.offset_m.copy())]
         key = [tuple(assignment.tolist())]
+        usable = [np.ones(len(z0), dtype=bool)]
         for snap in snaps[1:]:
             guess = start + np.r_[first.offset_m - snap.offset_m, 0.0]
-            rows, cols = linear_sum_assignment(self._gate_cost(filt, snap.z, guess))
+            cost = self._gate_cost(filt, mp, snap.z, snap.station, guess)
+            rows, cols = linear_sum_assignment(cost)
             if len(rows) < len(snap.z):
                 return None
             idx = np.empty(len(snap.z), dtype=np.int64)
             idx[rows] = cols
-            chain.append(Snapshot(snap.z, points[idx], self._point_cov(filt, idx), guess,
+            chain.append(Snapshot(snap.z, snap.station, mp.points[idx], mp.cov[idx], guess,
                                   snap.offset_m.copy()))
             key.append(tuple(idx.tolist()))
+            usable.append(cost[np.arange(len(idx)), idx] < IMPOSSIBLE)
         z = np.concatenate([s.z for s in chain])[None]
         pts = np.concatenate([s.shifted_points() for s in chain])[None]
         cov = np.concatenate([s.point_cov for s in chain])[None]
         lin = filt.geometry.vehicle_lin(pts, cov)
-        mask = np.ones(z.shape[:2], dtype=bool)
+        mask = np.concatenate(usable)[None]  # paths left without a point of their station
         mean, post, _, _ = gauss_newton(chain[0].guess_now()[None], np.eye(3)[None] * 100.0**2,
                                         z, mask, lin, iterations=5)
         est = mean[0] if self.config.refine else chain[0].guess_now()
         h, _, S = lin(est[None, None])
         r = wrap_residual(z - h[:, 0])[0]  # (K, 3)
         chi2 = np.einsum("ki,kij,kj->k", r, np.linalg.inv(S[0, 0]), r)
+        chi2 = np.where(mask[0], chi2, OUTLIER_CHI2)
         std = _largest_std(post[0])
         # the solution must not hinge on one mapped point: the std without each one's paths
         used = np.concatenate([np.asarray(k) for k in key])
         if np.isfinite(self.config.max_std_m):
             for point in np.unique(used):
-                keep = (used != point)[None]
+                keep = ((used != point) & mask[0])[None]
                 if keep.any():
                     _, post_l, _, _ = gauss_newton(est[None], np.eye(3)[None] * 100.0**2, z,
                                                    keep, lin, iterations=1)
@@ -285,9 +363,10 @@ class RadioPositioner:
         best hypothesis (over :meth:`candidates` of the first snapshot) must beat the best
         *different* one by a log-likelihood ratio of at least ``margin``, its first CWLS must
         pass ``max_rms`` and its position std must be at most ``max_std_m``."""
+        mp = self.mapped(filt, np.concatenate([s.station for s in snaps]))
         scored: dict[tuple, Hypothesis] = {}
-        for a in self.candidates(filt, snaps[0].z):
-            hyp = self.score(filt, snaps, a)
+        for a in self.candidates(filt, snaps[0].z, snaps[0].station, mp):
+            hyp = self.score(filt, snaps, a, mp)
             if hyp is not None and (hyp.key not in scored or hyp.loglik > scored[hyp.key].loglik):
                 scored[hyp.key] = hyp
         if not scored:
@@ -300,17 +379,45 @@ class RadioPositioner:
             return None
         return best.est
 
-    def follow(self, filt, z: np.ndarray, guess: np.ndarray) -> RadioFix | None:
+    def explain(self, filt, snaps: list[Snapshot], est: np.ndarray) -> float:
+        """The truncated log-likelihood (as :meth:`score`) of all the stored snapshots' paths
+        at (x, y, b) ``est`` now, with no decoding and no refinement: each snapshot's paths
+        associated one to one with the mapped points from ``est`` carried back by the
+        odometry (how well a given estimate, e.g. the filter's, explains the paths)."""
+        mp = self.mapped(filt, np.concatenate([s.station for s in snaps]))
+        chain, usable = [], []
+        for snap in snaps:
+            then = est - np.r_[snap.offset_m, 0.0]
+            cost = self._gate_cost(filt, mp, snap.z, snap.station, then)
+            rows, cols = linear_sum_assignment(cost)
+            idx = np.zeros(len(snap.z), dtype=np.int64)
+            ok = np.zeros(len(snap.z), dtype=bool)
+            idx[rows], ok[rows] = cols, cost[rows, cols] < IMPOSSIBLE
+            chain.append(Snapshot(snap.z, snap.station, mp.points[idx], mp.cov[idx], then,
+                                  snap.offset_m.copy()))
+            usable.append(ok)
+        z = np.concatenate([s.z for s in chain])[None]
+        lin = filt.geometry.vehicle_lin(np.concatenate([s.shifted_points() for s in chain])[None],
+                                        np.concatenate([s.point_cov for s in chain])[None])
+        h, _, S = lin(np.asarray(est, dtype=float)[None, None])
+        r = wrap_residual(z - h[:, 0])[0]
+        chi2 = np.einsum("ki,kij,kj->k", r, np.linalg.inv(S[0, 0]), r)
+        chi2 = np.where(np.concatenate(usable), chi2, OUTLIER_CHI2)
+        return -0.5 * float(np.sum(np.minimum(chi2, OUTLIER_CHI2)))
+
+    def follow(self, filt, z: np.ndarray, guess: np.ndarray,
+               station: np.ndarray | None = None) -> RadioFix | None:
         """Associate a later snapshot by gating against the first one's solution (no decoding).
 
         ``guess`` is (x, y, b) now (the first solution moved by the odometry); each path takes
-        the mapped point whose predicted (ToA, azimuth, polar) is closest in Mahalanobis
-        distance (an optimal one-to-one assignment). None if a path is farther than 5 sigma
-        from every point.
+        the mapped point of its base station whose predicted (ToA, azimuth, polar) is closest
+        in Mahalanobis distance (an optimal one-to-one assignment). None if a path is farther
+        than 5 sigma from every point.
         """
         geo = filt.geometry
-        points = self.mapped_points(filt)
-        cost = self._gate_cost(filt, z, guess)  # (P, L)
+        station = _stations(z, station)
+        mp = self.mapped(filt, station)
+        cost = self._gate_cost(filt, mp, z, station, guess)  # (P, L)
         rows, cols = linear_sum_assignment(cost)
         if len(rows) < len(z) or np.any(cost[rows, cols] > 25.0 * 3):
             return None
@@ -318,16 +425,17 @@ class RadioPositioner:
         idx[rows] = cols
         sol = WakeupResult(np.array([guess[0], guess[1], geo.antenna_height_m]), float(guess[2]),
                            0.0, 0, 0.0)
-        return RadioFix(sol, points[idx], self._point_cov(filt, idx))
+        return RadioFix(sol, mp.points[idx], mp.cov[idx])
 
-    def add_snapshot(self, filt, snaps: list[Snapshot], z: np.ndarray, cwls: bool) -> bool:
-        """Decode (the first) or follow (later ones) snapshot ``z`` into ``snaps``; False when
-        it does not decode."""
-        fix = (self.follow(filt, z, snaps[0].guess_now()) if snaps
-               else self.decode(filt, z, cwls=cwls))
+    def add_snapshot(self, filt, snaps: list[Snapshot], z: np.ndarray, cwls: bool,
+                     station: np.ndarray | None = None) -> bool:
+        """Decode (the first) or follow (later ones) snapshot ``z`` of paths from base stations
+        ``station`` into ``snaps``; False when it does not decode."""
+        fix = (self.follow(filt, z, snaps[0].guess_now(), station) if snaps
+               else self.decode(filt, z, cwls=cwls, station=station))
         if fix is None:
             return False
-        snaps.append(fix.snapshot(z))
+        snaps.append(fix.snapshot(z, station))
         return True
 
     def refine(self, filt, start: np.ndarray, snapshots: list[Snapshot]) -> np.ndarray:
@@ -380,13 +488,14 @@ class WakeupInitiator:
             return woken
         world = inp.world_measurements()
         for i in waiting:
-            z = world.of_vehicle(i)
+            z, station = world.of_vehicle(i), world.stations_of(i)
             if len(z) < cfg.min_paths:
                 continue  # too few usable paths: wait
             filt.stats["wakeup_attempts"] += 1
             vid = odo.vehicles[i]
             snaps = self.pending.setdefault(vid, [])
-            if not pos.add_snapshot(filt, snaps, z, cwls=True) or len(snaps) < cfg.snapshots:
+            if (not pos.add_snapshot(filt, snaps, z, cwls=True, station=station)
+                    or len(snaps) < cfg.snapshots):
                 continue
             if cfg.margin > 0:
                 est = pos.decide(filt, snaps)
@@ -436,12 +545,13 @@ class RelockCheck:
                 self.checked.add(vid)
                 self.checks.pop(vid, None)
                 continue
-            z = world.of_vehicle(odo_row[vid])
+            z, station = world.of_vehicle(odo_row[vid]), world.stations_of(odo_row[vid])
             if len(z) < pos.config.min_paths:
                 continue
             snaps = self.checks.setdefault(vid, [])
             # the first snapshot: Viterbi only; the ML refinement below replaces CWLS
-            if not pos.add_snapshot(filt, snaps, z, cwls=False) or len(snaps) < pos.config.snapshots:
+            if (not pos.add_snapshot(filt, snaps, z, cwls=False, station=station)
+                    or len(snaps) < pos.config.snapshots):
                 continue
             est = pos.refine(filt, snaps[0].guess_now(), snaps)
             del self.checks[vid]
@@ -453,5 +563,9 @@ class RelockCheck:
             std = np.sqrt(max(np.linalg.eigvalsh(cov[:2, :2])[-1], 0.0))
             if np.hypot(*(est[:2] - mean[:2])) <= max(cfg.gate_m, 3.0 * std):
                 continue
+            if (cfg.margin > 0 and pos.explain(filt, snaps, est)
+                    - pos.explain(filt, snaps, mean) < cfg.margin):
+                filt.stats["relock_refusals"] += 1
+                continue  # the filter's estimate explains the paths as well: keep it
             bank.reset(r, pos.particles_around(est, bank.n_particles, filt.rng))
             filt.stats["relocks"] += 1
