@@ -335,7 +335,7 @@ def test_no_reflector_belief_of_eq_20(paper_config, tmp_path):
     fb = FeedbackConfig(reflective_probability=True, edge_softness_m=1.0)
     est = _tcse_after_60s(paper_config, tmp_path, TcseConfig(feedback=fb))
     filt, rmap = est.filter, est.map
-    h, bs, p_d = filt.geometry.antenna_height_m, rmap.bs, rmap.p_d
+    h, bs, p_d = filt.geometry.antenna_height_m, rmap.stations[0], rmap.p_d
 
     def p_r(refl, ant):  # eq. (34) with the feedback's soft edges, as the map uses it
         return reflective_probabilities([refl], ant, bs, fb.edge_softness_m,

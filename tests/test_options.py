@@ -110,6 +110,7 @@ NON_DEFAULT = {
     "relock.enabled": False,
     "relock.gate_m": 100.0,  # suppresses the run's relock (0.2 m acted only at one step phase)
     "relock.window_steps": 0,
+    "relock.margin": 1e6,  # refuses every relock of the run
 }
 
 #: options whose effect only shows together with another one (option: its companions)
