@@ -271,3 +271,30 @@ def test_coverage_aware_evaluation(multi_run, tmp_path, caplog):
     assert 0 < covered.count <= metrics.position_error_m.count
     shares = sim.to_dict()["coverage"]
     assert radio["covered_share"] == pytest.approx(1.0 - shares["0"])
+
+
+def test_tcse_shares_a_mapped_facade_across_stations(multi_config, tmp_path):
+    """tcse on two base stations with ``mapping.share_across_stations``: facades mapped from
+    one station's paths start the other station's CVTs (and that changes the run)."""
+    from tcse_sumo.estimation import make_estimator
+    from tcse_sumo.configtools import nest_dotted
+
+    run_dir = tmp_path / "run"
+    simulate(multi_config, run_dir, seconds=30.0, seed=3)
+    run = load_run(run_dir)
+    steps = list(run.iter_steps())
+    fast = {"n_vehicle_particles": 40, "n_cvt_particles": 40, "deletion.mature_observations": 20,
+            "mapping.reflector_min_observations": 40, "mapping.h_scale": 10.0,
+            "mapping.edge_every_steps": 10}
+
+    def run_tcse(share):
+        est = make_estimator("tcse", run.info, np.random.default_rng(5),
+                             nest_dotted({**fast, "mapping.share_across_stations": share}))
+        out = [est.step(inp) for inp in steps]
+        return np.concatenate([np.c_[o.x, o.y] for o in out]), est.filter.stats, est.finish()
+
+    xy_off, stats_off, _ = run_tcse(False)
+    xy_on, stats_on, final = run_tcse(True)
+    assert stats_off["cvts_shared"] == 0 and stats_on["cvts_shared"] > 0
+    assert not np.array_equal(xy_off, xy_on, equal_nan=True)
+    assert {c["base_station"] for c in final.cvts} == {"west", "east"}

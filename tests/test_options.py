@@ -111,7 +111,12 @@ NON_DEFAULT = {
     "relock.gate_m": 100.0,  # suppresses the run's relock (0.2 m acted only at one step phase)
     "relock.window_steps": 0,
     "relock.margin": 1e6,  # refuses every relock of the run
+    "mapping.share_across_stations": True,
 }
+
+#: options that act only with several base stations (the option run has one): exercised in
+#: tests/test_base_stations.py::test_tcse_shares_a_mapped_facade_across_stations
+SEVERAL_STATIONS = {"mapping.share_across_stations"}
 
 #: options whose effect only shows together with another one (option: its companions)
 NEEDS = {
@@ -234,6 +239,8 @@ def _differs(a, b) -> bool:
 @pytest.mark.parametrize("name", sorted(NON_DEFAULT))
 def test_every_option_changes_the_run(option_run, base_runs, name):
     # the shared tables are the same filter's in both methods: exercised through coop-slam
+    if name in SEVERAL_STATIONS:
+        pytest.skip("acts only with several base stations (tests/test_base_stations.py)")
     method = "tcse" if name.startswith(TCSE_ONLY) else "coop-slam"
     base = {k: v for k, v in BASE.items() if method == "tcse" or not k.startswith(TCSE_ONLY)}
     reference = base_runs[method]

@@ -123,3 +123,38 @@ def test_paths_decode_only_to_their_own_station():
     assert pos.add_snapshot(filt, snaps, z, cwls=True, station=np.zeros(3, dtype=np.int64))
     fix = pos.follow(filt, z, snaps[0].guess_now(), np.zeros(3, dtype=np.int64))
     np.testing.assert_allclose(fix.points, np.concatenate([STATIONS[:1], a_cvts]))
+
+
+def test_a_facade_mapped_from_one_station_gives_the_others_cvts():
+    """``mapping.share_across_stations``: a reliable reflector learned from station a's CVT,
+    observed by a vehicle that also hears station b's LoS, starts b's CVT at b's image point,
+    linked to the same reflector; it keeps the link while it matures."""
+    from tcse_sumo.estimation.filter.associator import BASE_STATION, Association
+    from tcse_sumo.estimation.tcse.reflectors import MappingConfig
+
+    cfg = TcseConfig(mapping=MappingConfig(share_across_stations=True))
+    rng = np.random.default_rng(4)
+    cvts = CvtMap(50)
+    cvts.add(image(STATIONS[0]) + 0.01 * rng.standard_normal((50, 3)), 0, None, 1000, station=0)
+    filt = SimpleNamespace(cvts=cvts, stats=Counter())
+    refl_map = ReflectorMap(cfg, STATIONS, 1.0, 10.0, rng)
+    refl_map._associate_reflectors(filt, None, None)
+    refl = refl_map.reflectors[0]
+    refl.count, refl._density = 5000, 1.0  # a reliable reflector (f_D >= 0.5)
+    refl_map._changed()
+    assert refl_map.view(cvts).reliable.tolist() == [True]
+    # vehicle row 0 observes a's CVT (row 0) and hears both stations' LoS
+    assoc = Association(np.array([0, 0, 0]), np.zeros((3, 3)),
+                        np.array([0, BASE_STATION, BASE_STATION]), np.ones(3),
+                        np.array([0, 0, 1]))
+    refl_map._share_across_stations(filt, assoc, 7)
+    assert len(cvts) == 2 and cvts.station.tolist() == [0, 1]
+    np.testing.assert_allclose(cvts.mean[1], image(STATIONS[1]), atol=0.2)
+    assert refl_map.rho[int(cvts.ids[1])] == 0 and filt.stats["cvts_shared"] == 1
+    refl_map._changed()
+    np.testing.assert_allclose(refl_map.view(cvts).images[1], refl_map.images()[1, 0])
+    np.testing.assert_allclose(refl_map.images()[1, 0], image(STATIONS[1]), atol=0.05)
+    refl_map._share_across_stations(filt, assoc, 8)  # b has its CVT now: nothing new
+    assert len(cvts) == 2
+    refl_map._associate_reflectors(filt, None, None)  # young, but the link is kept
+    assert refl_map.rho[int(cvts.ids[1])] == 0

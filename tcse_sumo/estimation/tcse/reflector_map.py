@@ -61,6 +61,7 @@ class ReflectorMap:
         self.offset_scale = offset_scale
         self.reflectors: list[Reflector] = []
         self.rho: dict[int, int] = {}  # CVT id -> reflector index (the rho_n of eq. 22)
+        self.spawned: set[int] = set()  # CVTs started from a reflector for another station
         self._version = 0  # bumped whenever reflectors, their planes, edges or rho change
         self._view: tuple | None = None  # ((version, CVT ids as bytes), MapView)
         self._moments: tuple | None = None  # (key, the VT view's means and covariances)
@@ -153,6 +154,8 @@ class ReflectorMap:
         target = assoc.target
         if prediction.every(cfg.initiation.every_steps):
             self._associate_reflectors(filt, prediction, assoc)
+            if cfg.mapping.share_across_stations and len(self.stations) > 1:
+                self._share_across_stations(filt, assoc, prediction.step)
             self._changed()  # rho, merged and new reflectors
         # reflecting elements of this step's paths (Sec. IV-A), per reflector
         cv = assoc.to_cvt
@@ -222,6 +225,17 @@ class ReflectorMap:
                 best = most_probable_association(prob)  # eq. (22), one CVT per reflector
                 rho.update({int(cvts.ids[mature[k[n - 1]]]): l
                             for l, n in enumerate(best) if n > 0})
+            # CVTs started from a reflector for another station keep their link until they
+            # are mature enough to be associated like any other
+            alive = set(cvts.ids.tolist())
+            self.spawned &= alive
+            taken = {(l, int(cvts.station[i])) for i, c in enumerate(cvts.ids.tolist())
+                     if (l := rho.get(c)) is not None}
+            mature_ids = set(cvts.ids[mature].tolist())
+            for c in sorted(self.spawned - mature_ids):
+                l, row = self.rho.get(c), int(np.searchsorted(cvts.ids, c))
+                if l is not None and (l, int(cvts.station[row])) not in taken:
+                    rho[c] = l
             self.rho = rho
         self._merge_reflectors(merge_m)
         images = self.images()
@@ -238,6 +252,42 @@ class ReflectorMap:
                                                       cfg.mapping, self.offset_scale, station=s))
             self.rho[cid] = len(self.reflectors) - 1
             filt.stats["reflectors"] += 1
+
+    def _share_across_stations(self, filt, assoc: Association, step: int) -> None:
+        """One facade, every base station (``mapping.share_across_stations``): new CVTs at the
+        image points of reliable reflectors for the stations that their observers hear and
+        that have no CVT of the reflector yet."""
+        cvts = filt.cvts
+        cv = assoc.to_cvt
+        if not cv.any():
+            return
+        view = self.view(cvts)
+        rel = view.reliable[assoc.target[cv]]
+        if not rel.any():
+            return
+        seen = set(zip(assoc.row[cv][rel].tolist(), view.reflector[assoc.target[cv]][rel].tolist()))
+        los = assoc.to_base_station
+        hears: dict[int, set[int]] = {}
+        for v, s in zip(assoc.row[los].tolist(), assoc.station[los].tolist()):
+            hears.setdefault(v, set()).add(s)
+        linked = {(l, int(cvts.station[i])) for i, c in enumerate(cvts.ids.tolist())
+                  if (l := self.rho.get(c)) is not None}
+        need = sorted({(l, s) for v, l in seen for s in hears.get(v, ()) if (l, s) not in linked})
+        if not need:
+            return
+        images = self.images()
+        merge_m, sigma = self.config.deletion.merge_distance_m, self.config.mapping.reflector_sigma_m
+        for l, s in need:
+            img = images[s, l]
+            mine = cvts.station == s
+            if mine.any() and np.min(np.linalg.norm(cvts.mean[mine] - img, axis=1)) < merge_m:
+                continue  # that station's CVT is there already: the association links it
+            cvts.add(img + sigma * self.rng.standard_normal((cvts.n_particles, 3)),
+                     step, None, 0, station=s)
+            cid = int(cvts.ids[-1])
+            self.rho[cid] = l
+            self.spawned.add(cid)
+            filt.stats["cvts_shared"] += 1
 
     def _no_reflector_belief(self, filt, prediction: Prediction, mature: np.ndarray,
                              candidate: np.ndarray, assoc: Association) -> np.ndarray:

@@ -58,6 +58,12 @@ class MappingConfig:
         criterion of eq. 32, whose literal form under-reaches in sectors spanning a corner)
     edge_every_steps : the edges (and the density factor) are re-estimated this often
     element_gate_m : reflecting elements farther than this from the current plane are ignored
+    share_across_stations : beyond the paper, with several base stations: a reliable
+        reflector (one facade) predicts the image of every base station; where a vehicle that
+        observes it through one station's CVT also hears another station's LoS and that
+        station has no CVT of the facade, one starts at the predicted image point, linked to
+        the reflector (so the other station's reflections off a mapped facade associate at
+        once instead of waiting for CVT establishment)
     """
 
     enabled: bool = True
@@ -74,6 +80,7 @@ class MappingConfig:
     edge_quantile: float = 0.98
     edge_every_steps: int = 50
     element_gate_m: float = 1.0
+    share_across_stations: bool = False
 
     def __post_init__(self) -> None:
         check_min_int(self, 0, "reflector_min_observations", "min_elements")
