@@ -17,6 +17,7 @@ import json
 import logging
 import time
 from collections import Counter
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -24,7 +25,7 @@ import numpy as np
 
 from .configtools import to_mapping
 from .errors import ConfigError, InputFileError
-from .estimation import Estimator, make_estimator
+from .estimation import Estimator, StepEstimate, make_estimator
 from .evaluation import (
     Metrics,
     compute_metrics,
@@ -213,8 +214,9 @@ class _EstimatorSink:
         (self.out_dir / MAP_HISTORY_FILE).unlink(missing_ok=True)
         self._seen: set[str] = set()
 
-    def __call__(self, inp) -> None:
-        self.writer.append(self.estimator.step(inp).columns())
+    def __call__(self, inp) -> StepEstimate:
+        est = self.estimator.step(inp)
+        self.writer.append(est.columns())
         self.steps += 1
         if self.map_every_steps:
             self._seen.update(inp.odometry.vehicles.tolist())
@@ -222,6 +224,7 @@ class _EstimatorSink:
                 snap = self.estimator.current_map()
                 append_map_snapshot(self.out_dir, inp.step, inp.time_s, len(self._seen),
                                     snap.cvts, snap.surfaces)
+        return est
 
     def close(self) -> None:
         self.writer.close()
@@ -239,6 +242,7 @@ def simulate(
     method: str | None = None,
     estimate_dir: str | Path | None = None,
     progress: bool = False,
+    gui_screenshots: Mapping[int, str | Path] | None = None,
 ) -> tuple[SimulationResult, EstimateResult | None]:
     """Co-simulate a scenario and write its run directory.
 
@@ -249,9 +253,11 @@ def simulate(
     seconds : simulated duration [s]; default ``config.scenario.duration_s``
     seed : master seed (SUMO ``--seed``, measurement noise, estimator); default the scenario's
     fmt : "parquet" or "csv"; default ``config.output.format``
-    gui : run sumo-gui over TraCI instead of libsumo
+    gui : run sumo-gui over TraCI instead of libsumo, with the live view of the estimates and
+        the map (:class:`~tcse_sumo.live.LiveView`; SUMO then steps in lockstep, one at a time)
     method : if given, run this estimator in lockstep and write its output to ``estimate_dir``
     progress : show a progress bar over steps
+    gui_screenshots : {step: PNG path}, screenshots of the live view (gui only)
 
     Returns
     -------
@@ -316,6 +322,12 @@ def simulate(
             config.sumo, config.time.slot_s, config.vehicles.antenna_height_m, seed, gui=gui,
             duration_s=seconds,
         ) as traffic:
+            live = None
+            if gui:
+                from .live import LiveView
+
+                live = LiveView(traffic.connection, info, gui_screenshots)
+                chunk_steps = 1  # draw every step while SUMO shows it
             finished = False
             while steps_done < n_steps and not finished:
                 # SUMO steps one at a time; tracing and measurement work on the whole chunk
@@ -332,10 +344,15 @@ def simulate(
                 t = timer.add("raytrace", t)
                 records = model.measure(chunk, paths)
                 t = timer.add("measurements", t)
-                if sink is not None:
-                    for inp in records.step_inputs():  # the estimator sees one step at a time
-                        sink(inp)
+                if sink is not None:  # the estimator sees one step at a time
+                    ests = [sink(inp) for inp in records.step_inputs()]
                     t = timer.add("estimator", t)
+                if live is not None:
+                    mapped = sink is not None and sink.estimator.has_map
+                    for k, st in enumerate(chunk):
+                        live.update(st, None if sink is None else ests[k],
+                                    sink.estimator.current_map() if mapped else None)
+                    t = timer.add("sumo", t)
                 tables.append(records)
                 timer.add("io", t)
                 steps_done += len(chunk)

@@ -71,6 +71,9 @@ _VAR_SPEED = 0x40
 _VAR_LENGTH = 0x44
 _VARS = (_VAR_POSITION, _VAR_ANGLE, _VAR_SPEED, _VAR_LENGTH)
 
+#: sumo-gui's window size (x,y pixels) unless ``extra_args`` give ``--window-size``
+_GUI_WINDOW = "1200,800"
+
 #: the TrafficSimulation currently owning libsumo (weak, so a forgotten one does not block)
 _libsumo_owner: weakref.ref | None = None
 _labels = itertools.count()
@@ -447,7 +450,8 @@ class TrafficSimulation:
         SUMO's begin and ``warmup_s`` must be multiples of it
     antenna_height_m : float [m], z of every returned position
     seed : int, SUMO's random seed (``--seed``); same seed => identical state sequence
-    gui : bool, run ``sumo-gui`` through traci (``--start --quit-on-end``) instead of libsumo
+    gui : bool, run ``sumo-gui`` through traci (``--start --quit-on-end --delay 0
+        --window-size 1200,800``, each unless ``extra_args`` set it) instead of libsumo
     end_s : float [s] or None, an absolute SUMO time: no state at ``time_s >= end_s`` is
         returned
     backend : ``"libsumo"``, ``"traci"`` or None (libsumo unless ``gui``); ``"traci"`` without
@@ -584,9 +588,13 @@ class TrafficSimulation:
         if not user_log:
             args += ["--error-log", str(self._messages.path)]
         # --no-warnings keeps SUMO's warnings off the terminal; the error log still gets them
-        own = [("--start", ("--start", "-S")), ("--quit-on-end", ("--quit-on-end", "-Q"))] if gui \
-            else [("--no-step-log", ("--no-step-log",)), ("--no-warnings", _OPT_NO_WARNINGS)]
-        args += [flag for flag, names in own if not _has_option(extra, names)]
+        # sumo-gui: no click to start or quit, no delay (the toolbar's Delay slows it down), a
+        # known window size (screenshots take the view's size)
+        own = [(("--start",), ("--start", "-S")), (("--quit-on-end",), ("--quit-on-end", "-Q")),
+               (("--delay", "0"), ("--delay", "-d")),
+               (("--window-size", _GUI_WINDOW), ("--window-size",))] if gui \
+            else [(("--no-step-log",), ("--no-step-log",)), (("--no-warnings",), _OPT_NO_WARNINGS)]
+        args += [a for flag, names in own if not _has_option(extra, names) for a in flag]
         args += extra
         self._describe = ", ".join(f"{role} {path}" for role, path in files)
 
