@@ -128,7 +128,8 @@ class LiveView:
     view : sumo-gui view id
     """
 
-    def __init__(self, conn: Any, info: RunInfo, screenshots: Mapping[int, str | Path] | None = None,
+    def __init__(self, conn: Any, info: RunInfo,
+                 screenshots: Mapping[int, str | Path] | None = None,
                  view: str = "View #0") -> None:
         self.conn = conn
         self.view = view

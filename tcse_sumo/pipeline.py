@@ -254,7 +254,8 @@ def simulate(
     seed : master seed (SUMO ``--seed``, measurement noise, estimator); default the scenario's
     fmt : "parquet" or "csv"; default ``config.output.format``
     gui : run sumo-gui over TraCI instead of libsumo, with the live view of the estimates and
-        the map (:class:`~tcse_sumo.live.LiveView`; SUMO then steps in lockstep, one at a time)
+        the map (:class:`~tcse_sumo.live.LiveView`); SUMO then steps one at a time (``[cosim]
+        chunk_steps = 1``, as recorded in the run's ``scenario.toml``)
     method : if given, run this estimator in lockstep and write its output to ``estimate_dir``
     progress : show a progress bar over steps
     gui_screenshots : {step: PNG path}, screenshots of the live view (gui only)
@@ -263,6 +264,11 @@ def simulate(
     -------
     (SimulationResult, EstimateResult or None)
     """
+    if gui and config.cosim.chunk_steps != 1:  # the live view draws each step as SUMO shows it
+        log.info("--gui: SUMO steps one at a time ([cosim] chunk_steps = 1, recorded in the run's "
+                 "scenario.toml; the noise draws differ from chunk_steps = %d)",
+                 config.cosim.chunk_steps)
+        config = dataclasses.replace(config, cosim=dataclasses.replace(config.cosim, chunk_steps=1))
     seconds = config.scenario.duration_s if seconds is None else float(seconds)
     if not seconds > 0:
         raise ConfigError(f"seconds must be > 0, got {seconds}")
@@ -327,7 +333,6 @@ def simulate(
                 from .live import LiveView
 
                 live = LiveView(traffic.connection, info, gui_screenshots)
-                chunk_steps = 1  # draw every step while SUMO shows it
             finished = False
             while steps_done < n_steps and not finished:
                 # SUMO steps one at a time; tracing and measurement work on the whole chunk
