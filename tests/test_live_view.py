@@ -309,3 +309,25 @@ def test_cli_run_gui(xdisplay, tmp_path, monkeypatch, capsys):
                      "--out", str(tmp_path / "run")])
     assert code == 0, capsys.readouterr().err
     assert (tmp_path / "run" / "estimate" / "metrics.json").is_file()
+
+
+@pytest.mark.parametrize("broken, said", [("no display", "sumo-gui needs a display"),
+                                          ("no sumo-gui", "binary 'sumo-gui' not found")])
+def test_cli_run_gui_that_cannot_start_is_one_line(broken, said, tmp_path, monkeypatch, capsys):
+    from tcse_sumo.traffic import binaries
+
+    if broken == "no display":
+        monkeypatch.delenv("DISPLAY", raising=False)
+        monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    else:  # an eclipse-sumo installation without the sumo-gui binary
+        (tmp_path / "sumo" / "bin").mkdir(parents=True)
+        monkeypatch.setenv("DISPLAY", ":0")
+        monkeypatch.setattr(binaries, "sumo_home", lambda: tmp_path / "sumo")
+        binaries.binary.cache_clear()
+        monkeypatch.setattr(binaries, "binary", binaries.binary.__wrapped__)
+    code = cli.main(["run", "paper_road", "--gui", "--seconds", "1", "--out",
+                     str(tmp_path / "run")])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert "Traceback" not in err and len(err.strip().splitlines()) == 1, err
+    assert said in err, err
