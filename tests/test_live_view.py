@@ -260,7 +260,9 @@ def gui_run(xdisplay, tmp_path_factory):
                                    estimate_dir=out / "estimate", gui=True,
                                    gui_screenshots={SHOT_STEP: shot})
     except SumoError as exc:
-        _cannot(f"sumo-gui does not run under Xvfb: {exc}")
+        if "could not load" not in str(exc):  # sumo-gui started: a failure of ours
+            raise
+        _cannot(f"sumo-gui does not start under Xvfb: {exc}")
     finally:
         mp.undo()
     return config, out, shot, sim
