@@ -122,9 +122,9 @@ class LiveView:
     ----------
     conn : the ``traci`` connection of the sumo-gui run (``TrafficSimulation.connection``)
     info : RunInfo, for the base stations
-    screenshots : {step: PNG path}, screenshots of the view taken at these steps, framed on the
-        vehicles and base stations (``traci.gui.screenshot``: SUMO writes the file while it
-        makes the next step, so the last step of a run cannot have one)
+    screenshots : {step: PNG path}, screenshots of the view taken at these steps, framed on
+        everything drawn (``traci.gui.screenshot``: SUMO writes the file while it makes the
+        next step, so the last step of a run cannot have one)
     view : sumo-gui view id
     """
 
