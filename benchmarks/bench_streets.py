@@ -11,7 +11,9 @@ compared on identical measurements and random streams. Per (layout, seed) and va
 reports the median error, the late median (rows after half the run), the p90, the mean
 clock-bias error, and the wake-up of newcomers without GNSS: the share woken within 2 s, the
 median latency, the quantiles of the error at the first wake-up and the share more than 3 m
-off. The summary gives, per variant, averages over the runs, pooled wake-up quantiles, and
+off; and how soon the geometry allows it: the share that measured 3 paths in one step within
+2 s of entry (the most a wake-up from 3 paths can reach) and the share woken within 2 s of
+that moment. The summary gives, per variant, averages over the runs, pooled wake-up quantiles, and
 against the first variant (the reference) the runs in which the late median is at most the
 reference's.
 
@@ -40,16 +42,38 @@ from tcse_sumo.scenario import load_scenario  # noqa: E402
 
 WAKE_WITHIN_S = 2.0
 WAKE_OFF_M = 3.0
+#: paths in one step that make a newcomer's position determinable at all (LoS and two mapped
+#: reflections); the benchmark reports how soon newcomers first have them
+READY_PATHS = 3
 
 
-def wakeups(errors: dict) -> dict:
-    """Newcomers without GNSS at entry: latency to the first ``wakeup`` row and its error."""
+def first_with_paths(run_dir: str, n: int = READY_PATHS) -> dict[str, float]:
+    """Vehicle id -> the first time [s] it measured at least ``n`` paths in one step."""
+    from tcse_sumo.rundir import MEASUREMENTS, read_table
+    from tcse_sumo.rundir.schema import MEASUREMENTS_STEM
+    table = read_table(os.path.join(run_dir, MEASUREMENTS_STEM), MEASUREMENTS)
+    veh = np.asarray(table["vehicle"]).astype(str)
+    step, t = np.asarray(table["step"]), np.asarray(table["time_s"], float)
+    keys, first, counts = np.unique(np.char.add(np.char.add(veh, "|"), step.astype(str)),
+                                    return_index=True, return_counts=True)
+    out: dict[str, float] = {}
+    for i in first[counts >= n]:
+        out[veh[i]] = min(out.get(veh[i], np.inf), t[i])
+    return out
+
+
+def wakeups(errors: dict, ready: dict[str, float] | None = None) -> dict:
+    """Newcomers without GNSS at entry: latency to the first ``wakeup`` row and its error.
+
+    With ``ready`` (vehicle -> first time with ``READY_PATHS`` paths) also the share that had
+    that many paths within 2 s of entry (the most the wake-up can reach with that rule) and
+    the share woken within 2 s of that time."""
     order = np.lexsort((errors["step"], errors["vehicle"]))
     veh, src = errors["vehicle"][order], errors["source"][order]
     t, err = errors["time_s"][order], errors["error_m"][order]
     starts = np.flatnonzero(np.r_[True, veh[1:] != veh[:-1]])
     ends = np.r_[starts[1:], veh.size]
-    lat, first_err = [], []
+    lat, first_err, ready_lat, after_ready = [], [], [], []
     for a, b in zip(starts, ends):
         if src[a] not in ("unknown", "wakeup"):
             continue
@@ -59,11 +83,20 @@ def wakeups(errors: dict) -> dict:
             first_err.append(err[a + woke[0]])
         else:
             lat.append(np.inf)
+        if ready is not None:
+            r = ready.get(str(veh[a]), np.inf) - t[a]
+            ready_lat.append(max(r, 0.0))
+            after_ready.append(lat[-1] - max(r, 0.0) if np.isfinite(r) else np.inf)
     lat = np.asarray(lat, float)
     first_err = np.asarray(first_err, float)
     out = {"newcomers": int(lat.size), "woken": int(np.isfinite(lat).sum())}
     if lat.size:
         out["share_within_2s"] = float(np.mean(lat <= WAKE_WITHIN_S + 1e-9))
+        if ready is not None:
+            out[f"share_{READY_PATHS}_paths_within_2s"] = float(
+                np.mean(np.asarray(ready_lat) <= WAKE_WITHIN_S + 1e-9))
+            out[f"share_within_2s_of_{READY_PATHS}_paths"] = float(
+                np.mean(np.asarray(after_ready) <= WAKE_WITHIN_S + 1e-9))
         out["latency_s_median"] = float(np.median(lat[np.isfinite(lat)])) if first_err.size \
             else float("nan")
     if first_err.size:
@@ -94,7 +127,7 @@ def estimate(job: tuple) -> dict:
             "covered_median_m": cov.median if cov else float("nan"),
             "clock_bias_mean_m": m.clock_bias_error_m.mean,
             "radio_coverage": (m.radio_coverage or {}).get("covered_share"),
-            "steps": res.steps, "wakeup": wakeups(errors)}
+            "steps": res.steps, "wakeup": wakeups(errors, first_with_paths(run_dir))}
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -171,9 +204,11 @@ def main(argv: list[str] | None = None) -> None:
                 v["late_median_m"] <= b["late_median_m"] + 1e-12 for v, b in zip(mine, base))),
             "wakeup_newcomers": int(sum(w["newcomers"] for w in wake)),
             "wakeup_woken": int(sum(w["woken"] for w in wake)),
-            "wakeup_share_within_2s": float(np.average(
-                [w["share_within_2s"] for w in wake], weights=[w["newcomers"] for w in wake]))
-            if wake else float("nan"),
+            **{f"wakeup_{key}": float(np.average(
+                [w[key] for w in wake], weights=[w["newcomers"] for w in wake]))
+               if wake else float("nan")
+               for key in ("share_within_2s", f"share_{READY_PATHS}_paths_within_2s",
+                           f"share_within_2s_of_{READY_PATHS}_paths")},
             "wakeup_error_m": {f"q{q}": float(np.percentile(errs, q)) for q in (50, 90, 99)}
             if errs.size else {},
             "wakeup_share_off_3m": float(np.mean(errs > WAKE_OFF_M)) if errs.size else float("nan"),
