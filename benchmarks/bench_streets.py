@@ -36,7 +36,7 @@ import numpy as np  # noqa: E402
 
 from bench_paired import parse_variant, pooled_quantiles  # noqa: E402
 from tcse_sumo import pipeline  # noqa: E402
-from tcse_sumo.evaluation import read_errors  # noqa: E402
+from tcse_sumo.evaluation import common_rows, read_errors  # noqa: E402
 from tcse_sumo.layouts import StreetRanges, sample_street, write_street  # noqa: E402
 from tcse_sumo.scenario import load_scenario  # noqa: E402
 
@@ -130,6 +130,21 @@ def estimate(job: tuple) -> dict:
             "steps": res.steps, "wakeup": wakeups(errors, first_with_paths(run_dir))}
 
 
+def add_common(run_dir: str, results: dict, seconds: float) -> None:
+    """Per variant, the error over the (step, vehicle) rows that every variant estimated
+    (``common_*``): a method that leaves newcomers unknown is not credited for skipping them."""
+    tables = [read_errors(f"{run_dir}-{name}") for name in results]
+    for name, table, mask in zip(results, tables, common_rows(tables)):
+        err = table["error_m"][mask]
+        late = table["time_s"][mask] > seconds / 2
+        results[name].update({
+            "common_rows": int(mask.sum()),
+            "common_median_m": float(np.median(err)) if err.size else float("nan"),
+            "common_late_median_m": float(np.median(err[late])) if late.any() else float("nan"),
+            "common_p90_m": float(np.percentile(err, 90)) if err.size else float("nan"),
+            "common_mean_m": float(np.mean(err)) if err.size else float("nan")})
+
+
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--layouts", type=int, default=20)
@@ -182,6 +197,8 @@ def main(argv: list[str] | None = None) -> None:
                          "variants": {name: results[k + j] for j, (name, _, _) in
                                       enumerate(variants)}})
             k += len(variants)
+    for row, (run, _, _, _) in zip(rows, sims):  # the same vehicle-steps for every variant
+        add_common(run, row["variants"], args.seconds)
     ref = variants[0][0]
     summary = {}
     for name, _, _ in variants:
@@ -199,9 +216,14 @@ def main(argv: list[str] | None = None) -> None:
             "runs": len(mine),
             **{f"avg_{key}": avg(key) for key in ("median_m", "late_median_m", "p90_m",
                                                   "mean_m", "clock_bias_mean_m",
-                                                  "covered_median_m")},
+                                                  "covered_median_m", "common_median_m",
+                                                  "common_late_median_m", "common_p90_m",
+                                                  "common_mean_m")},
             f"runs_late_median_at_most_{ref}": int(sum(
                 v["late_median_m"] <= b["late_median_m"] + 1e-12 for v, b in zip(mine, base))),
+            f"runs_common_late_median_at_most_{ref}": int(sum(
+                v["common_late_median_m"] <= b["common_late_median_m"] + 1e-12
+                for v, b in zip(mine, base))),
             "wakeup_newcomers": int(sum(w["newcomers"] for w in wake)),
             "wakeup_woken": int(sum(w["woken"] for w in wake)),
             **{f"wakeup_{key}": float(np.average(

@@ -366,3 +366,16 @@ def test_estimate_time_mismatch(hand_run, tmp_path):
     (hand_run / "odometry.csv").write_text(text.replace("3,0.3,car2", "3,0.4,car2"))
     with pytest.raises(RunFormatError, match=r"odometry.csv.*'time_s'.*data row 5"):
         estimate(hand_run, tmp_path / "est")
+
+
+def test_common_rows_keeps_the_vehicle_steps_every_method_estimated():
+    from tcse_sumo.evaluation import common_rows
+    a = {"step": np.array([0, 0, 1, 2]), "vehicle": np.array(["x", "y", "x", "x"], dtype=object),
+         "error_m": np.array([0.1, np.nan, 0.2, 0.3])}
+    b = {"step": np.array([2, 1, 0, 0]), "vehicle": np.array(["x", "x", "y", "x"], dtype=object),
+         "error_m": np.array([0.5, np.nan, 0.4, 0.6])}
+    ma, mb = common_rows([a, b])
+    assert ma.tolist() == [True, False, False, True]  # (0, x) and (2, x) in both
+    assert mb.tolist() == [True, False, False, True]
+    assert common_rows([a])[0].tolist() == [True, False, True, True]
+    assert common_rows([]) == []

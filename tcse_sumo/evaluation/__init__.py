@@ -5,6 +5,7 @@ from .metrics import (
     ERRORS,
     ErrorStats,
     Metrics,
+    common_rows,
     compute_metrics,
     path_coverage,
     match_estimates,
@@ -14,5 +15,5 @@ from .metrics import (
     write_metrics,
 )
 
-__all__ = ["gospa", "map_metrics", "plane_of_polygon", "ErrorStats", "Metrics", "compute_metrics", "path_coverage", "match_estimates",
+__all__ = ["gospa", "map_metrics", "plane_of_polygon", "ErrorStats", "Metrics", "common_rows", "compute_metrics", "path_coverage", "match_estimates",
            "write_metrics", "ERRORS", "write_errors", "read_errors", "summary_row"]

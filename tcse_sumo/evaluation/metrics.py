@@ -13,7 +13,7 @@ from ..rundir import TableWriter, read_table, resolve_table
 
 __all__ = [
     "ErrorStats", "Metrics", "match_estimates", "compute_metrics", "wakeup_summary", "write_metrics",
-    "ERRORS", "write_errors", "read_errors", "summary_row", "path_coverage",
+    "ERRORS", "write_errors", "read_errors", "summary_row", "path_coverage", "common_rows",
 ]
 
 
@@ -102,6 +102,34 @@ def _step_vehicle_keys(a: dict, b: dict):
     n = max(names.size, 1)
     return ((np.asarray(a["step"], np.int64) * n + code_a,
              np.asarray(b["step"], np.int64) * n + code_b), (code_a, code_b), n)
+
+
+def common_rows(tables: list[dict]) -> list[np.ndarray]:
+    """The (step, vehicle) rows that every one of several error tables estimated.
+
+    Methods that estimate different vehicle-steps (one leaves newcomers ``unknown``, another
+    wakes them up) are compared on the rows they all estimated.
+
+    Parameters
+    ----------
+    tables : error tables (``read_errors``), each with ``step``, ``vehicle``, ``error_m``
+
+    Returns
+    -------
+    one (R_i,) bool mask per table: its rows with a finite error whose (step, vehicle) has a
+    finite error in every table
+    """
+    if not tables:
+        return []
+    names = np.unique(np.concatenate([np.asarray(t["vehicle"]).astype(str) for t in tables]))
+    n = max(names.size, 1)
+    keys = [np.asarray(t["step"], np.int64) * n
+            + np.searchsorted(names, np.asarray(t["vehicle"]).astype(str)) for t in tables]
+    finite = [np.isfinite(np.asarray(t["error_m"], float)) for t in tables]
+    shared = keys[0][finite[0]]
+    for k, f in zip(keys[1:], finite[1:]):
+        shared = np.intersect1d(shared, k[f])
+    return [f & np.isin(k, shared) for k, f in zip(keys, finite)]
 
 
 def match_estimates(truth: dict, est: dict) -> dict[str, np.ndarray]:
