@@ -491,15 +491,11 @@ def _map_judge(run_dir: Path, info, paths: dict[str, np.ndarray] | None):
     """A function map document -> map metrics, or None when the run lacks the truth to judge."""
     if paths is None or not (run_dir / "truth" / "surfaces.json").is_file():
         return None
-    if info.base_station is None:  # the map metrics judge the maps of one base station (yet)
-        log.info("%s: several base stations: the map is not judged (map metrics take one)",
-                 run_dir)
-        return None
     sel = (paths["kind"] != "los") & (paths["kind"] != "clutter") & (paths["detected"] == 1)
     vts = np.unique(np.round(np.c_[paths["vt_x"], paths["vt_y"], paths["vt_z"]][sel], 6), axis=0)
     surfaces = read_surfaces_json(run_dir)
-    bs = np.asarray(info.base_station)
-    return lambda doc: map_metrics(doc, surfaces, vts, bs)
+    stations = np.asarray(info.station_positions)
+    return lambda doc: map_metrics(doc, surfaces, vts, stations)
 
 
 def run_scenario(

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import textwrap
 
 import numpy as np
@@ -187,6 +188,9 @@ def test_estimators_with_several_stations(multi_run, tmp_path, capsys):
         assert metrics.vehicles > 0 and np.isfinite(metrics.position_error_m.median)
         cvts = read_map_json(tmp_path / method)["cvts"]
         assert all(c["base_station"] in ("west", "east") for c in cvts)  # "far": clutter only
+        extra = json.loads((tmp_path / method / "metrics.json").read_text())["extra"]
+        if cvts:  # the map is judged with 3 stations
+            assert extra["map"]["cvt_gospa"]["gospa"] is not None
 
 
 def _write_csv_run(root, measurements: str, stations: str):

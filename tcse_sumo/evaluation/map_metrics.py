@@ -71,8 +71,11 @@ def map_metrics(map_doc: dict, surfaces: list[dict], true_vts: np.ndarray, bs: n
     ----------
     map_doc : ``map.json`` ({"cvts": [...], "surfaces": [...]})
     surfaces : ``truth/surfaces.json`` (id, polygon)
-    true_vts : (K, 3) the distinct true virtual transmitters of the detected paths (LoS excluded)
-    bs : (3,) base station
+    true_vts : (K, 3) the distinct true virtual transmitters of the detected paths (LoS
+        excluded; of every base station)
+    bs : (3,) the base station, or (S, 3) several: each estimated reflector is judged with the
+        image of the station nearest its edge's centre (the first one when it has no edge);
+        the CVT map against the true VTs of all of them
 
     Returns
     -------
@@ -81,24 +84,27 @@ def map_metrics(map_doc: dict, surfaces: list[dict], true_vts: np.ndarray, bs: n
     the distance of the true surface's centre from the estimated plane) and the GOSPA of the
     CVT map (c and p stated)
     """
+    stations = np.asarray(bs, dtype=float).reshape(-1, 3)
     truth = []
     for s in surfaces:
         poly = np.asarray(s["polygon"], dtype=float)
         n, d = plane_of_polygon(poly)
-        truth.append((s["id"], poly, n, d, reflect_points(bs, n, d)))
+        truth.append((s["id"], poly, n, d))
     reflectors = []
     for s in map_doc.get("surfaces", []):
         n = np.asarray(s["normal"], dtype=float)
         d = float(s["offset"])
-        img = reflect_points(bs, n, d)
+        edge = np.asarray(s.get("edge", []), dtype=float).reshape(-1, 3)
+        ref = stations[int(np.argmin(np.linalg.norm(stations - edge.mean(axis=0), axis=1)))
+                       if len(edge) else 0]
+        img = reflect_points(ref, n, d)
         if not truth:
             break
-        dist = [np.linalg.norm(img - t[4]) for t in truth]
+        dist = [np.linalg.norm(img - reflect_points(ref, t[2], t[3])) for t in truth]
         j = int(np.argmin(dist))
-        tid, poly, tn, td, timg = truth[j]
+        tid, poly, tn, td = truth[j]
         if n @ tn < 0:  # same orientation before comparing offsets
             tn, td = -tn, -td
-        edge = np.asarray(s.get("edge", []), dtype=float).reshape(-1, 3)
         reflectors.append({
             "id": s["id"], "surface": tid, "image_point_error_m": float(dist[j]),
             "normal_error_deg": float(np.degrees(np.arccos(np.clip(n @ tn, -1.0, 1.0)))),
