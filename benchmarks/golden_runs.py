@@ -33,6 +33,7 @@ import pyarrow.parquet as pq  # noqa: E402
 
 from tcse_sumo import pipeline  # noqa: E402
 from tcse_sumo.configtools import load_json  # noqa: E402
+from tcse_sumo.rundir.identity import array_digest as _digest  # noqa: E402  (the run identity's)
 from tcse_sumo.scenario import load_scenario, with_overrides  # noqa: E402
 
 ESTIMATOR_SEED = 7
@@ -45,18 +46,6 @@ CASES = [  # (name, simulated seconds, traffic seed, scenario overrides, methods
      ("coop-slam", "tcse")),
     ("seed3-wakeup", 300.0, 3, {"gnss.until_s": 150.0}, ("coop-slam", "tcse")),
 ]
-
-
-def _digest(arrays: dict[str, np.ndarray]) -> str:
-    h = hashlib.sha256()
-    for name in sorted(arrays):
-        a = np.asarray(arrays[name])
-        h.update(name.encode())
-        if a.dtype == object:
-            h.update("\x00".join(map(str, a.tolist())).encode())
-        else:
-            h.update(np.ascontiguousarray(a).tobytes())
-    return h.hexdigest()
 
 
 def _table(path: Path) -> dict[str, np.ndarray]:

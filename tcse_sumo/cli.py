@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import math
+import re
 import sys
 from pathlib import Path
 
@@ -21,7 +23,58 @@ def _point(text: str) -> tuple[float, float, float]:
         raise argparse.ArgumentTypeError(f"expected X,Y,Z (metres), got {text!r}") from None
     if len(values) != 3:
         raise argparse.ArgumentTypeError(f"expected 3 comma-separated numbers, got {text!r}")
+    if not all(math.isfinite(v) for v in values):
+        raise argparse.ArgumentTypeError(f"expected 3 finite numbers, got {text!r}")
     return values  # type: ignore[return-value]
+
+
+def _number(minimum: float, strict: bool):
+    """An argparse type: a finite float >= ``minimum`` (> when ``strict``)."""
+    sign = ">" if strict else ">="
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+        if not math.isfinite(value) or value < minimum or (strict and value == minimum):
+            raise argparse.ArgumentTypeError(
+                f"expected a finite number {sign} {minimum:g}, got {text!r}")
+        return value
+
+    return parse
+
+
+def _integer(minimum: int):
+    """An argparse type: an int >= ``minimum``."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected an integer >= {minimum}, got "
+                                             f"{text!r}") from None
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f"expected an integer >= {minimum}, got {value}")
+        return value
+
+    return parse
+
+
+_positive_int = _integer(1)
+_nonnegative_int = _integer(0)
+_positive = _number(0.0, strict=True)
+_nonnegative = _number(0.0, strict=False)
+
+#: a Dask scheduler address: PROTOCOL://HOST[:PORT]
+_SCHEDULER = re.compile(r"^[a-z][a-z0-9+]*://[^\s/:]+(:\d{1,5})?/?$")
+
+
+def _scheduler(text: str) -> str:
+    if not _SCHEDULER.match(text):
+        raise argparse.ArgumentTypeError(f"expected a scheduler address such as "
+                                         f"tcp://HOST:PORT, got {text!r}")
+    return text
 
 
 def _presets() -> list[str]:
@@ -36,81 +89,120 @@ def _methods() -> list[str]:
     return sorted(ESTIMATORS)
 
 
+class _Formatter(argparse.ArgumentDefaultsHelpFormatter):
+    """Every default shown (but not the ``None`` of an option that has no default)."""
+
+    def _get_help_string(self, action: argparse.Action) -> str:
+        if action.default is None or isinstance(action.default, bool) or action.default == []:
+            return action.help or ""
+        return super()._get_help_string(action)
+
+
 def build_parser() -> argparse.ArgumentParser:
+    # -v goes before or after the subcommand: every subparser takes it too (SUPPRESS keeps
+    # the main parser's count when the subcommand is not given one)
+    verbose = argparse.ArgumentParser(add_help=False)
+    verbose.add_argument("-v", "--verbose", action="count", default=argparse.SUPPRESS,
+                         help="more logging (-vv: debug); before or after the command")
     p = argparse.ArgumentParser(
-        prog="tcse-sumo",
+        prog="tcse-sumo", formatter_class=_Formatter,
         description="Team Channel-SLAM Evolution as a SUMO co-simulation.",
     )
-    p.add_argument("--version", action="version", version=f"tcse-sumo {__version__}")
-    p.add_argument("-v", "--verbose", action="count", default=0, help="more logging (-vv: debug)")
-    sub = p.add_subparsers(dest="command", required=True)
+    p.add_argument("--version", action="version", version=f"tcse-sumo {__version__}",
+                   help="print the version and exit")
+    p.add_argument("-v", "--verbose", action="count", default=0,
+                   help="more logging (-vv: debug); before or after the command")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND",
+                           help="one of the commands below; COMMAND --help for its options")
 
-    sub.add_parser("scenarios", help="list the shipped scenarios")
+    def command(name: str, text: str) -> argparse.ArgumentParser:
+        return sub.add_parser(name, help=text, description=text, parents=[verbose],
+                              formatter_class=_Formatter)
+
+    command("scenarios", "list the shipped scenarios")
+
+    def add_overwrite(sp: argparse.ArgumentParser) -> None:
+        sp.add_argument("--overwrite", action="store_true",
+                        help="replace the content of a non-empty --out (refused otherwise)")
 
     def add_sim_args(sp: argparse.ArgumentParser) -> None:
         sp.add_argument("scenario", help="scenario name (see `tcse-sumo scenarios`) or TOML file")
-        sp.add_argument("--seconds", type=float, default=None, help="simulated duration [s]")
+        sp.add_argument("--seconds", type=_positive, default=None,
+                        help="simulated duration [s] (default: the scenario's duration_s)")
         sp.add_argument("--out", type=Path, required=True, help="run directory to write")
-        sp.add_argument("--seed", type=int, default=None, help="master seed (SUMO, noise, estimator)")
-        sp.add_argument("--format", choices=("parquet", "csv"), default=None, help="table format")
+        add_overwrite(sp)
+        sp.add_argument("--seed", type=_nonnegative_int, default=None,
+                        help="master seed: SUMO, noise, estimator (default: the scenario's)")
+        sp.add_argument("--format", choices=("parquet", "csv"), default=None,
+                        help="table format (default: the scenario's [output] format)")
         sp.add_argument("--gui", action="store_true", help="watch in sumo-gui (TraCI)")
         sp.add_argument("--no-progress", action="store_true", help="no progress bar")
 
     def add_placement_args(sp: argparse.ArgumentParser) -> None:
-        sp.add_argument("--spacing", type=float, default=None,
+        sp.add_argument("--spacing", type=_positive, default=None,
                         help="minimum distance between stations [m] (default 150 without --count)")
         sp.add_argument("--count", type=_positive_int, default=None,
                         help="number of stations (k-means over the network) instead of --spacing")
-        sp.add_argument("--height", type=float, default=10.0, help="antenna height [m] (default 10)")
-        sp.add_argument("--clearance", type=float, default=2.0,
-                        help="minimum distance from any building [m] (default 2)")
-        sp.add_argument("--seed", type=int, default=1, help="seed of the placement (and traffic)")
+        sp.add_argument("--height", type=_positive, default=10.0, help="antenna height [m]")
+        sp.add_argument("--clearance", type=_nonnegative, default=2.0,
+                        help="minimum distance from any building [m]")
+        sp.add_argument("--seed", type=_nonnegative_int, default=1,
+                        help="seed of the placement (and traffic)")
 
-    sp = sub.add_parser("simulate", help="co-simulate a scenario and write a run directory")
+    def add_skip(sp: argparse.ArgumentParser) -> None:
+        sp.add_argument("--skip-vehicles", type=_nonnegative_int, default=0,
+                        help="exclude the first N vehicles from the metrics (convergence)")
+
+    def add_method(sp: argparse.ArgumentParser) -> None:
+        sp.add_argument("--method", default="dead-reckoning",
+                        help="estimator: " + ", ".join(_methods()))
+
+    add_sim_args(command("simulate", "co-simulate a scenario and write a run directory"))
+
+    sp = command("run", "simulate, estimate in lockstep and evaluate")
     add_sim_args(sp)
+    add_method(sp)
+    add_skip(sp)
 
-    sp = sub.add_parser("run", help="simulate, estimate in lockstep and evaluate")
-    add_sim_args(sp)
-    sp.add_argument("--method", default="dead-reckoning", help="estimator: " + ", ".join(_methods()))
-    sp.add_argument("--skip-vehicles", type=int, default=0,
-                    help="exclude the first N vehicles from the metrics (convergence)")
-
-    sp = sub.add_parser("estimate", help="run an estimator offline over a run directory")
-    sp.add_argument("run_dir", type=Path)
+    sp = command("estimate", "run an estimator offline over a run directory")
+    sp.add_argument("run_dir", type=Path, help="the run directory (from `simulate`)")
     sp.add_argument("--out", type=Path, required=True, help="estimator output directory")
-    sp.add_argument("--method", default="dead-reckoning", help="estimator: " + ", ".join(_methods()))
-    sp.add_argument("--seed", type=int, default=1, help="estimator seed (same as `run --seed`)")
+    add_overwrite(sp)
+    add_method(sp)
+    sp.add_argument("--seed", type=_nonnegative_int, default=1,
+                    help="estimator seed (same as `run --seed`)")
     sp.add_argument("--config", type=Path, default=None,
                     help="TOML with the method's options ([estimator.<method>] or top level)")
-    sp.add_argument("--format", choices=("parquet", "csv"), default="parquet")
-    sp.add_argument("--no-progress", action="store_true")
+    sp.add_argument("--format", choices=("parquet", "csv"), default="parquet",
+                    help="format of estimates.*")
+    sp.add_argument("--no-progress", action="store_true", help="no progress bar")
 
-    sp = sub.add_parser("evaluate", help="compare estimates with the run's ground truth")
-    sp.add_argument("run_dir", type=Path)
-    sp.add_argument("est_dir", type=Path)
-    sp.add_argument("--skip-vehicles", type=int, default=0)
+    sp = command("evaluate", "compare estimates with the run's ground truth")
+    sp.add_argument("run_dir", type=Path, help="the run directory (with truth/)")
+    sp.add_argument("est_dir", type=Path, help="the estimator output of that run")
+    add_skip(sp)
 
     def add_exec_args(sp: argparse.ArgumentParser) -> None:
         sp.add_argument("--workers", type=_positive_int, default=1,
                         help="runs at a time (local pool, or the LocalCluster's workers)")
-        sp.add_argument("--scheduler", default=None,
+        sp.add_argument("--scheduler", type=_scheduler, default=None,
                         help="run on a Dask cluster: scheduler address tcp://HOST:PORT")
         sp.add_argument("--cluster", choices=("local",), default=None,
                         help="start a Dask LocalCluster for the batch")
         sp.add_argument("--no-progress", action="store_true", help="no progress bar")
 
-    sp = sub.add_parser("batch", help="run a sweep (product of parameters) into a directory")
+    sp = command("batch", "run a sweep (product of parameters) into a directory")
     sp.add_argument("sweep", type=Path, help="sweep TOML (see sweeps/)")
     sp.add_argument("--out", type=Path, required=True, help="batch directory (resumable)")
     add_exec_args(sp)
     sp.add_argument("--retry-failed", action="store_true", help="run failed runs again")
     sp.add_argument("--dry-run", action="store_true", help="list the planned runs and stop")
 
-    sp = sub.add_parser("report", help="figures (PNG, PDF) and index.html of a run or a batch")
+    sp = command("report", "figures (PNG, PDF) and index.html of a run or a batch")
     sp.add_argument("source", type=Path, help="a run directory or a batch directory")
     sp.add_argument("--out", type=Path, required=True, help="report directory")
 
-    sp = sub.add_parser("reproduce", help="run a shipped experiment preset and report it")
+    sp = command("reproduce", "run a shipped experiment preset and report it")
     sp.add_argument("preset", help="preset name: " + ", ".join(_presets()))
     size = sp.add_mutually_exclusive_group(required=True)
     size.add_argument("--quick", action="store_const", const="quick", dest="size",
@@ -121,8 +213,8 @@ def build_parser() -> argparse.ArgumentParser:
                     help="batch directory (default runs/reproduce-<preset>-<size>)")
     add_exec_args(sp)
 
-    sp = sub.add_parser("place-bs", help="place base stations over a scenario's network and "
-                        "report their coverage")
+    sp = command("place-bs", "place base stations over a scenario's network and report "
+                 "their coverage")
     sp.add_argument("scenario", help="scenario name or TOML file (its network, buildings, [radio])")
     add_placement_args(sp)
     sp.add_argument("--station", type=_point, action="append", default=[],
@@ -131,27 +223,38 @@ def build_parser() -> argparse.ArgumentParser:
                     help="write a copy of the scenario with these base stations to this TOML")
     sp.add_argument("--json", action="store_true", help="print the stations and coverage as JSON")
 
-    sp = sub.add_parser("import-osm", help="import an OpenStreetMap file into a scenario folder")
+    sp = command("import-osm", "import an OpenStreetMap file into a scenario folder")
     sp.add_argument("osm", type=Path, help="OpenStreetMap XML file (.osm)")
     sp.add_argument("--out", type=Path, required=True, help="folder to write the scenario into")
     sp.add_argument("--name", default=None, help="scenario name (default: the file's stem)")
     sp.add_argument("--vehicles", type=_positive_int, default=100,
-                    help="cars in the network to aim at (default 100)")
-    sp.add_argument("--end", type=float, default=3600.0, help="last departure [s] (default 3600)")
-    sp.add_argument("--duration", type=float, default=120.0,
-                    help="the scenario's duration_s (default 120)")
-    sp.add_argument("--max-length", type=float, default=300.0,
-                    help="[radio] max_length_m and [clutter] toa_max_m (default 300)")
+                    help="cars in the network to aim at")
+    sp.add_argument("--end", type=_positive, default=3600.0, help="last departure [s]")
+    sp.add_argument("--duration", type=_positive, default=120.0,
+                    help="the scenario's duration_s [s]")
+    sp.add_argument("--max-length", type=_positive, default=300.0,
+                    help="[radio] max_length_m and [clutter] toa_max_m [m]")
     add_placement_args(sp)
     sp.add_argument("--no-coverage", action="store_true", help="skip the coverage trace")
     sp.add_argument("--json", action="store_true", help="print the result as JSON")
 
-    sp = sub.add_parser("paths", help="trace the paths between points (geometry check)")
+    sp = command("paths", "trace the paths between points (geometry check)")
     _paths_arguments(sp)
     return p
 
 
+def _factor(value: float) -> str:
+    """A ratio with 2 significant digits (0.56, 5.6, 56), whole above 100 (123)."""
+    if not math.isfinite(value):
+        return str(value)
+    return f"{value:.0f}" if abs(value) >= 100 else f"{value:.2g}"
+
+
 def _print_metrics(metrics) -> None:
+    if metrics.vehicles == 0:  # all skipped (the warning says why): no table of NaN
+        print(f"no vehicle left to evaluate (--skip-vehicles {metrics.skip_vehicles}): "
+              "no metrics")
+        return
     pe, be = metrics.position_error_m, metrics.clock_bias_error_m
     print(f"{'metric':<26}{'median':>10}{'mean':>10}{'p90':>10}{'rmse':>10}{'count':>10}")
     for label, s in (("2-D position error [m]", pe), ("clock-bias error [m]", be)):
@@ -182,7 +285,7 @@ def _print_metrics(metrics) -> None:
 def _print_simulation(sim) -> None:
     d = sim.to_dict()
     print(f"simulated {d['simulated_s']:.1f} s in {d['wall_s']:.2f} s "
-          f"({d['real_time_factor']:.0f}x real time): {d['vehicles']} vehicles, "
+          f"({_factor(d['real_time_factor'])}x real time): {d['vehicles']} vehicles, "
           f"{d['vehicle_steps']} vehicle-steps -> {sim.run_dir}")
     print("ms per step: " + ", ".join(f"{k} {v:.3f}" for k, v in d["ms_per_step"].items()))
     total = max(sum(sim.paths_per_position.values()), 1)
@@ -209,19 +312,23 @@ def _cmd(args: argparse.Namespace) -> int:
         if args.command == "simulate":
             sim, _ = pipeline.simulate(
                 config, args.out, seconds=args.seconds, seed=args.seed, fmt=args.format,
-                gui=args.gui, progress=progress,
+                gui=args.gui, progress=progress, overwrite=args.overwrite,
             )
             _print_simulation(sim)
             return 0
         result = pipeline.run_scenario(
             config, args.out, method=args.method, seconds=args.seconds, seed=args.seed,
             fmt=args.format, gui=args.gui, skip_vehicles=args.skip_vehicles, progress=progress,
+            overwrite=args.overwrite,
         )
         _print_simulation(result.simulation)
         print(f"estimator {args.method}: {result.estimate.out_dir}")
         _print_metrics(result.metrics)
         return 0
     if args.command == "estimate":
+        from .estimation import check_method
+
+        check_method(args.method, "--method")
         options = None
         if args.config is not None:
             from .configtools import load_toml
@@ -236,6 +343,7 @@ def _cmd(args: argparse.Namespace) -> int:
         res = pipeline.estimate(
             args.run_dir, args.out, method=args.method, seed=args.seed, fmt=args.format,
             progress=not args.no_progress and sys.stderr.isatty(), options=options,
+            overwrite=args.overwrite,
         )
         print(f"{res.method}: {res.steps} steps in {res.wall_s:.2f} s -> {res.out_dir}")
         return 0
@@ -296,8 +404,6 @@ def _cmd_batch(args: argparse.Namespace) -> int:
 # -- paths ------------------------------------------------------------------------------------
 
 def _paths_arguments(sp: argparse.ArgumentParser) -> None:
-    import re
-
     # argparse takes "-10,5,9" for an unknown option (its negative-number rule knows plain
     # numbers only): a value is anything starting with "-<digit>" or "-.<digit>", so that
     # `--tx -10,5,9` works; this parser has no option of that shape
@@ -314,7 +420,7 @@ def _paths_arguments(sp: argparse.ArgumentParser) -> None:
     rx.add_argument("--rx", type=_point, help="receiver X,Y,Z [m]")
     rx.add_argument("--rx-file", type=Path,
                     help="CSV of receivers: columns x,y[,z] [m] (z default: the antenna height)")
-    sp.add_argument("--max-order", type=int, default=None, help="reflection order (default 1, "
+    sp.add_argument("--max-order", type=_nonnegative_int, default=None, help="reflection order (default 1, "
                     "or the scenario's)")
     sp.add_argument("--ground", action=argparse.BooleanOptionalAction, default=None,
                     help="include the ground reflection (default off, or the scenario's)")
@@ -518,16 +624,6 @@ def _interrupt_on_sigterm():
     return signal.signal(signal.SIGTERM, handler)
 
 
-def _positive_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected an integer >= 1, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected an integer >= 1, got {value}")
-    return value
-
-
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     level = [logging.WARNING, logging.INFO, logging.DEBUG][min(args.verbose, 2)]
@@ -537,6 +633,15 @@ def main(argv: list[str] | None = None) -> int:
         return _cmd(args)
     except TcseError as exc:
         print(f"tcse-sumo: error: {exc}", file=sys.stderr)
+        return 2
+    except MemoryError:
+        print("tcse-sumo: error: out of memory; lower [radio] memory_mb (the ray tracer's "
+              "working memory), the number of base stations or [cosim] chunk_steps",
+              file=sys.stderr)
+        return 2
+    except OSError as exc:  # a file-system failure the stages did not name themselves
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"tcse-sumo: error: {where}{exc.strerror or exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("tcse-sumo: interrupted (for a batch: rerun the same command to resume)",

@@ -34,6 +34,8 @@ __all__ = [
     "check_nonnegative",
     "check_probability",
     "check_choice",
+    "clean_json",
+    "plain",
 ]
 
 
@@ -273,3 +275,25 @@ def nest_dotted(flat: Mapping[str, Any], where: str = "options") -> dict[str, An
             raise ConfigError(f"{where}: {key!r} is a table, not a value")
         table[parts[-1]] = value
     return out
+
+
+def clean_json(obj: Any) -> Any:
+    """A strict-JSON copy: NaN and infinities -> None, numpy scalars -> Python numbers,
+    recursively through dicts, lists and tuples (every JSON file tcse_sumo writes)."""
+    if isinstance(obj, dict):
+        return {k: clean_json(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [clean_json(v) for v in obj]
+    if hasattr(obj, "item") and callable(obj.item) and getattr(obj, "ndim", None) == 0:
+        obj = obj.item()  # a numpy scalar
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    return obj
+
+
+def plain(value: Any) -> str:
+    """A value as a user reads it in a message: numbers plainly (``99.0``, not
+    ``np.float64(99.0)``), strings quoted, sequences as lists."""
+    if isinstance(value, float):  # np.float64 included
+        return repr(float(value))
+    return repr(clean_json(value))

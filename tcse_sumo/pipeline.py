@@ -15,6 +15,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import logging
+import math
 import time
 from collections import Counter
 from dataclasses import dataclass, field
@@ -22,8 +23,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .configtools import to_mapping
-from .errors import ConfigError, InputFileError
+from .configtools import clean_json, plain, to_mapping
+from .errors import ConfigError, InputFileError, RunFormatError
 from .estimation import Estimator, make_estimator
 from .evaluation import (
     Metrics,
@@ -37,12 +38,22 @@ from .evaluation.map_metrics import map_metrics
 from .measurements import MeasurementModel
 from .raytrace import KIND_NAMES, StationTracers, coverage_shares, receiver_counts
 from .rundir import (
+    ESTIMATOR_FILE,
+    INCOMPLETE_FILE,
+    SIMULATION_FILE,
     MAP_HISTORY_FILE,
     ESTIMATES_STEM,
+    TABLE_FORMATS,
     EstimatesWriter,
     RunTablesWriter,
     append_map_snapshot,
+    check_complete,
+    check_estimate_of,
+    check_out_dir,
     load_run,
+    prepare_out_dir,
+    run_identity,
+    staged_dir,
     read_estimates,
     read_map_history,
     read_map_json,
@@ -55,6 +66,7 @@ from .rundir import (
     write_scenario_toml,
     write_surfaces_json,
 )
+from .rundir.outdir import mark_incomplete
 from .scenario import ScenarioConfig
 from .scene import Scene
 from .traffic import TrafficSimulation
@@ -65,6 +77,7 @@ __all__ = [
     "EstimateResult",
     "RunResult",
     "seed_generators",
+    "check_skip_vehicles",
     "build_scene",
     "simulate",
     "estimate",
@@ -87,6 +100,18 @@ def seed_generators(seed: int) -> tuple[np.random.Generator, np.random.Generator
         raise ConfigError(f"seed must be an integer >= 0, got {seed!r}")
     meas, est = np.random.SeedSequence(int(seed)).spawn(2)
     return np.random.default_rng(meas), np.random.default_rng(est)
+
+
+def check_skip_vehicles(value: object) -> int:
+    """``skip_vehicles`` (``--skip-vehicles``) as an int >= 0, else a ConfigError naming it."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 0:
+        raise ConfigError(f"skip_vehicles must be an integer >= 0, got {plain(value)}")
+    return int(value)
+
+
+def _check_format(fmt: object) -> None:
+    if fmt not in TABLE_FORMATS:
+        raise ConfigError(f"format must be one of {list(TABLE_FORMATS)}, got {fmt!r}")
 
 
 @dataclass
@@ -198,15 +223,17 @@ class _EstimatorSink:
     steps, a snapshot of its map (``map_history.jsonl``; 0: none)."""
 
     def __init__(self, estimator: Estimator, out_dir: Path, fmt: str, flush_rows: int,
-                 map_every_steps: int = 0, seed: int | None = None) -> None:
+                 map_every_steps: int = 0, seed: int | None = None,
+                 run_identity: str | None = None) -> None:
         self.estimator = estimator
         self.out_dir = Path(out_dir)
         self.out_dir.mkdir(parents=True, exist_ok=True)
+        mark_incomplete(self.out_dir, f"estimator {estimator.name}")
         options = getattr(estimator, "config", None)
-        (self.out_dir / "estimator.json").write_text(json.dumps({
-            "method": estimator.name, "seed": seed,
-            "options": to_mapping(options) if dataclasses.is_dataclass(options) else {},
-        }, indent=1) + "\n")
+        self._doc = {"method": estimator.name, "seed": seed,
+                     "options": to_mapping(options) if dataclasses.is_dataclass(options) else {},
+                     "run_identity": run_identity}
+        self.record_identity(run_identity)
         self.writer = EstimatesWriter(self.out_dir, fmt, flush_rows=flush_rows)
         self.steps = 0
         self.map_every_steps = map_every_steps if estimator.has_map else 0
@@ -223,10 +250,20 @@ class _EstimatorSink:
                 append_map_snapshot(self.out_dir, inp.step, inp.time_s, len(self._seen),
                                     snap.cvts, snap.surfaces)
 
-    def close(self) -> None:
+    def record_identity(self, run_identity: str | None) -> None:
+        """(Re)write ``estimator.json`` with the identity of the run the estimates are of."""
+        self._doc["run_identity"] = run_identity
+        (self.out_dir / ESTIMATOR_FILE).write_text(json.dumps(self._doc, indent=1) + "\n")
+
+    def close(self, complete: bool = True) -> None:
+        """Close the estimates and write the map; ``complete``: all steps were seen (the
+        incomplete marker is removed)."""
         self.writer.close()
+        if not complete:
+            return
         result = self.estimator.finish()
         write_map_json(self.out_dir / "map.json", result.cvts, result.surfaces)
+        (self.out_dir / INCOMPLETE_FILE).unlink(missing_ok=True)
 
 
 def simulate(
@@ -239,144 +276,224 @@ def simulate(
     method: str | None = None,
     estimate_dir: str | Path | None = None,
     progress: bool = False,
+    overwrite: bool = False,
+    staged: bool = True,
 ) -> tuple[SimulationResult, EstimateResult | None]:
     """Co-simulate a scenario and write its run directory.
+
+    The run directory appears complete or not at all: it is written under a hidden temporary
+    sibling and renamed to ``out_dir`` at the end (:func:`~tcse_sumo.rundir.staged_dir`); an
+    error or Ctrl-C leaves nothing behind.
 
     Parameters
     ----------
     config : ScenarioConfig
-    out_dir : run directory to write (created; existing tables are overwritten)
+    out_dir : run directory to write; a non-empty one is refused unless ``overwrite``
     seconds : simulated duration [s]; default ``config.scenario.duration_s``
     seed : master seed (SUMO ``--seed``, measurement noise, estimator); default the scenario's
     fmt : "parquet" or "csv"; default ``config.output.format``
     gui : run sumo-gui over TraCI instead of libsumo
     method : if given, run this estimator in lockstep and write its output to ``estimate_dir``
+        (a directory inside ``out_dir``; default ``out_dir/estimate``)
     progress : show a progress bar over steps
+    overwrite : replace the content of a non-empty ``out_dir`` (only once the run is complete)
+    staged : False writes ``out_dir`` in place, with the incomplete-run marker until the end
+        (for a caller that stages the directory itself, as the batch does; no emptiness check)
 
     Returns
     -------
     (SimulationResult, EstimateResult or None)
     """
     seconds = config.scenario.duration_s if seconds is None else float(seconds)
-    if not seconds > 0:
-        raise ConfigError(f"seconds must be > 0, got {seconds}")
+    if not (math.isfinite(seconds) and seconds > 0):
+        raise ConfigError(f"seconds must be a finite number > 0, got {seconds!r}")
     seed = config.scenario.seed if seed is None else int(seed)
     fmt = fmt or config.output.format
-    if fmt not in ("parquet", "csv"):
-        raise ConfigError(f"format must be 'parquet' or 'csv', got {fmt!r}")
+    _check_format(fmt)
     out_dir = Path(out_dir)
     n_steps = int(round(seconds / config.time.slot_s))
     if n_steps < 1:
         raise ConfigError(
             f"seconds = {seconds} is shorter than one slot ({config.time.slot_s} s): nothing to run")
+    est_rel = _relative_estimate_dir(out_dir, estimate_dir) if method is not None else None
     meas_rng, est_rng = seed_generators(seed)
     if method is not None:  # fail early on a bad method or option, before writing anything
         make_estimator(method, config.run_info(), np.random.default_rng(0),
                        config.estimator_options(method))
+    if staged:
+        check_out_dir(out_dir, overwrite)
     wall0 = time.perf_counter()
-    (out_dir / "truth").mkdir(parents=True, exist_ok=True)
-
-    scene = build_scene(config)
+    scene = build_scene(config)  # before anything is written: a scene error leaves nothing
     info = config.run_info()
     tracer = StationTracers(scene, info.station_positions, config.radio, info.station_ids)
-    model = MeasurementModel.from_run_info(info, config.gnss, meas_rng)
-    extra = config.to_dict()
-    for key in ("base_station", "base_stations", "time", "vehicles", "noise", "clutter"):
-        extra.pop(key, None)
-    extra["scenario"]["seed"] = seed
-    extra["scenario"]["duration_s"] = seconds
-    write_scenario_toml(out_dir, info, extra)
-    write_surfaces_json(out_dir, scene.surfaces.to_json())
-
-    rows = config.output.flush_rows
-    tables = RunTablesWriter(out_dir, fmt, flush_rows=rows,
-                             several_stations=len(info.base_stations) > 1)
-    sink = None
-    if method is not None:
-        estimator = make_estimator(method, info, est_rng, config.estimator_options(method))
-        sink = _EstimatorSink(estimator, Path(estimate_dir or out_dir / "estimate"), fmt, rows,
-                              _map_every_steps(config.output.map_history_s, config.time.slot_s),
-                              seed)
-
-    timer = StageTimer()
-    per_position: Counter[int] = Counter()
-    n_bs = len(info.base_stations)
-    per_station = np.zeros(n_bs, dtype=np.int64)  # vehicle-steps with >= 1 path of station b
-    by_kind: Counter[str] = Counter()
-    vehicles: set[str] = set()
-    vehicle_steps = steps_done = 0
-    bar = None
-    if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=n_steps, unit="step", desc=config.name, leave=False)
-    chunk_steps = config.cosim.chunk_steps
-    try:
-        with TrafficSimulation(
-            config.sumo, config.time.slot_s, config.vehicles.antenna_height_m, seed, gui=gui,
-            duration_s=seconds,
-        ) as traffic:
-            finished = False
-            while steps_done < n_steps and not finished:
-                # SUMO steps one at a time; tracing and measurement work on the whole chunk
-                t = time.perf_counter()
-                chunk = []
-                for _ in range(min(chunk_steps, n_steps - steps_done)):
-                    chunk.append(traffic.step())
-                    if traffic.is_finished():  # it logs why
-                        finished = True
-                        break
-                t = timer.add("sumo", t)
-                positions = np.concatenate([st.positions for st in chunk]).reshape(-1, 3)
-                paths = tracer.trace(positions)
-                t = timer.add("raytrace", t)
-                records = model.measure(chunk, paths)
-                t = timer.add("measurements", t)
-                if sink is not None:
-                    for inp in records.step_inputs():  # the estimator sees one step at a time
-                        sink(inp)
-                    t = timer.add("estimator", t)
-                tables.append(records)
-                timer.add("io", t)
-                steps_done += len(chunk)
-                for st in chunk:
-                    vehicles.update(st.ids)
-                vehicle_steps += len(positions)
-                per_rx, heard = receiver_counts(paths, len(positions), n_bs)
-                per_position.update({i: int(c) for i, c in enumerate(np.bincount(per_rx)) if c})
-                per_station += heard.sum(axis=0)
-                kinds, counts = np.unique(paths.kind, return_counts=True)
-                by_kind.update({KIND_NAMES[k]: int(c) for k, c in zip(kinds, counts)})
-                if bar is not None:
-                    bar.update(len(chunk))
-    finally:
-        if bar is not None:
-            bar.close()
-        t = time.perf_counter()
-        tables.close()
-        timer.add("io", t)
-        if sink is not None:
-            t = time.perf_counter()
-            sink.close()
-            timer.add("estimator", t)
-    wall = time.perf_counter() - wall0
-    result = SimulationResult(
-        run_dir=out_dir,
-        steps=steps_done,
-        simulated_s=steps_done * config.time.slot_s,
-        wall_s=wall,
-        vehicles=len(vehicles),
-        vehicle_steps=vehicle_steps,
-        paths_per_position=dict(per_position),
-        paths_by_kind=dict(by_kind),
-        covered_by_station=dict(zip(info.station_ids, per_station.tolist())),
-        stage_s=dict(timer.seconds),
-    )
-    (out_dir / "simulation.json").write_text(json.dumps(result.to_dict(), indent=2) + "\n")
+    run = _SimulationRun(config, info, scene, tracer, seconds, seed, fmt, gui, n_steps,
+                         progress, meas_rng, est_rng, method, wall0)
+    if staged:
+        with staged_dir(out_dir, overwrite, "tcse-sumo simulate") as work:
+            result, est_steps = run.write(work, out_dir, est_rel)
+    else:
+        out_dir.mkdir(parents=True, exist_ok=True)
+        mark_incomplete(out_dir, "tcse-sumo simulate")
+        result, est_steps = run.write(out_dir, out_dir, est_rel)
+        (out_dir / INCOMPLETE_FILE).unlink()
     est_result = None
-    if sink is not None:
-        est_result = EstimateResult(sink.out_dir, method, sink.steps, timer.seconds["estimator"])
+    if method is not None:
+        est_result = EstimateResult(out_dir / est_rel, method, est_steps,
+                                    result.stage_s["estimator"])
     return result, est_result
+
+
+def _relative_estimate_dir(out_dir: Path, estimate_dir: str | Path | None) -> Path:
+    """The lockstep estimator's directory relative to the run directory (it must lie inside)."""
+    if estimate_dir is None:
+        return Path("estimate")
+    try:
+        rel = Path(estimate_dir).resolve().relative_to(out_dir.resolve())
+    except ValueError:
+        rel = None
+    if rel is None or rel == Path("."):
+        raise ConfigError(f"estimate_dir {estimate_dir} must be a directory inside the run "
+                          f"directory {out_dir}")
+    return rel
+
+
+@dataclass
+class _SimulationRun:
+    """The prepared pieces of one :func:`simulate` call; :meth:`write` runs it into a folder."""
+
+    config: ScenarioConfig
+    info: object
+    scene: Scene
+    tracer: StationTracers
+    seconds: float
+    seed: int
+    fmt: str
+    gui: bool
+    n_steps: int
+    progress: bool
+    meas_rng: np.random.Generator
+    est_rng: np.random.Generator
+    method: str | None
+    wall0: float
+
+    def write(self, work: Path, out_dir: Path, est_rel: Path | None
+              ) -> tuple[SimulationResult, int]:
+        """Simulate into ``work`` (the run directory reported is ``out_dir``); returns the
+        result and the steps the lockstep estimator saw."""
+        config, info, seconds, seed = self.config, self.info, self.seconds, self.seed
+        (work / "truth").mkdir(parents=True, exist_ok=True)
+        model = MeasurementModel.from_run_info(info, config.gnss, self.meas_rng)
+        extra = config.to_dict()
+        for key in ("base_station", "base_stations", "time", "vehicles", "noise", "clutter"):
+            extra.pop(key, None)
+        extra["scenario"]["seed"] = seed
+        extra["scenario"]["duration_s"] = seconds
+        extra.setdefault("output", {})["format"] = self.fmt  # the format actually written
+        write_scenario_toml(work, info, extra)
+        write_surfaces_json(work, self.scene.surfaces.to_json())
+
+        rows = config.output.flush_rows
+        tables = RunTablesWriter(work, self.fmt, flush_rows=rows,
+                                 several_stations=len(info.base_stations) > 1)
+        sink = None
+        if self.method is not None:
+            estimator = make_estimator(self.method, info, self.est_rng,
+                                       config.estimator_options(self.method))
+            sink = _EstimatorSink(estimator, work / est_rel, self.fmt, rows,
+                                  _map_every_steps(config.output.map_history_s,
+                                                   config.time.slot_s), seed)
+        timer = StageTimer()
+        stats = _TraceStats(len(info.base_stations))
+        steps_done = 0
+        complete = False
+        bar = None
+        if self.progress:
+            from tqdm import tqdm
+
+            bar = tqdm(total=self.n_steps, unit="step", desc=config.name, leave=False)
+        chunk_steps = config.cosim.chunk_steps
+        try:
+            with TrafficSimulation(
+                config.sumo, config.time.slot_s, config.vehicles.antenna_height_m, seed,
+                gui=self.gui, duration_s=seconds,
+            ) as traffic:
+                finished = False
+                while steps_done < self.n_steps and not finished:
+                    # SUMO steps one at a time; tracing and measurement work on the whole chunk
+                    t = time.perf_counter()
+                    chunk = []
+                    for _ in range(min(chunk_steps, self.n_steps - steps_done)):
+                        chunk.append(traffic.step())
+                        if traffic.is_finished():  # it logs why
+                            finished = True
+                            break
+                    t = timer.add("sumo", t)
+                    positions = np.concatenate([st.positions for st in chunk]).reshape(-1, 3)
+                    paths = self.tracer.trace(positions)
+                    t = timer.add("raytrace", t)
+                    records = model.measure(chunk, paths)
+                    t = timer.add("measurements", t)
+                    if sink is not None:
+                        for inp in records.step_inputs():  # the estimator sees one step at a time
+                            sink(inp)
+                        t = timer.add("estimator", t)
+                    tables.append(records)
+                    timer.add("io", t)
+                    steps_done += len(chunk)
+                    stats.add(chunk, positions, paths)
+                    if bar is not None:
+                        bar.update(len(chunk))
+            complete = True
+        finally:
+            if bar is not None:
+                bar.close()
+            t = time.perf_counter()
+            tables.close()
+            timer.add("io", t)
+            if sink is not None:
+                t = time.perf_counter()
+                sink.close(complete)
+                timer.add("estimator", t)
+        identity = run_identity(work)
+        if sink is not None:
+            sink.record_identity(identity)
+        result = SimulationResult(
+            run_dir=out_dir,
+            steps=steps_done,
+            simulated_s=steps_done * config.time.slot_s,
+            wall_s=time.perf_counter() - self.wall0,
+            vehicles=len(stats.vehicles),
+            vehicle_steps=stats.vehicle_steps,
+            paths_per_position=dict(stats.per_position),
+            paths_by_kind=dict(stats.by_kind),
+            covered_by_station=dict(zip(info.station_ids, stats.per_station.tolist())),
+            stage_s=dict(timer.seconds),
+        )
+        doc = {**result.to_dict(), "run_identity": identity}
+        (work / SIMULATION_FILE).write_text(json.dumps(clean_json(doc), indent=2) + "\n")
+        return result, (sink.steps if sink is not None else 0)
+
+
+class _TraceStats:
+    """Vehicles, vehicle-steps and path counts of a simulation, chunk by chunk."""
+
+    def __init__(self, n_bs: int) -> None:
+        self.n_bs = n_bs
+        self.per_position: Counter[int] = Counter()
+        self.per_station = np.zeros(n_bs, dtype=np.int64)  # vehicle-steps with >= 1 path of b
+        self.by_kind: Counter[str] = Counter()
+        self.vehicles: set[str] = set()
+        self.vehicle_steps = 0
+
+    def add(self, chunk, positions: np.ndarray, paths) -> None:
+        for st in chunk:
+            self.vehicles.update(st.ids)
+        self.vehicle_steps += len(positions)
+        per_rx, heard = receiver_counts(paths, len(positions), self.n_bs)
+        self.per_position.update({i: int(c) for i, c in enumerate(np.bincount(per_rx)) if c})
+        self.per_station += heard.sum(axis=0)
+        kinds, counts = np.unique(paths.kind, return_counts=True)
+        self.by_kind.update({KIND_NAMES[k]: int(c) for k, c in zip(kinds, counts)})
 
 
 def _map_every_steps(map_history_s: float, slot_s: float) -> int:
@@ -386,29 +503,40 @@ def _map_every_steps(map_history_s: float, slot_s: float) -> int:
 def estimate(
     run_dir: str | Path, out_dir: str | Path, method: str = "dead-reckoning", seed: int = 1,
     progress: bool = False, fmt: str = "parquet", options: dict | None = None,
-    map_history_s: float = 10.0,
+    map_history_s: float = 10.0, overwrite: bool = False,
 ) -> EstimateResult:
     """Run an estimator offline over a run directory (reads only what the contract allows).
 
     ``options`` are the method's settings (as ``[estimator.<method>]`` of a scenario);
-    ``map_history_s`` the interval of map snapshots [s] (0: none).
+    ``map_history_s`` the interval of map snapshots [s] (0: none). A non-empty ``out_dir`` is
+    refused unless ``overwrite``, which clears it first (no metrics or errors of an earlier
+    estimate survive). ``estimator.json`` records the identity of the run
+    (:func:`~tcse_sumo.rundir.run_identity`), which :func:`evaluate` checks.
     """
     wall0 = time.perf_counter()
+    _check_format(fmt)
+    if not (math.isfinite(map_history_s) and map_history_s >= 0):
+        raise ConfigError(f"map_history_s must be a finite number >= 0, got {map_history_s!r}")
     _, est_rng = seed_generators(seed)
+    check_out_dir(out_dir, overwrite)
     run = load_run(run_dir)
-    sink = _EstimatorSink(make_estimator(method, run.info, est_rng, options), Path(out_dir), fmt,
-                          200_000, _map_every_steps(map_history_s, run.info.slot_s), seed)
+    estimator = make_estimator(method, run.info, est_rng, options)
+    out_dir = prepare_out_dir(out_dir, overwrite, protect=(run_dir,))
+    sink = _EstimatorSink(estimator, out_dir, fmt, 200_000,
+                          _map_every_steps(map_history_s, run.info.slot_s), seed, run.identity)
     steps = run.iter_steps()
     if progress:
         from tqdm import tqdm
 
         steps = tqdm(steps, total=run.n_steps, unit="step", desc=method, leave=False)
+    complete = False
     try:
         for inp in steps:
             sink(inp)
+        complete = True
     finally:
-        sink.close()
-    return EstimateResult(Path(out_dir), method, sink.steps, time.perf_counter() - wall0)
+        sink.close(complete)
+    return EstimateResult(out_dir, method, sink.steps, time.perf_counter() - wall0)
 
 
 def evaluate(run_dir: str | Path, est_dir: str | Path, skip_vehicles: int = 0) -> Metrics:
@@ -418,10 +546,17 @@ def evaluate(run_dir: str | Path, est_dir: str | Path, skip_vehicles: int = 0) -
     truth row, for figures over vehicle index and CDFs). The map, when the estimator wrote one,
     is judged at the end (``extra["map"]``) and at every snapshot of ``map_history.jsonl``
     (``extra["map_history"]``).
+
+    Refused, before anything is written: an incomplete run or estimate, an estimate whose
+    recorded run identity is another run's (:func:`~tcse_sumo.rundir.check_estimate_of`),
+    and estimates that match no (step, vehicle) of the truth. No vehicle left after
+    ``skip_vehicles`` is a warning (logged).
     """
-    if skip_vehicles < 0:
-        raise ConfigError(f"skip_vehicles must be >= 0, got {skip_vehicles}")
+    check_skip_vehicles(skip_vehicles)
     run_dir, est_dir = Path(run_dir), Path(est_dir)
+    check_complete(run_dir)
+    check_complete(est_dir)
+    check_estimate_of(run_dir, est_dir)
     truth_vehicles = read_truth_vehicles(run_dir)
     est = read_estimates(est_dir)
     info = read_run_info(run_dir)
@@ -434,8 +569,16 @@ def evaluate(run_dir: str | Path, est_dir: str | Path, skip_vehicles: int = 0) -
                 log.warning("%s: base station %r covers no vehicle-step (no detected path from "
                             "it in truth/paths)", run_dir, b)
     matched = match_estimates(truth_vehicles, est)
+    if len(est["step"]) and not (matched["source"] != "").any():
+        raise RunFormatError(
+            f"{resolve_table(est_dir / ESTIMATES_STEM)}: no estimate matches a (step, vehicle) "
+            f"of {resolve_table(run_dir / 'truth' / 'vehicles')} (estimates of another run?)")
     metrics = compute_metrics(truth_vehicles, est, skip_vehicles=skip_vehicles, matched=matched,
                               covered=covered, covered_by_station=by_station)
+    if metrics.vehicles == 0:
+        n = int(np.unique(matched["vehicle"]).size)
+        log.warning("%s: no vehicle left to evaluate (skip_vehicles %d, the run has %d "
+                    "vehicles)", est_dir, skip_vehicles, n)
     write_errors(est_dir, matched, fmt=resolve_table(est_dir / ESTIMATES_STEM).suffix[1:])
     extra = dict(metrics.extra)
     judge = _map_judge(run_dir, info, truth_paths)
@@ -490,16 +633,20 @@ def run_scenario(
     gui: bool = False,
     skip_vehicles: int = 0,
     progress: bool = False,
+    overwrite: bool = False,
+    staged: bool = True,
 ) -> RunResult:
     """Simulate, estimate in lockstep (no files in between) and evaluate one scenario run.
 
     Writes the run directory to ``out_dir`` and the estimator output (estimates, map.json,
-    metrics.json) to ``out_dir/estimate``.
+    metrics.json) to ``out_dir/estimate``; ``overwrite`` and ``staged`` as :func:`simulate`.
     """
+    check_skip_vehicles(skip_vehicles)  # before the simulation, not after it
     out_dir = Path(out_dir)
     sim, est = simulate(
         config, out_dir, seconds=seconds, seed=seed, fmt=fmt, gui=gui, method=method,
-        estimate_dir=out_dir / "estimate", progress=progress,
+        estimate_dir=out_dir / "estimate", progress=progress, overwrite=overwrite,
+        staged=staged,
     )
     metrics = evaluate(out_dir, out_dir / "estimate", skip_vehicles=skip_vehicles)
     return RunResult(sim, est, metrics)

@@ -263,8 +263,9 @@ def test_bad_point_is_an_argparse_error(capsys, tx):
 def test_negative_seed(cli_run, tmp_path, capsys, command):
     argv = (["simulate", "paper_road", "--seconds", "1"] if command == "simulate"
             else ["estimate", cli_run])
-    code, _, err = run_cli(capsys, *argv, "--out", tmp_path / "x", "--seed", "-1")
-    assert code == 2 and "seed" in err
+    with pytest.raises(SystemExit) as exc:  # rejected by the parser, before any work
+        run_cli(capsys, *argv, "--out", tmp_path / "x", "--seed", "-1")
+    assert exc.value.code == 2 and "--seed" in capsys.readouterr().err
 
 
 def test_unknown_method(cli_run, tmp_path, capsys):

@@ -115,8 +115,9 @@ class DaskExecutor(Executor):
         else:
             try:
                 self._client = Client(scheduler, timeout=f"{CONNECT_TIMEOUT_S}s")
-            except (OSError, TimeoutError) as exc:
-                raise ConfigError(f"cannot reach the Dask scheduler {scheduler!r}: {exc}") from None
+            except (OSError, TimeoutError, ValueError) as exc:  # ValueError: a bad address
+                raise ConfigError(f"--scheduler {scheduler!r}: cannot reach the Dask "
+                                  f"scheduler: {exc}") from None
             self.description = f"Dask scheduler {scheduler}"
 
     def run(self, specs: Iterable[RunSpec], batch_dir: str) -> Iterator[dict[str, Any]]:

@@ -21,10 +21,9 @@ second rename fails and its copy is discarded: never a duplicate.
 
 from __future__ import annotations
 
-import errno
 import json
 import logging
-import math
+
 import os
 import shutil
 import socket
@@ -33,7 +32,9 @@ import uuid
 from pathlib import Path
 from typing import Any
 
+from ..configtools import clean_json
 from ..errors import InputFileError, TcseError
+from ..rundir.outdir import rename_dir
 
 __all__ = ["BatchBusyError", "BatchStore", "atomic_write_text", "clean_json"]
 
@@ -57,17 +58,6 @@ def atomic_write_text(path: Path, text: str) -> None:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
-
-
-def clean_json(obj: Any) -> Any:
-    """NaN and infinities -> None, recursively (strict JSON, as the contract's files)."""
-    if isinstance(obj, float):
-        return obj if math.isfinite(obj) else None
-    if isinstance(obj, dict):
-        return {k: clean_json(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [clean_json(v) for v in obj]
-    return obj
 
 
 def _pid_alive(pid: int) -> bool:
@@ -211,11 +201,7 @@ class BatchStore:
         """Rename a finished run into ``runs/``; False (and the copy removed) if it exists."""
         self.runs_dir.mkdir(parents=True, exist_ok=True)
         final = self.runs_dir / run_id
-        try:
-            os.rename(partial, final)
-        except OSError as exc:
-            if exc.errno not in (errno.EEXIST, errno.ENOTEMPTY):
-                raise
+        if not rename_dir(partial, final):
             shutil.rmtree(partial, ignore_errors=True)
             log.warning("run %s was completed by another process: discarding this copy", run_id)
             return False

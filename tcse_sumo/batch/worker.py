@@ -28,7 +28,8 @@ from pathlib import Path
 from typing import Any
 
 from .. import __version__
-from .store import BatchStore, atomic_write_text, clean_json
+from ..configtools import clean_json
+from .store import BatchStore, atomic_write_text
 from .sweep import RunSpec
 
 __all__ = ["THREAD_ENV", "INTERRUPTED", "execute_run", "run_isolated", "interrupt_runs",
@@ -102,8 +103,10 @@ def execute_run(spec: RunSpec, batch_dir: str | Path) -> dict[str, Any]:
     try:
         log.info("run %s: %s", spec.run_id, json.dumps(spec.to_json()))
         config = spec.config()
+        # the partial folder is this run's own (it holds log.txt): written in place, it is
+        # renamed into runs/ when complete (BatchStore.commit)
         result = run_scenario(config, partial, method=spec.method, seconds=spec.seconds,
-                              seed=spec.seed, skip_vehicles=spec.skip_vehicles)
+                              seed=spec.seed, skip_vehicles=spec.skip_vehicles, staged=False)
         import tomli_w
 
         (partial / "config.toml").write_text(tomli_w.dumps(config.to_dict()), encoding="utf-8")

@@ -10,7 +10,11 @@ is their file I/O (Parquet or CSV through pyarrow, TOML, JSON):
 - :mod:`~tcse_sumo.rundir.run`: ``scenario.toml``, the simulator's tables
   (:class:`RunTablesWriter`), the estimator's view (:func:`load_run` -> :class:`RunData`)
   and ``truth/``;
-- :mod:`~tcse_sumo.rundir.outputs`: ``estimates.*``, ``map.json``, ``map_history.jsonl``.
+- :mod:`~tcse_sumo.rundir.outputs`: ``estimates.*``, ``map.json``, ``map_history.jsonl``;
+- :mod:`~tcse_sumo.rundir.identity`: the run identity an estimate records (a digest of the
+  contract tables) and the check that an estimate belongs to a run;
+- :mod:`~tcse_sumo.rundir.outdir`: output directories that never mix old and new results
+  (``--overwrite``), staged writing and the incomplete-run marker.
 
 It imports nothing from the tcse_sumo stages (only the base modules ``contract``, ``errors``
 and ``configtools``), so a user with their own ray tracer can write a run directory with it
@@ -27,6 +31,14 @@ from .outputs import (
     read_map_json,
     write_estimates,
     write_map_json,
+)
+from .identity import ESTIMATOR_FILE, SIMULATION_FILE, check_estimate_of, run_identity
+from .outdir import (
+    INCOMPLETE_FILE,
+    check_complete,
+    check_out_dir,
+    prepare_out_dir,
+    staged_dir,
 )
 from .run import (
     RunData,
@@ -96,6 +108,16 @@ __all__ = [
     "RunTablesWriter",
     "RunData",
     "load_run",
+    # run identity, output directories, incomplete runs
+    "ESTIMATOR_FILE",
+    "SIMULATION_FILE",
+    "run_identity",
+    "check_estimate_of",
+    "INCOMPLETE_FILE",
+    "check_complete",
+    "check_out_dir",
+    "prepare_out_dir",
+    "staged_dir",
     # truth / evaluation
     "TruthTables",
     "read_truth",

@@ -10,6 +10,7 @@ of ``truth/`` (evaluation only).
 from __future__ import annotations
 
 import json
+import logging
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -21,7 +22,9 @@ import tomli_w
 from ..configtools import load_json, load_toml, to_mapping
 from ..contract import PATH_KINDS, RunInfo, StepInput, build_step_input, readonly_array
 from ..errors import ConfigError, RunFormatError
+from .identity import tables_identity
 from .jsonfields import entry_id, points
+from .outdir import check_complete
 from .schema import (
     BASE_STATION_COLUMN,
     MEASUREMENTS,
@@ -52,6 +55,7 @@ __all__ = [
     "RunTablesWriter",
     "RunData",
     "load_run",
+    "read_contract",
     "TruthTables",
     "read_truth",
     "read_truth_paths",
@@ -59,6 +63,8 @@ __all__ = [
     "write_surfaces_json",
     "read_surfaces_json",
 ]
+
+log = logging.getLogger(__name__)
 
 # ---------------------------------------------------------------------------------------------
 # scenario.toml
@@ -212,6 +218,7 @@ class RunData:
     steps : (S,) int, the steps present in odometry, increasing
     odometry_offsets, measurement_offsets : (S + 1,) int, step s occupies rows
         ``offsets[s]:offsets[s + 1]`` of the sorted tables
+    identity : str, the run identity (:func:`~tcse_sumo.rundir.identity.tables_identity`)
     """
 
     run_dir: Path
@@ -222,6 +229,7 @@ class RunData:
     steps: np.ndarray
     odometry_offsets: np.ndarray
     measurement_offsets: np.ndarray
+    identity: str = ""
 
     @property
     def n_steps(self) -> int:
@@ -256,26 +264,15 @@ def _check_steps(table: Mapping[str, np.ndarray], path: Path, slot_s: float) -> 
             i = first_row(bad)
             raise RunFormatError(row_message(
                 path, "time_s",
-                f"time_s {table['time_s'][i]!r} != step * slot_s = {int(step[i])} * {slot_s}", i))
+                f"time_s {float(table['time_s'][i])!r} != step * slot_s = {int(step[i])} * {slot_s}", i))
 
 
-def load_run(run_dir: str | Path) -> RunData:
-    """Read and validate ``scenario.toml``, ``measurements.*`` and ``odometry.*``.
-
-    Checks (besides :func:`~tcse_sumo.rundir.read_table`'s): steps >= 0 and ``time_s == step
-    * slot_s`` (1e-6 relative); (step, vehicle) unique in odometry; GNSS x and y both present
-    or both NaN; every measurement row's (step, vehicle) has an odometry row; the
-    ``base_station`` column is present when scenario.toml lists several base stations, and
-    names one of them.
-
-    Raises
-    ------
-    RunFormatError
-        naming the file, column and first offending data row
-    ConfigError
-        a bad value in scenario.toml (see :func:`read_run_info`)
-    """
-    run_dir = Path(run_dir)
+def read_contract(run_dir: Path) -> tuple[RunInfo, dict[str, np.ndarray],
+                                          dict[str, np.ndarray], Path, Path]:
+    """``scenario.toml``, ``measurements.*`` (with ``base_station`` when the file has it)
+    and ``odometry.*`` as read, in file row order: (info, measurements, odometry,
+    measurements path, odometry path). What :func:`load_run` validates further and what the
+    run identity (:func:`~tcse_sumo.rundir.identity.run_identity`) digests."""
     info = read_run_info(run_dir)
     meas_path = resolve_table(run_dir / MEASUREMENTS_STEM)
     odo_path = resolve_table(run_dir / ODOMETRY_STEM)
@@ -286,10 +283,68 @@ def load_run(run_dir: str | Path) -> RunData:
             f"{run_dir / SCENARIO_FILE} lists {len(info.base_stations)} base stations "
             f"{list(info.station_ids)}")
     meas = read_table(meas_path, MEASUREMENTS, (BASE_STATION_COLUMN,) if has_station else ())
-    station = (info.station_index(meas.pop(BASE_STATION_COLUMN),
+    odo = read_table(odo_path, ODOMETRY)
+    return info, meas, odo, meas_path, odo_path
+
+
+#: tolerance on the polar angle range [0, pi] [rad] (rounding of the writer)
+POLAR_TOLERANCE_RAD = 1e-6
+
+
+def _check_measurements(meas: Mapping[str, np.ndarray], codes: np.ndarray, path: Path) -> None:
+    """Polar angles within [0, pi] (:data:`POLAR_TOLERANCE_RAD`), and no row twice."""
+    polar = meas["polar_rad"]
+    bad = (polar < -POLAR_TOLERANCE_RAD) | (polar > np.pi + POLAR_TOLERANCE_RAD)
+    if bad.any():
+        i = first_row(bad)
+        raise RunFormatError(row_message(
+            path, "polar_rad", f"polar angle {float(polar[i])!r} outside [0, pi]", i))
+    if len(polar) < 2:
+        return
+    station = (vehicle_codes(meas[BASE_STATION_COLUMN])[0] if BASE_STATION_COLUMN in meas
+               else np.zeros(len(polar), np.int64))
+    keys = (meas["polar_rad"], meas["azimuth_rad"], meas["toa_m"], station, codes, meas["step"])
+    order = np.lexsort(keys)  # stable: equal rows keep their file order
+    same = np.ones(len(order) - 1, dtype=bool)
+    for k in keys:
+        k = np.asarray(k)[order]
+        same &= k[1:] == k[:-1]
+    if same.any():
+        i = int(order[1:][same].min())
+        raise RunFormatError(row_message(
+            path, "vehicle", f"duplicate row (step {int(meas['step'][i])}, vehicle "
+            f"{meas['vehicle'][i]!r}: the same measurement as an earlier row)", i))
+
+
+def load_run(run_dir: str | Path) -> RunData:
+    """Read and validate ``scenario.toml``, ``measurements.*`` and ``odometry.*``.
+
+    Checks (besides :func:`~tcse_sumo.rundir.read_table`'s): the run is complete (no
+    :data:`~tcse_sumo.rundir.outdir.INCOMPLETE_FILE`); steps >= 0 and ``time_s == step *
+    slot_s`` (1e-6 relative); (step, vehicle) unique in odometry; GNSS x and y both present
+    or both NaN; every measurement row's (step, vehicle) has an odometry row; no measurement
+    row twice; polar angles in [0, pi]; the ``base_station`` column is present when
+    scenario.toml lists several base stations, and names one of them. An empty
+    measurements table is a warning (logged).
+
+    Raises
+    ------
+    RunFormatError
+        naming the file, column and first offending data row
+    ConfigError
+        a bad value in scenario.toml (see :func:`read_run_info`)
+    """
+    run_dir = Path(run_dir)
+    check_complete(run_dir)
+    info, meas, odo, meas_path, odo_path = read_contract(run_dir)
+    identity = tables_identity(info, meas, odo)
+    has_station = BASE_STATION_COLUMN in meas
+    if not len(meas["step"]):
+        log.warning("%s: no measurement at all (empty table): the estimator has only "
+                    "odometry and GNSS", meas_path)
+    station = (info.station_index(meas[BASE_STATION_COLUMN],
                                   f"{meas_path}: column {BASE_STATION_COLUMN!r}")
                if has_station else np.zeros(len(meas["step"]), np.int64))
-    odo = read_table(odo_path, ODOMETRY)
     _check_steps(odo, odo_path, info.slot_s)
     _check_steps(meas, meas_path, info.slot_s)
     half = np.isnan(odo["gnss_x"]) != np.isnan(odo["gnss_y"])
@@ -305,6 +360,7 @@ def load_run(run_dir: str | Path) -> RunData:
         odo_key = odo["step"] * n_codes + odo_codes
         meas_key = meas["step"] * n_codes + meas_codes
         known = np.isin(meas_key, odo_key)
+        _check_measurements(meas, meas_codes, meas_path)
         if not known.all():
             i = first_row(~known)
             raise RunFormatError(
@@ -313,6 +369,7 @@ def load_run(run_dir: str | Path) -> RunData:
                 f"(data row {i}, 0-based, first offending row)"
             )
 
+    meas.pop(BASE_STATION_COLUMN, None)
     odo_order = np.argsort(odo["step"], kind="stable")
     meas_order = np.argsort(meas["step"], kind="stable")
     odo = {k: readonly_array(v[odo_order], v.dtype) for k, v in odo.items()}
@@ -324,7 +381,7 @@ def load_run(run_dir: str | Path) -> RunData:
         np.searchsorted(meas["step"], steps, side="left"), len(meas["step"])
     ).astype(np.int64)
     return RunData(run_dir, info, meas, odo, station, readonly_array(steps, np.int64),
-                   odo_offsets, meas_offsets)
+                   odo_offsets, meas_offsets, identity)
 
 
 # ---------------------------------------------------------------------------------------------

@@ -1,0 +1,104 @@
+"""The identity of a run: a digest of what an estimator reads (contract tables and keys).
+
+An estimate records the identity of the run it was made from (``estimator.json``
+``run_identity``); ``evaluate`` and ``report`` compare it with the run they are given
+(:func:`check_estimate_of`), so that an estimate is never judged against another run's truth.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+
+from ..configtools import load_json
+from ..contract import RunInfo
+from ..errors import RunFormatError
+
+__all__ = ["array_digest", "tables_identity", "run_identity", "recorded_identity",
+           "check_estimate_of", "ESTIMATOR_FILE", "SIMULATION_FILE"]
+
+log = logging.getLogger(__name__)
+
+#: what an estimator output records about itself (method, seed, options, run identity)
+ESTIMATOR_FILE = "estimator.json"
+#: what the simulator did (with the run identity of the tables it wrote)
+SIMULATION_FILE = "simulation.json"
+
+
+def array_digest(arrays: Mapping[str, np.ndarray]) -> str:
+    """SHA-256 hex digest of named arrays (order of the names irrelevant; object arrays hashed
+    as their strings joined by NUL, others as their bytes)."""
+    h = hashlib.sha256()
+    for name in sorted(arrays):
+        a = np.asarray(arrays[name])
+        h.update(name.encode())
+        if a.dtype == object:
+            h.update("\x00".join(map(str, a.tolist())).encode())
+        else:
+            h.update(np.ascontiguousarray(a).tobytes())
+    return h.hexdigest()
+
+
+def tables_identity(info: RunInfo, measurements: Mapping[str, np.ndarray],
+                    odometry: Mapping[str, np.ndarray]) -> str:
+    """The run identity of the contract keys and tables (columns in file row order)."""
+    arrays = {f"measurements.{k}": v for k, v in measurements.items()}
+    arrays.update({f"odometry.{k}": v for k, v in odometry.items()})
+    arrays["scenario.toml"] = np.array([json.dumps(info.to_toml_dict(), sort_keys=True)],
+                                       dtype=object)
+    return array_digest(arrays)
+
+
+def run_identity(run_dir: str | Path) -> str:
+    """The identity of a run directory (reads its contract tables; see :func:`tables_identity`)."""
+    from .run import read_contract
+
+    info, meas, odo, _, _ = read_contract(Path(run_dir))
+    return tables_identity(info, meas, odo)
+
+
+def recorded_identity(path: Path) -> str | None:
+    """The ``run_identity`` a JSON document (estimator.json, simulation.json) records, if any."""
+    if not path.is_file():
+        return None
+    doc = load_json(path)
+    value = doc.get("run_identity") if isinstance(doc, dict) else None
+    return value if isinstance(value, str) else None
+
+
+def check_estimate_of(run_dir: str | Path, est_dir: str | Path,
+                      identity: str | None = None) -> None:
+    """Refuse an estimator output made from another run than ``run_dir``.
+
+    Parameters
+    ----------
+    identity : the run's identity when the caller has it (else read from the run's tables,
+        or, when a batch dropped them, from its ``simulation.json``)
+
+    Raises
+    ------
+    RunFormatError
+        ``est_dir/estimator.json`` records another run identity
+
+    An output that records none (an estimator of one's own, an older output) is not checked.
+    """
+    run_dir, est_dir = Path(run_dir), Path(est_dir)
+    recorded = recorded_identity(est_dir / ESTIMATOR_FILE)
+    if recorded is None:
+        log.info("%s: records no run identity; not checked against %s", est_dir, run_dir)
+        return
+    if identity is None:
+        try:
+            identity = run_identity(run_dir)
+        except RunFormatError:  # no tables (a batch may drop them)
+            identity = recorded_identity(run_dir / SIMULATION_FILE)
+    if identity is not None and identity != recorded:
+        raise RunFormatError(
+            f"{est_dir / ESTIMATOR_FILE}: made from another run (run identity "
+            f"{recorded[:12]}...), not from {run_dir} ({identity[:12]}...); estimate this run "
+            "again or give the run it was made from")
