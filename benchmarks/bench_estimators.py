@@ -48,6 +48,30 @@ def accepts(method: str, options: dict) -> bool:
     return set(options) <= {f.name for f in dataclasses.fields(cls)}
 
 
+def option_fields(method: str) -> set[str]:
+    """The top-level option keys and tables of ``method`` (none for a method without options)."""
+    import dataclasses
+
+    from tcse_sumo.estimation import ESTIMATORS
+
+    cls = ESTIMATORS[method].config_class
+    return {f.name for f in dataclasses.fields(cls)} if cls is not None else set()
+
+
+def check_options(options: dict, methods: list[str]) -> None:
+    """An ``--option`` key that none of ``methods`` has is an error naming it (not dropped)."""
+    from tcse_sumo.estimation import check_method
+
+    known: set[str] = set()
+    for method in methods:
+        check_method(method, "--methods")
+        known |= option_fields(method)
+    unknown = sorted(set(options) - known)
+    if unknown:
+        raise SystemExit(f"bench_estimators: --option {unknown[0]!r}: no method of --methods "
+                         f"({', '.join(methods)}) has this option; known: {sorted(known)}")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scenario", default="paper_road")
@@ -69,6 +93,7 @@ def main() -> None:
         overrides[key] = parse_value(value)
     options = nest_dotted({key: parse_value(value) for key, _, value in
                            (item.partition("=") for item in args.option)}, "--option")
+    check_options(options, args.methods.split(","))
     config = load_scenario(args.scenario)
     if overrides:
         config = with_overrides(config, overrides)

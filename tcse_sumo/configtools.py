@@ -12,6 +12,7 @@ which raise :class:`~tcse_sumo.errors.ConfigError` naming the field.
 from __future__ import annotations
 
 import dataclasses
+import logging
 import math
 import tomllib
 import types
@@ -36,7 +37,10 @@ __all__ = [
     "check_choice",
     "clean_json",
     "plain",
+    "warn_switched_off",
 ]
+
+log = logging.getLogger(__name__)
 
 
 def load_file(path: str | Path, parse: Callable[[bytes], Any], kind: str) -> Any:
@@ -112,12 +116,12 @@ def _coerce(tp: Any, value: Any, where: str) -> Any:
     if origin is Literal:
         choices = get_args(tp)
         if value not in choices:
-            raise ConfigError(f"{where} must be one of {list(choices)}, got {value!r}")
+            raise ConfigError(f"{where} must be one of {list(choices)}, got {plain(value)}")
         return value
     if origin is tuple:
         args = get_args(tp)
         if not isinstance(value, (list, tuple)):
-            raise ConfigError(f"{where} must be a list, got {value!r}")
+            raise ConfigError(f"{where} must be a list, got {plain(value)}")
         if len(args) == 2 and args[1] is Ellipsis:
             return tuple(_coerce(args[0], v, f"{where}[{i}]") for i, v in enumerate(value))
         if len(value) != len(args):
@@ -125,36 +129,36 @@ def _coerce(tp: Any, value: Any, where: str) -> Any:
         return tuple(_coerce(a, v, f"{where}[{i}]") for i, (a, v) in enumerate(zip(args, value)))
     if origin in (dict, Mapping) or tp is dict:
         if not isinstance(value, Mapping):
-            raise ConfigError(f"{where} must be a table, got {value!r}")
+            raise ConfigError(f"{where} must be a table, got {plain(value)}")
         return dict(value)
     if dataclasses.is_dataclass(tp):
         if isinstance(value, tp):
             return value
         if not isinstance(value, Mapping):
-            raise ConfigError(f"{where} must be a table, got {value!r}")
+            raise ConfigError(f"{where} must be a table, got {plain(value)}")
         return from_mapping(tp, value, where)
     if tp is bool:
         if not isinstance(value, bool):
-            raise ConfigError(f"{where} must be true or false, got {value!r}")
+            raise ConfigError(f"{where} must be true or false, got {plain(value)}")
         return value
     if tp is int:
         if isinstance(value, bool) or not isinstance(value, int):
-            raise ConfigError(f"{where} must be an integer, got {value!r}")
+            raise ConfigError(f"{where} must be an integer, got {plain(value)}")
         return value
     if tp is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ConfigError(f"{where} must be a number, got {value!r}")
+            raise ConfigError(f"{where} must be a number, got {plain(value)}")
         value = float(value)
         if math.isnan(value):
             raise ConfigError(f"{where} must not be NaN")
         return value
     if tp is str:
         if not isinstance(value, str):
-            raise ConfigError(f"{where} must be a string, got {value!r}")
+            raise ConfigError(f"{where} must be a string, got {plain(value)}")
         return value
     if tp is Path:
         if not isinstance(value, (str, Path)):
-            raise ConfigError(f"{where} must be a path string, got {value!r}")
+            raise ConfigError(f"{where} must be a path string, got {plain(value)}")
         return Path(value)
     raise ConfigError(f"{where}: unsupported config type {_type_name(tp)}")  # pragma: no cover
 
@@ -223,7 +227,7 @@ def check_positive(obj: Any, *names: str) -> None:
     for name in names:
         value = getattr(obj, name)
         if not (value > 0 and math.isfinite(value)):
-            raise ConfigError(f"{name} must be a finite number > 0, got {value!r}")
+            raise ConfigError(f"{name} must be a finite number > 0, got {plain(value)}")
 
 
 def check_nonnegative(obj: Any, *names: str) -> None:
@@ -231,7 +235,7 @@ def check_nonnegative(obj: Any, *names: str) -> None:
     for name in names:
         value = getattr(obj, name)
         if not (value >= 0 and math.isfinite(value)):
-            raise ConfigError(f"{name} must be a finite number >= 0, got {value!r}")
+            raise ConfigError(f"{name} must be a finite number >= 0, got {plain(value)}")
 
 
 def check_probability(obj: Any, *names: str) -> None:
@@ -239,14 +243,14 @@ def check_probability(obj: Any, *names: str) -> None:
     for name in names:
         value = getattr(obj, name)
         if not 0.0 <= value <= 1.0:
-            raise ConfigError(f"{name} must lie in [0, 1], got {value!r}")
+            raise ConfigError(f"{name} must lie in [0, 1], got {plain(value)}")
 
 
 def check_choice(obj: Any, name: str, choices: tuple[str, ...]) -> None:
     """Field ``name`` of ``obj`` is one of ``choices``."""
     value = getattr(obj, name)
     if value not in choices:
-        raise ConfigError(f"{name} must be one of {list(choices)}, got {value!r}")
+        raise ConfigError(f"{name} must be one of {list(choices)}, got {plain(value)}")
 
 
 def check_min_int(obj: Any, minimum: int, *names: str) -> None:
@@ -254,7 +258,7 @@ def check_min_int(obj: Any, minimum: int, *names: str) -> None:
     for name in names:
         value = getattr(obj, name)
         if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
-            raise ConfigError(f"{name} must be an integer >= {minimum}, got {value!r}")
+            raise ConfigError(f"{name} must be an integer >= {minimum}, got {plain(value)}")
 
 
 def nest_dotted(flat: Mapping[str, Any], where: str = "options") -> dict[str, Any]:
@@ -297,3 +301,23 @@ def plain(value: Any) -> str:
     if isinstance(value, float):  # np.float64 included
         return repr(float(value))
     return repr(clean_json(value))
+
+
+def warn_switched_off(options: Mapping[str, Any], where: str) -> list[str]:
+    """Log a warning for the options of a component switched off in the same table.
+
+    A (nested) table with ``enabled = false`` and other keys besides: those keys have no
+    effect, which the user most likely did not mean. Returns the dotted names warned about.
+    """
+    ignored: list[str] = []
+    if options.get("enabled") is False:
+        keys = [k for k in options if k != "enabled"]
+        if keys:
+            log.warning("%s: enabled = false, so %s %s no effect", where, ", ".join(keys),
+                        "has" if len(keys) == 1 else "have")
+            ignored = [f"{where} {k}" for k in keys]
+    for key, value in options.items():
+        if isinstance(value, Mapping):
+            inner = f"{where[:-1]}.{key}]" if where.endswith("]") else f"{where}.{key}"
+            ignored += warn_switched_off(value, inner)
+    return ignored

@@ -19,6 +19,7 @@ and ``geometry`` -- no table engine, no stage. Reading and writing run directori
 from __future__ import annotations
 
 import dataclasses
+import logging
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -326,6 +327,8 @@ class RunInfo:
                          f"{where}: [vehicles].antenna_height_m")
         configs = {}
         for name, config_cls in (("noise", NoiseConfig), ("clutter", ClutterConfig)):
+            if name not in data:
+                _log_defaults_once(where, name, config_cls)
             table = section(name, False)
             known = {f.name for f in dataclasses.fields(config_cls)}
             configs[name] = from_mapping(
@@ -340,6 +343,21 @@ class RunInfo:
                     msg = full + msg[len(key):]
                     break
             raise ConfigError(f"{where}: {msg}") from None
+
+
+log = logging.getLogger(__name__)
+
+#: (file, section) whose defaults were logged already (a command reads scenario.toml often)
+_DEFAULTS_LOGGED: set[tuple[str, str]] = set()
+
+
+def _log_defaults_once(where: str, name: str, config_cls: type) -> None:
+    """Say once per file that an optional section is missing and its defaults are used."""
+    if (where, name) in _DEFAULTS_LOGGED:
+        return
+    _DEFAULTS_LOGGED.add((where, name))
+    defaults = ", ".join(f"{k} = {v!r}" for k, v in to_mapping(config_cls()).items())
+    log.warning("%s: no [%s] table: its defaults are used (%s)", where, name, defaults)
 
 
 #: Where a RunInfo field lives in scenario.toml (to name it in messages).

@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .configtools import clean_json, plain, to_mapping
+from .configtools import clean_json, plain, to_mapping, warn_switched_off
 from .errors import ConfigError, InputFileError, RunFormatError
 from .estimation import Estimator, make_estimator
 from .evaluation import (
@@ -320,6 +320,7 @@ def simulate(
     if method is not None:  # fail early on a bad method or option, before writing anything
         make_estimator(method, config.run_info(), np.random.default_rng(0),
                        config.estimator_options(method))
+        warn_switched_off(config.estimator_options(method), f"[estimator.{method}]")
     if staged:
         check_out_dir(out_dir, overwrite)
     wall0 = time.perf_counter()
@@ -521,6 +522,7 @@ def estimate(
     check_out_dir(out_dir, overwrite)
     run = load_run(run_dir)
     estimator = make_estimator(method, run.info, est_rng, options)
+    warn_switched_off(options or {}, f"[estimator.{method}]")
     out_dir = prepare_out_dir(out_dir, overwrite, protect=(run_dir,))
     sink = _EstimatorSink(estimator, out_dir, fmt, 200_000,
                           _map_every_steps(map_history_s, run.info.slot_s), seed, run.identity)

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..configtools import clean_json
 from ..errors import RunFormatError
 from ..rundir import TableWriter, read_table, resolve_table
 
@@ -291,16 +292,9 @@ def read_errors(out_dir: str | Path) -> dict[str, np.ndarray]:
 
 
 def write_metrics(path: Path, metrics: Metrics) -> None:
-    """Write ``metrics.json`` (NaN written as null)."""
-
-    def clean(obj):
-        if isinstance(obj, dict):
-            return {k: clean(v) for k, v in obj.items()}
-        if isinstance(obj, float) and not np.isfinite(obj):
-            return None
-        return obj
-
-    Path(path).write_text(json.dumps(clean(metrics.to_dict()), indent=2) + "\n")
+    """Write ``metrics.json`` (NaN and infinities written as null, in lists too: strict JSON)."""
+    text = json.dumps(clean_json(metrics.to_dict()), indent=2, allow_nan=False)
+    Path(path).write_text(text + "\n")
 
 
 def summary_row(metrics: dict, simulation: dict | None = None) -> dict[str, float]:

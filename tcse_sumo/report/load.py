@@ -28,7 +28,7 @@ import pyarrow.parquet as pq
 from ..configtools import load_json, load_toml
 from ..errors import InputFileError
 from ..evaluation import summary_row
-from ..rundir import SCENARIO_FILE
+from ..rundir import SCENARIO_FILE, check_run_outputs
 
 __all__ = [
     "SINGLE",
@@ -237,6 +237,7 @@ def _load_single(path: Path) -> ReportSource:
         raise InputFileError(
             f"{path}: run directory has no estimator output (a subdirectory holding "
             f"{METRICS_FILE}); run `tcse-sumo evaluate {path} EST_DIR` first")
+    check_run_outputs(path, _estimator_dirs(path))  # complete, and its estimates of it
     runs = _records_of_run(path, path.name, "", {}, _scenario_seed(path), {})
     methods = [r.method for r in runs]
     if len(set(methods)) < len(methods):  # e.g. two outputs both claiming "tcse"

@@ -32,7 +32,13 @@ from .outputs import (
     write_estimates,
     write_map_json,
 )
-from .identity import ESTIMATOR_FILE, SIMULATION_FILE, check_estimate_of, run_identity
+from .identity import (
+    ESTIMATOR_FILE,
+    SIMULATION_FILE,
+    check_estimate_of,
+    check_run_outputs,
+    run_identity,
+)
 from .outdir import (
     INCOMPLETE_FILE,
     check_complete,
@@ -113,6 +119,7 @@ __all__ = [
     "SIMULATION_FILE",
     "run_identity",
     "check_estimate_of",
+    "check_run_outputs",
     "INCOMPLETE_FILE",
     "check_complete",
     "check_out_dir",

@@ -20,7 +20,7 @@ from ..contract import RunInfo
 from ..errors import RunFormatError
 
 __all__ = ["array_digest", "tables_identity", "run_identity", "recorded_identity",
-           "check_estimate_of", "ESTIMATOR_FILE", "SIMULATION_FILE"]
+           "check_estimate_of", "check_run_outputs", "ESTIMATOR_FILE", "SIMULATION_FILE"]
 
 log = logging.getLogger(__name__)
 
@@ -71,6 +71,28 @@ def recorded_identity(path: Path) -> str | None:
     return value if isinstance(value, str) else None
 
 
+def check_run_outputs(run_dir: str | Path, est_dirs: list[Path]) -> None:
+    """What ``report`` checks of a run directory: complete, and every estimator output of
+    ``est_dirs`` made from it (:func:`check_estimate_of`; the run's tables read once)."""
+    from .outdir import check_complete
+
+    check_complete(run_dir)
+    identity = None
+    for est_dir in est_dirs:
+        check_complete(est_dir)
+        if identity is None and recorded_identity(Path(est_dir) / ESTIMATOR_FILE) is not None:
+            identity = _identity_of(Path(run_dir))
+        check_estimate_of(run_dir, est_dir, identity)
+
+
+def _identity_of(run_dir: Path) -> str | None:
+    """The run's identity from its tables or, when a batch dropped them, its simulation.json."""
+    try:
+        return run_identity(run_dir)
+    except RunFormatError:  # no tables (a batch may drop them)
+        return recorded_identity(run_dir / SIMULATION_FILE)
+
+
 def check_estimate_of(run_dir: str | Path, est_dir: str | Path,
                       identity: str | None = None) -> None:
     """Refuse an estimator output made from another run than ``run_dir``.
@@ -93,10 +115,7 @@ def check_estimate_of(run_dir: str | Path, est_dir: str | Path,
         log.info("%s: records no run identity; not checked against %s", est_dir, run_dir)
         return
     if identity is None:
-        try:
-            identity = run_identity(run_dir)
-        except RunFormatError:  # no tables (a batch may drop them)
-            identity = recorded_identity(run_dir / SIMULATION_FILE)
+        identity = _identity_of(run_dir)
     if identity is not None and identity != recorded:
         raise RunFormatError(
             f"{est_dir / ESTIMATOR_FILE}: made from another run (run identity "

@@ -253,7 +253,11 @@ def _csv_header(path: Path) -> list[str]:
         raise InputFileError(f"{path}: cannot read: {exc}") from None
     if not header:
         raise RunFormatError(f"{path}: empty file (a CSV table needs a header row)")
-    return [h.strip() for h in header]
+    padded = [h for h in header if h != h.strip()]
+    if padded:
+        raise RunFormatError(f"{path}: header name {padded[0]!r} has spaces around it (write "
+                             f"{padded[0].strip()!r}; header names are taken as written)")
+    return header
 
 
 def table_columns(path_stem: str | Path) -> list[str]:
@@ -344,6 +348,8 @@ def read_table(
         except pa.ArrowInvalid as exc:
             raise _locate_csv_error(path, names, {n: k or "str" for n, k in kinds.items()},
                                     exc) from None
+        except (pa.ArrowException, OSError) as exc:  # e.g. ArrowKeyError: a column not found
+            raise RunFormatError(f"{path}: cannot read CSV: {exc}") from None
     else:
         try:
             table = pq.read_table(path, columns=names)
