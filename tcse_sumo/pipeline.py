@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from .configtools import clean_json, plain, to_mapping, warn_switched_off
+from .contract import RunInfo
 from .errors import ConfigError, InputFileError, RunFormatError
 from .estimation import Estimator, make_estimator
 from .evaluation import (
@@ -363,7 +364,7 @@ class _SimulationRun:
     """The prepared pieces of one :func:`simulate` call; :meth:`write` runs it into a folder."""
 
     config: ScenarioConfig
-    info: object
+    info: RunInfo
     scene: Scene
     tracer: StationTracers
     seconds: float
@@ -557,7 +558,7 @@ def evaluate(run_dir: str | Path, est_dir: str | Path, skip_vehicles: int = 0) -
     check_skip_vehicles(skip_vehicles)
     run_dir, est_dir = Path(run_dir), Path(est_dir)
     check_complete(run_dir)
-    check_complete(est_dir)
+    check_complete(est_dir, "estimator output", "estimate it again")
     check_estimate_of(run_dir, est_dir)
     truth_vehicles = read_truth_vehicles(run_dir)
     est = read_estimates(est_dir)

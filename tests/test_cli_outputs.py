@@ -238,6 +238,22 @@ def test_incomplete_runs_are_refused(two_runs, tmp_path, capsys):
     for argv in (["estimate", run, "--out", tmp_path / "e"], ["evaluate", run, run / "est"]):
         code, _, err = call(capsys, *argv)
         assert code == 2 and "incomplete run" in err and INCOMPLETE_FILE in err
+    # an interrupted estimate keeps its marker: evaluate refuses it too
+    (run / INCOMPLETE_FILE).unlink()
+    (run / "est" / INCOMPLETE_FILE).write_text("")
+    code, _, err = call(capsys, "evaluate", run, run / "est")
+    assert code == 2 and "incomplete estimator output" in err and "estimate it again" in err
+
+
+def test_an_interrupted_estimate_is_marked_incomplete(two_runs, tmp_path, capsys, monkeypatch):
+    from tcse_sumo import pipeline
+
+    def interrupted(self, inp):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(pipeline._EstimatorSink, "__call__", interrupted)
+    code, _, _ = call(capsys, "estimate", two_runs[0], "--out", tmp_path / "e", "--no-progress")
+    assert code == 130 and (tmp_path / "e" / INCOMPLETE_FILE).is_file()
 
 
 # ---------------------------------------------------------------------------------------------

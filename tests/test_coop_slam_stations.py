@@ -6,6 +6,7 @@ from __future__ import annotations
 import csv
 import dataclasses
 import json
+import shutil
 import textwrap
 
 import numpy as np
@@ -113,11 +114,14 @@ def test_map_json_names_stations(two_run, tmp_path):
 def test_several_stations_at_least_as_accurate(two_run, tmp_path):
     """Paired: the same traffic and estimator seed, the first station alone vs both."""
     one = one_station_copy(two_run, tmp_path / "one")
+    (one / "truth").mkdir()  # the same traffic: the same true positions
+    shutil.copy(two_run / "truth" / "vehicles.csv", one / "truth" / "vehicles.csv")
     med = {}
     for name, run_dir in (("one", one), ("two", two_run)):
         for method in ("coop-slam", "channel-slam"):
             estimate(run_dir, tmp_path / f"{name}-{method}", method=method, seed=1, fmt="csv")
-            m = evaluate(two_run, tmp_path / f"{name}-{method}")
+            # an estimate is evaluated against the run it was made from (its run identity)
+            m = evaluate(run_dir, tmp_path / f"{name}-{method}")
             med[name, method] = m.position_error_m.median
     print("median position error [m]:", {f"{k[1]} {k[0]}": round(v, 4) for k, v in med.items()})
     for method in ("coop-slam", "channel-slam"):

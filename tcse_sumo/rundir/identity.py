@@ -79,7 +79,7 @@ def check_run_outputs(run_dir: str | Path, est_dirs: list[Path]) -> None:
     check_complete(run_dir)
     identity = None
     for est_dir in est_dirs:
-        check_complete(est_dir)
+        check_complete(est_dir, "estimator output", "estimate it again")
         if identity is None and recorded_identity(Path(est_dir) / ESTIMATOR_FILE) is not None:
             identity = _identity_of(Path(run_dir))
         check_estimate_of(run_dir, est_dir, identity)

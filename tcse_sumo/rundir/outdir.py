@@ -123,19 +123,23 @@ def mark_incomplete(path: str | Path, what: str) -> Path:
     return marker
 
 
-def check_complete(run_dir: str | Path) -> None:
-    """Refuse a run directory whose writing did not complete (it holds :data:`INCOMPLETE_FILE`).
+def check_complete(path: str | Path, what: str = "run directory",
+                   redo: str = "simulate it again") -> None:
+    """Refuse a directory whose writing did not complete (it holds :data:`INCOMPLETE_FILE`).
+
+    Parameters
+    ----------
+    what, redo : what the directory is and how to get a complete one (for the message)
 
     Raises
     ------
     RunFormatError
         naming the directory and the marker
     """
-    run_dir = Path(run_dir)
-    if (run_dir / INCOMPLETE_FILE).exists():
-        raise RunFormatError(f"{run_dir}: incomplete run directory (its simulation was "
-                             f"interrupted or failed: {INCOMPLETE_FILE} is present); simulate "
-                             "it again")
+    path = Path(path)
+    if (path / INCOMPLETE_FILE).exists():
+        raise RunFormatError(f"{path}: incomplete {what} (its writing was interrupted or "
+                             f"failed: {INCOMPLETE_FILE} is present); {redo}")
 
 
 @contextmanager
