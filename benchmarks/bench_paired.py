@@ -31,6 +31,7 @@ import _common  # noqa: E402,F401  (sets the BLAS / OpenMP thread variables befo
 
 import numpy as np  # noqa: E402
 
+from _wakeup import first_with_paths, pool_wakeups, wakeups  # noqa: E402
 from tcse_sumo import pipeline  # noqa: E402
 from tcse_sumo.evaluation import read_errors  # noqa: E402
 from tcse_sumo.scenario import load_scenario, with_overrides  # noqa: E402
@@ -76,6 +77,7 @@ def estimate(job: tuple) -> dict:
     return {"median_m": m.position_error_m.median, "mean_m": m.position_error_m.mean,
             "p90_m": m.position_error_m.p90, "clock_bias_mean_m": m.clock_bias_error_m.mean,
             "cpu_ms_per_step": 1e3 * cpu / max(res.steps, 1),
+            "wakeup": wakeups(errors, first_with_paths(run_dir)),
             "_errors": (errors["error_m"][kept], np.abs(errors["bias_error_m"][kept]))}
 
 
@@ -101,7 +103,8 @@ def run_pairs(pool, tmp: str, overrides: dict, seconds: float, skip: int, seeds:
         rows = [p["variants"][name] for p in pairs]
         base = [p["variants"][ref] for p in pairs]
         summary[name] = {
-            **{f"avg_{k}": sum(r[k] for r in rows) / len(rows) for k in rows[0]},
+            **{f"avg_{k}": sum(r[k] for r in rows) / len(rows) for k in rows[0]
+               if k != "wakeup"},
             f"avg_median_minus_{ref}_m": sum(r["median_m"] - b["median_m"]
                                              for r, b in zip(rows, base)) / len(rows),
             f"pairs_median_below_{ref}": sum(r["median_m"] < b["median_m"]
@@ -109,7 +112,10 @@ def run_pairs(pool, tmp: str, overrides: dict, seconds: float, skip: int, seeds:
             "pairs": len(rows),
             # the CDF of Fig. 8c: quantiles of every kept error of every pair together
             "pooled_quantiles": pooled_quantiles(pooled[name]),
+            **pool_wakeups([dict(r["wakeup"]) for r in rows]),
         }
+        for r in rows:
+            r["wakeup"].pop("_first_errors", None)
     return {"pairs": pairs, "summary": summary}
 
 
