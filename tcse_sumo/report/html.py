@@ -1,7 +1,8 @@
 """``index.html``: the figures (PNG linking to PDF), the tables and why anything is missing.
 
 Every string from the runs (ids, methods, parameter values, error messages) is HTML-escaped;
-links are relative to the report directory, so the report can be moved or served as is.
+links are relative to the report directory, so the report can be moved or served as is. Tables
+sit in a horizontally scrolling box, so a wide one is never cut off.
 """
 
 from __future__ import annotations
@@ -22,7 +23,8 @@ body { font-family: system-ui, -apple-system, "Segoe UI", sans-serif; margin: 2e
 h1 { font-size: 1.5em; } h2 { font-size: 1.2em; margin-top: 2em; border-bottom: 1px solid #ccc; }
 figure { margin: 1.5em 0; } figure img { max-width: 100%; border: 1px solid #eee; }
 figcaption { font-size: 0.9em; color: #444; margin-top: 0.3em; }
-table { border-collapse: collapse; font-size: 0.85em; margin: 0.5em 0 1em; }
+div.wide { overflow-x: auto; max-width: 100%; margin: 0.5em 0 1em; }
+table { border-collapse: collapse; font-size: 0.85em; }
 th, td { border: 1px solid #ccc; padding: 3px 7px; text-align: right; white-space: nowrap; }
 th { background: #f2f2f2; } td.text { text-align: left; white-space: normal; }
 .note { font-size: 0.9em; color: #555; } .skip { color: #8a5a00; }
@@ -81,8 +83,8 @@ def _table_html(table: Table, csv_href: str | None) -> str:
         cells = [_cell(row, c) for c in table.columns]
         body.append("<tr>" + "".join(f'<td class="{k}">{_e(t)}</td>' for t, k in cells)
                     + "</tr>")
-    parts.append(f"<table><thead><tr>{head}</tr></thead><tbody>\n" + "\n".join(body)
-                 + "\n</tbody></table>")
+    parts.append(f'<div class="wide"><table><thead><tr>{head}</tr></thead><tbody>\n'
+                 + "\n".join(body) + "\n</tbody></table></div>")
     extra = [table.note] if table.note else []
     if csv_href:
         extra.append(f'CSV: <a href="{csv_href}">{_e(csv_href)}</a>')
