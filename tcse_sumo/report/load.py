@@ -85,6 +85,10 @@ class RunRecord:
     skip_vehicles : int, first vehicles excluded from the metrics (and the report's figures)
     row : dict of float, :func:`~tcse_sumo.evaluation.summary_row` of the run (the tables' columns)
     metrics : dict, the parsed ``metrics.json``
+    lockstep : bool, estimated in lockstep with the simulation (the output ``estimate`` of a
+        run whose ``simulation.json`` timed an estimator stage): ``row`` then has the real-time
+        factor, wall time and estimator stage; an output estimated offline has the simulator's
+        stages only
     """
 
     run_id: str
@@ -97,6 +101,7 @@ class RunRecord:
     skip_vehicles: int
     row: Mapping[str, float]
     metrics: Mapping[str, Any] = field(repr=False)
+    lockstep: bool = True
 
 
 @dataclass(frozen=True)
@@ -187,6 +192,15 @@ def _offline_timing(simulation: Mapping[str, Any]) -> dict[str, Any]:
     return out
 
 
+def _is_lockstep(est_dir: Path, simulation: Mapping[str, Any]) -> bool:
+    """Whether an output was estimated in lockstep: it is ``estimate/`` and the simulation timed
+    an estimator stage (``simulate`` alone records 0 ms for it)."""
+    if est_dir.name != LOCKSTEP_DIR:
+        return False
+    ms = (simulation.get("ms_per_step") or {}).get("estimator")
+    return not isinstance(ms, (int, float)) or ms > 0
+
+
 def _estimator_dirs(run_dir: Path) -> list[Path]:
     """Subdirectories of a run directory holding ``metrics.json``, sorted ("estimate" first)."""
     dirs = [p for p in run_dir.iterdir() if p.is_dir() and (p / METRICS_FILE).is_file()]
@@ -207,7 +221,8 @@ def _records_of_run(run_dir: Path, run_id: str, experiment: str, run_doc: Mappin
     simulation = _optional_json(run_dir / SIMULATION_FILE) or dict(run_doc.get("simulation") or {})
     records = []
     for est_dir in _estimator_dirs(run_dir):
-        timing = simulation if est_dir.name == LOCKSTEP_DIR else _offline_timing(simulation)
+        lockstep = _is_lockstep(est_dir, simulation)
+        timing = simulation if lockstep else _offline_timing(simulation)
         metrics = load_json(est_dir / METRICS_FILE)
         if not isinstance(metrics, dict):
             raise InputFileError(f"{est_dir / METRICS_FILE}: must be a JSON object")
@@ -218,6 +233,7 @@ def _records_of_run(run_dir: Path, run_id: str, experiment: str, run_doc: Mappin
             run_id=run_id, experiment=experiment, method=_method_of(est_dir, metrics, default),
             seed=seed, params=dict(params), run_dir=run_dir, est_dir=est_dir,
             skip_vehicles=int(skip or 0), row=summary_row(metrics, timing), metrics=metrics,
+            lockstep=lockstep,
         ))
     return records
 

@@ -89,7 +89,8 @@ METRIC_TABLES: dict[str, tuple[str, list[tuple[str, str, str]], str, str]] = {
         ("offset_error_m", "plane offset [m]", "float"),
         ("edge_error_m", "edge [m]", "float"),
     ], "cvt_gospa_m", "a map (map.json judged against the truth)"),
-    "speed": ("Speed (outputs estimated offline: the simulator's stages only)", [
+    "speed": ("Speed of the simulation (and of the estimator, when run in lockstep)", [
+        ("estimated", "estimated", "text"),
         ("real_time_factor", "real-time factor", "float"), ("wall_s", "wall time [s]", "float"),
         ("simulated_s", "simulated [s]", "float"),
     ], "simulated_s", "timing (simulation.json)"),
@@ -133,6 +134,23 @@ def format_value(value: Any, kind: str = "float") -> str:
     if a >= 1e-3:
         return f"{v:.3g}"
     return f"{v:.2e}"
+
+
+#: the ``estimated`` cell of the speed table, and what it means (the table's note)
+_TIMING = {True: ("in lockstep", "in lockstep: the real-time factor, wall time and ms/step "
+                                 "include the estimator"),
+           False: ("offline", "offline: the simulator's stages only (an offline estimate is "
+                              "not timed with the simulation)")}
+
+
+def _timing(runs: Sequence[RunRecord]) -> str:
+    """``in lockstep``, ``offline`` or both (a group mixing them)."""
+    return ", ".join(_TIMING[k][0] for k in dict.fromkeys(r.lockstep for r in runs))
+
+
+def _speed_note(groups: Sequence[RunGroup]) -> str:
+    kinds = dict.fromkeys(r.lockstep for g in groups for r in g.runs)
+    return "Outputs estimated " + "; outputs estimated ".join(_TIMING[k][1] for k in kinds) + "."
 
 
 def _stat_cells(runs: Sequence[RunRecord], key: str) -> dict[str, float]:
@@ -199,17 +217,22 @@ def metric_tables(source: ReportSource, groups: Sequence[RunGroup]) -> list[Tabl
             if not any(math.isfinite(v) and v > 0 for v in present):
                 continue
             row = _group_row(source, g, keys)
-            for key, _, _ in spec:
-                if batch:
+            for key, _, kind in spec:
+                if key == "estimated":
+                    row[key] = _timing(g.runs)
+                elif batch and kind != "text":
                     row.update(_stat_cells(g.runs, key))
                 else:
                     row[key] = float(g.runs[0].row.get(key, math.nan))
             rows.append(row)
-        shown = key_cols + [Column(k, h, "stat", kind) if batch else Column(k, h, kind)
-                            for k, h, kind in spec]
-        note = ""
+        shown = key_cols + [Column(k, h, "stat", kind) if batch and kind != "text"
+                            else Column(k, h, kind) for k, h, kind in spec]
+        notes = []
+        if name == "speed" and rows:
+            notes.append(_speed_note(groups))
         if rows and len(rows) < len(groups):
-            note = f"Methods without {why} are omitted."
+            notes.append(f"Methods without {why} are omitted.")
+        note = " ".join(notes)
         out.append(Table(name, title, shown, rows, note, "" if rows else f"no run has {why}"))
     return out
 
