@@ -60,6 +60,8 @@ log = logging.getLogger(__name__)
 
 #: beyond this many (method, parameters) curves per experiment, curves are per method only
 MAX_CURVES = 6
+#: the grid's parameters as in the figure's axis labels (matplotlib mathtext)
+_MATH_NAMES = {CLUTTER_KEYS[0]: r"$\mu_\mathrm{FA}$", CLUTTER_KEYS[1]: r"$p_d$"}
 
 
 @dataclass(frozen=True)
@@ -116,15 +118,21 @@ def _series(groups: Sequence[RunGroup], item: Callable[[RunRecord], Any]) -> lis
 
 
 def _map_figures(source: ReportSource, emit: _Emitter, notes: list[str]) -> None:
-    """Fig. 5/6a: one map per method that has one (a batch: its first run with a map)."""
+    """Fig. 5/6a: one map per method that has one (a batch: its first run with a map,
+    preferring runs where newcomers without GNSS were woken up: the map then shows their radio
+    paths)."""
     def has_map(r: RunRecord) -> bool:
         if not (r.est_dir / MAP_FILE).is_file():
             return False
         doc = read_map_json(r.est_dir)
         return bool(doc["cvts"] or doc["surfaces"])
 
+    def woke(r: RunRecord) -> bool:
+        woken = r.row.get("wakeup_woken", math.nan)
+        return math.isfinite(woken) and woken > 0
+
     chosen: dict[str, RunRecord] = {}
-    for r in sorted(source.runs, key=lambda r: r.run_id):
+    for r in sorted(source.runs, key=lambda r: (not woke(r), r.run_id)):
         if r.method not in chosen and has_map(r):
             chosen[r.method] = r
     if not chosen:  # no estimator mapped anything: the scene with trajectories only
@@ -211,7 +219,7 @@ def _grid(source: ReportSource, emit: _Emitter) -> list[Table]:
         if not grid_keys:
             continue
         groups, _ = group_runs(runs, source.param_keys)
-        short = [short_name(k) for k in grid_keys]
+        short = [_MATH_NAMES.get(k, short_name(k)) for k in grid_keys]
         cells, rows = [], []
         for g in groups:
             others = {k: v for k, v in g.params.items() if k not in CLUTTER_KEYS}
@@ -228,7 +236,8 @@ def _grid(source: ReportSource, emit: _Emitter) -> list[Table]:
         tag = f" [{exp}]" if suffix else ""
         emit(f"fig9_clutter_grid{suffix}", title + tag,
              "Median 2-D position error of each run (after skip_vehicles) over the swept "
-             f"{' and '.join(grid_keys)}, mean over seeds with 95% t confidence intervals.",
+             f"{' and '.join(grid_keys)}, mean over seeds; error bars: the 95% t confidence "
+             "interval from 3 seeds on, the range of the seeds with 2.",
              lambda c=cells, t="Median position error over " + " \u00d7 ".join(short) + tag:
              fig_clutter_grid(c, t))
         tables.append(grid_table(f"grid{suffix}", f"Median position error over the grid{tag}",

@@ -120,19 +120,34 @@ def _figure(width: float, height: float) -> Figure:
     return fig
 
 
+#: which minor ticks (leading digit) of a log axis are labelled, by the decades it spans
+#: (upper bounds): below 0.8 decade every one, then 2, 3, 5, then 2, 5; beyond, the decades
+#: alone give 3 or more labels
+_MINOR_LABELS = ((0.8, frozenset(range(2, 10))), (1.6, frozenset({2, 3, 5})),
+                 (3.2, frozenset({2, 5})))
+
+
+def _minor_leads(lo: float, hi: float) -> frozenset[int]:
+    """The leading digits of the minor ticks to label on a log axis viewing [lo, hi]."""
+    if not (0 < lo < hi and math.isfinite(hi)):
+        return frozenset()
+    decades = math.log10(hi / lo)
+    return next((leads for top, leads in _MINOR_LABELS if decades <= top), frozenset())
+
+
 def _plain_log_axis(axis) -> None:
-    """Log axis tick labels as plain numbers (0.05, 0.1, 1) rather than powers of ten; minor
-    ticks 2, 3 and 5 are labelled when the axis spans less than ~1.3 decades."""
+    """Log axis tick labels as plain numbers (0.05, 0.1, 1) rather than powers of ten, with the
+    minor ticks labelled where the axis spans few decades (:data:`_MINOR_LABELS`), so that at
+    least 3 values can be read off."""
 
     def major(value: float, _pos: int) -> str:
         return f"{value:g}"
 
     def minor(value: float, _pos: int) -> str:
-        lo, hi = sorted(axis.get_view_interval())
-        if value <= 0 or lo <= 0 or math.log10(hi / lo) > 1.3:
+        if value <= 0:
             return ""
         lead = round(value / 10 ** math.floor(math.log10(value)))
-        return f"{value:g}" if lead in (2, 3, 5) else ""
+        return f"{value:g}" if lead in _minor_leads(*sorted(axis.get_view_interval())) else ""
 
     axis.set_major_formatter(FuncFormatter(major))
     axis.set_minor_formatter(FuncFormatter(minor))
@@ -164,6 +179,12 @@ def _curve(ax, x: np.ndarray, rows: np.ndarray, series: Series, label: str) -> n
     return mean
 
 
+def _positive(values) -> bool:
+    """Whether ``values`` hold a finite positive number (something a log axis can show)."""
+    v = np.asarray(values, dtype=float)
+    return bool((np.isfinite(v) & (v > 0)).any())
+
+
 def _fit_ylim(ax, means: Sequence[np.ndarray]) -> None:
     """Y limits from the plotted means (not the CI bands, clipped at the axes): a factor 2 of
     margin on a log axis, 10 % on a linear one."""
@@ -179,6 +200,17 @@ def _fit_ylim(ax, means: Sequence[np.ndarray]) -> None:
         ax.set_ylim(min(0.0, vals.min() - 0.1 * span), vals.max() + 0.1 * span)
 
 
+def _legend_below(fig: Figure, axes: Sequence[Any]) -> None:
+    """One legend of the labelled artists of ``axes`` under the figure, off the curves."""
+    handles: dict[str, Any] = {}
+    for ax in axes:
+        for h, label in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(label, h)
+    if handles:
+        fig.legend(list(handles.values()), list(handles), loc="outside lower center",
+                   ncol=min(len(handles), 4), frameon=False)
+
+
 def _runs_note(series: Sequence[Series]) -> str:
     counts = sorted({len(s.items) for s in series})
     if counts == [1]:
@@ -192,6 +224,8 @@ def _runs_note(series: Sequence[Series]) -> str:
 # Fig. 5 / 6(a): the map
 # ---------------------------------------------------------------------------------------------
 
+#: trajectory colours: none near the facade brown, the estimate green, the VT red or the CVT blue
+_TRACK_COLORS = ["#7b3294", "#e7298a", "#0fa3b1", "#404040", "#f781bf", "#9e9ac8"]
 _C = {"road": "#dcdcdc", "lane": "#ffffff", "building": "#f1e6d2", "building_edge": "#9c8a6e",
       "facade": "#8c2d04", "est": "#1a9850", "cvt": "#2166ac", "vt": "#d7301f",
       "true_path": "#d7301f", "est_path": "#2166ac", "bs": "#000000"}
@@ -215,7 +249,7 @@ def _draw_scene(ax, scene: MapScene, overlay: MapOverlay, handles: dict) -> None
     for sid in sorted(scene.reflecting):
         seg = scene.facades[sid]
         (h,) = ax.plot(seg[:, 0], seg[:, 1], color=_C["facade"], linewidth=3.0, zorder=3,
-                       solid_capstyle="butt")
+                       solid_capstyle="butt", gid="facade")
         handles["true reflecting facade"] = h
     for refl in overlay.reflectors:
         n, d = np.asarray(refl["normal"]), float(refl["offset"])
@@ -244,35 +278,39 @@ def _draw_scene(ax, scene: MapScene, overlay: MapOverlay, handles: dict) -> None
         image = scene.base_station - 2.0 * (n @ scene.base_station + d) * n
         handles[r"estimated image point $R_l$"] = ax.scatter(
             image[0], image[1], marker="D", s=90, facecolor="none", edgecolor=_C["est"],
-            linewidth=1.4, zorder=6)
+            linewidth=1.4, zorder=6, gid="image_point")
     if len(scene.true_vts):
         handles["true virtual transmitter"] = ax.scatter(
             scene.true_vts[:, 0], scene.true_vts[:, 1], marker="x", s=42, color=_C["vt"],
-            linewidth=1.4, zorder=8)
+            linewidth=1.4, zorder=8, gid="true_vt")
     if len(overlay.cvts):
         handles["CVT (estimated)"] = ax.scatter(
             overlay.cvts[:, 0], overlay.cvts[:, 1], marker="o", s=48, facecolor="none",
-            edgecolor=_C["cvt"], linewidth=1.3, zorder=7)
-    colors = ["#4d4d4d", "#984ea3", "#ff7f00", "#a65628", "#377eb8", "#4daf4a"]
+            edgecolor=_C["cvt"], linewidth=1.3, zorder=9, gid="cvt")  # on top of VTs and R_l
+    n_tracks = len(overlay.trajectories)
     for k, tr in enumerate(overlay.trajectories):
-        c = colors[k % len(colors)]
-        ax.plot(tr.true_xy[:, 0], tr.true_xy[:, 1], color=c, linewidth=1.2, zorder=5)
+        c = _TRACK_COLORS[k % len(_TRACK_COLORS)]
+        # earlier tracks wider: vehicles on the same lane stay visible as nested stripes
+        width = 1.0 + 2.4 * (n_tracks - 1 - k) / max(n_tracks - 1, 1)
+        ax.plot(tr.true_xy[:, 0], tr.true_xy[:, 1], color=c, linewidth=width, zorder=5,
+                solid_capstyle="butt", gid=f"track {tr.vehicle}")
         if len(tr.est_xy):
             ax.plot(tr.est_xy[:, 0], tr.est_xy[:, 1], color=c, linewidth=1.0, linestyle=":",
-                    zorder=5)
+                    zorder=5.5)
+        handles[f"vehicle {tr.vehicle}"] = Line2D([], [], color=c, linewidth=2.0)
     if overlay.trajectories:
-        handles["true trajectory"] = Line2D([], [], color="#4d4d4d", linewidth=1.2)
-        handles["estimated trajectory"] = Line2D([], [], color="#4d4d4d", linewidth=1.0,
-                                                 linestyle=":")
+        handles["true trajectory (solid)"] = Line2D([], [], color="#808080", linewidth=1.2)
+        handles["estimated trajectory (dotted)"] = Line2D([], [], color="#808080",
+                                                          linewidth=1.0, linestyle=":")
     for w in overlay.wakeups:
         for p in w.true_paths:
             ax.plot(p[:, 0], p[:, 1], color=_C["true_path"], linewidth=0.9, zorder=6)
         for p in w.est_paths:
             ax.plot(p[:, 0], p[:, 1], color=_C["est_path"], linewidth=0.9, linestyle="--",
                     zorder=6)
-        ax.scatter(*w.true_pos[:2], marker="x", s=70, color=_C["vt"], linewidth=2.0, zorder=9)
+        ax.scatter(*w.true_pos[:2], marker="x", s=70, color=_C["vt"], linewidth=2.0, zorder=10)
         ax.scatter(*w.est_pos[:2], marker="s", s=40, facecolor=_C["est"], edgecolor="k",
-                   linewidth=0.6, zorder=9)
+                   linewidth=0.6, zorder=10)
     if overlay.wakeups:
         if any(w.true_paths for w in overlay.wakeups):
             handles["true radio paths (newcomer)"] = Line2D([], [], color=_C["true_path"],
@@ -286,18 +324,57 @@ def _draw_scene(ax, scene: MapScene, overlay: MapOverlay, handles: dict) -> None
             linestyle="none", markersize=6)
     label = "base station" if len(scene.base_stations) == 1 else "base stations"
     handles[label] = ax.scatter(scene.base_stations[:, 0], scene.base_stations[:, 1],
-                                marker="^", s=110, color=_C["bs"], zorder=10)
+                                marker="^", s=110, color=_C["bs"], zorder=11)
 
 
-def _extent(scene: MapScene, overlay: MapOverlay) -> tuple[float, float, float, float]:
-    pts = [scene.base_stations[:, :2]]
-    pts += [lane for lane in scene.lanes] + [fp for fp in scene.buildings]
-    pts += [scene.true_vts[:, :2], overlay.cvts[:, :2]]
-    pts += [t.true_xy for t in overlay.trajectories]
-    allp = np.concatenate([np.asarray(p, dtype=float).reshape(-1, 2) for p in pts])
+def _box(points: Sequence[np.ndarray]) -> np.ndarray | None:
+    """(2, 2) lower-left and upper-right corner of the finite points, None if there are none."""
+    allp = np.concatenate([np.asarray(p, dtype=float).reshape(-1, 2) for p in points])
     allp = allp[np.all(np.isfinite(allp), axis=1)]
-    lo, hi = allp.min(axis=0) - 4.0, allp.max(axis=0) + 4.0
+    return np.stack([allp.min(axis=0), allp.max(axis=0)]) if len(allp) else None
+
+
+def map_frame(scene: MapScene, overlay: MapOverlay) -> tuple[float, float, float, float]:
+    """The map's limits (x0, x1, y0, y1) [m]: where vehicles received paths, the base stations
+    that served them and the true virtual transmitters, with a margin; without any path, the
+    drawn trajectories and the base stations. Not the whole network: in a city the covered area
+    may be a small part of it."""
+    box = None
+    if scene.covered.any():
+        box = _box([scene.coverage_xy, scene.serving_stations[:, :2], scene.true_vts[:, :2]])
+    if box is None:
+        box = _box([scene.base_stations[:, :2]] + [t.true_xy for t in overlay.trajectories]
+                   + [w.true_pos[:2] for w in overlay.wakeups])
+    margin = max(8.0, 0.04 * float(np.max(box[1] - box[0])))
+    lo, hi = box[0] - margin, box[1] + margin
     return lo[0], hi[0], lo[1], hi[1]
+
+
+#: world coordinates beyond this [m] (UTM-sized) are shown relative to a local origin
+_LOCAL_BEYOND_M = 10_000.0
+
+
+def map_origin(frame: tuple[float, float, float, float]) -> tuple[tuple[float, float], str]:
+    """The origin and unit of map tick labels: (0, 0) when the frame lies within 10 km of it,
+    else its lower-left corner rounded down to 100 m (1 km); km for a frame wider than 3 km."""
+    x0, x1, y0, y1 = frame
+    unit = "km" if max(x1 - x0, y1 - y0) > 3000.0 else "m"
+    step = 1000.0 if unit == "km" else 100.0
+    if max(abs(x0), abs(x1), abs(y0), abs(y1)) <= _LOCAL_BEYOND_M:
+        return (0.0, 0.0), unit
+    return (math.floor(x0 / step) * step, math.floor(y0 / step) * step), unit
+
+
+def local_ticks(ax, origin: tuple[float, float], unit: str) -> None:
+    """Tick labels of a map axes in ``unit`` relative to ``origin`` (stated in the axis labels
+    when not (0, 0)); never matplotlib's "1e6" offset notation."""
+    scale = 1000.0 if unit == "km" else 1.0
+    for axis, o, sym, direction in ((ax.xaxis, origin[0], "x", "east"),
+                                    (ax.yaxis, origin[1], "y", "north")):
+        axis.set_major_formatter(FuncFormatter(
+            lambda v, _pos, o=o: f"{round((v - o) / scale, 6):g}"))
+        shift = f" \u2212 {o:,.0f} m" if o else ""
+        axis.set_label_text(f"{sym}{shift} ({direction}) [{unit}]")
 
 
 def fig_map(scene: MapScene, overlay: MapOverlay, title: str) -> Figure:
@@ -320,12 +397,10 @@ def fig_map(scene: MapScene, overlay: MapOverlay, title: str) -> Figure:
         ax, zoom_axes = fig.add_subplot(), []
     handles: dict[str, Any] = {}
     _draw_scene(ax, scene, overlay, handles)
-    x0, x1, y0, y1 = _extent(scene, overlay)
-    ax.set_xlim(x0, x1)
-    ax.set_ylim(y0, y1)
+    frame = map_frame(scene, overlay)
+    ax.set_xlim(frame[0], frame[1])
+    ax.set_ylim(frame[2], frame[3])
     ax.set_aspect("equal")
-    ax.set_xlabel("x (east) [m]")
-    ax.set_ylabel("y (north) [m]")
     ax.set_title(title)
     for zax, w in zip(zoom_axes, zooms):
         _draw_scene(zax, scene, overlay, {})
@@ -337,10 +412,12 @@ def fig_map(scene: MapScene, overlay: MapOverlay, title: str) -> Figure:
         err = float(np.linalg.norm(w.true_pos[:2] - w.est_pos[:2]))
         zax.set_title(f"newcomer {w.vehicle} at wake-up\n(step {w.step}, error {err:.2f} m)",
                       fontsize=9)
-        zax.set_xlabel("x [m]")
-        zax.set_ylabel("y [m]")
         ax.add_patch(Rectangle(centre - half, 2 * half, 2 * half, fill=False, edgecolor="k",
-                               linewidth=0.8, zorder=11))
+                               linewidth=0.8, zorder=12))
+    origin, unit = map_origin(frame)
+    local_ticks(ax, origin, unit)
+    for zax in zoom_axes:  # metres from the main panel's origin
+        local_ticks(zax, origin, "m")
     fig.legend(list(handles.values()), list(handles.keys()), loc="outside lower center",
                ncol=4, frameon=False)
     return fig
@@ -366,17 +443,18 @@ def fig_map_history(series: Sequence[Series]) -> Figure:
     if not series:
         raise NoData("no estimator wrote a map history (map_history.jsonl)")
     panels = []
-    if any(np.isfinite(h.image_point_error_m).any() for s in series for h in s.items):
+    if any(_positive(h.image_point_error_m) for s in series for h in s.items):
         panels.append(("image_point_error_m", "mean image-point error of mapped reflectors [m]",
                        r"reflector image points $R_l$"))
     cs = {h.gospa_c for s in series for h in s.items if math.isfinite(h.gospa_c)}
     ps = {h.gospa_p for s in series for h in s.items if math.isfinite(h.gospa_p)}
     cp = f" (c = {cs.pop():g} m, p = {ps.pop():g})" if len(cs) == 1 and len(ps) == 1 else ""
-    if any(np.isfinite(h.gospa_m).any() for s in series for h in s.items):
+    if any(_positive(h.gospa_m) for s in series for h in s.items):
         panels.append(("gospa_m", f"GOSPA of the CVT map{cp} [m]", "CVT map"))
     if not panels:
-        raise NoData("the map histories hold no finite image-point error or GOSPA")
-    fig = _figure(5.2 * len(panels) + 0.6, 4.4)
+        raise NoData("the map histories hold no positive image-point error or GOSPA (an "
+                     "empty map of a scene without virtual transmitters has GOSPA 0)")
+    fig = _figure(5.2 * len(panels) + 0.6, 4.8)
     axes = fig.subplots(1, len(panels), squeeze=False)[0]
     for ax, (attr, ylabel, title) in zip(axes, panels):
         ax.set_yscale("log")
@@ -391,8 +469,7 @@ def fig_map_history(series: Sequence[Series]) -> Figure:
         ax.set_xlabel(r"vehicles seen (vehicle index $f_V$)")
         ax.set_ylabel(ylabel)
         ax.set_title(title)
-        if ax.get_legend_handles_labels()[0]:
-            ax.legend(loc="upper right")
+    _legend_below(fig, axes)
     fig.suptitle("Map accuracy vs number of vehicles" + _runs_note(series))
     return fig
 
@@ -449,7 +526,7 @@ def fig_wakeup_cdf(series: Sequence[Series]) -> Figure:
         ax.set_ylabel("CDF")
         ax.legend(loc="lower right")
     axes[0].set_title("(a) wake-up positioning")
-    axes[1].set_title("(b) wake-up synchronisation (times c)")
+    axes[1].set_title("(b) wake-up synchronisation (clock bias times c)")
     fig.suptitle("Wake-up of newcomers without GNSS" +
                  (" - seeds pooled" if any(len(s.items) > 1 for s in have) else ""))
     return fig
@@ -483,14 +560,14 @@ def fig_error_vs_index(series: Sequence[Series], quantity: str, skip_vehicles: i
     attr, ylabel, title = _QUANTITY[quantity]
     series = [Series(s.label, s.color, s.linestyle, tuple(d for d in s.items if d is not None))
               for s in series]
-    series = [s for s in series
-              if any(np.isfinite(getattr(d, attr)).any() for d in s.items)]
+    series = [s for s in series if any(_positive(getattr(d, attr)) for d in s.items)]
     if not series:
-        raise NoData("no estimated vehicle in any errors table")
+        raise NoData(f"no estimated vehicle with a positive {quantity} error in any errors "
+                     "table")
     top = max(int(d.vehicle_index.max()) for s in series for d in s.items if d.vehicle_index.size)
     edges = bin_edges(top, n_bins)
     centres = (edges[:-1] + edges[1:] - 1) / 2.0 + 1.0  # 1-based vehicle index f_V
-    fig = _figure(8.0, 4.6)
+    fig = _figure(8.0, 5.0)
     ax = fig.add_subplot()
     ax.set_yscale("log")
     means = [_curve(ax, centres, np.array([binned_mean(d.vehicle_index, getattr(d, attr),
@@ -508,7 +585,7 @@ def fig_error_vs_index(series: Sequence[Series], quantity: str, skip_vehicles: i
                   f"{'s' if width > 1 else ''})")
     ax.set_ylabel(ylabel)
     ax.set_title(title + _runs_note(series), fontsize=10)
-    ax.legend(loc="upper right")
+    _legend_below(fig, [ax])
     return fig
 
 
@@ -517,9 +594,10 @@ def fig_position_cdf(series: Sequence[Series]) -> Figure:
     vehicles ``>= skip_vehicles`` only; ``series`` items are :class:`ErrorDigest`."""
     series = [Series(s.label, s.color, s.linestyle, tuple(d for d in s.items if d is not None))
               for s in series]
-    series = [s for s in series if sum(d.cdf_position_m.size for d in s.items) > 0]
+    series = [s for s in series if any(_positive(d.cdf_position_m) for d in s.items)]
     if not series:
-        raise NoData("no estimated row (after skip_vehicles) in any errors table")
+        raise NoData("no estimated row (after skip_vehicles) with a positive error in any "
+                     "errors table")
     fig = _figure(8.0, 4.6)
     ax = fig.add_subplot()
     ax.set_xscale("log")
@@ -550,11 +628,41 @@ def fig_position_cdf(series: Sequence[Series]) -> Figure:
 # ---------------------------------------------------------------------------------------------
 
 
+def _error_bar(values: np.ndarray) -> tuple[float, float, float, int]:
+    """A grid point: the mean of the finite ``values`` (runs), the lengths of its error bar
+    below and above it, and the runs. The bar is the 95 % t confidence interval from
+    :data:`MIN_RUNS_FOR_BAND` runs on (clipped at 0: errors are >= 0), the range of the runs
+    below that (with 2 runs, t = 12.7 would swamp the plot), none for a single run."""
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    if v.size == 0:
+        return math.nan, 0.0, 0.0, 0
+    mean = float(v.mean())
+    if v.size >= MIN_RUNS_FOR_BAND:
+        half = float(mean_ci(v)[1])
+        return mean, min(half, mean), half, int(v.size)
+    return mean, mean - float(v.min()), float(v.max()) - mean, int(v.size)
+
+
+def _bars_note(n_runs: Sequence[int]) -> str:
+    """What the error bars of a grid figure are, for its title ("" when there are none)."""
+    kinds = []
+    if any(1 < n < MIN_RUNS_FOR_BAND for n in n_runs):
+        kinds.append("range of the seeds")
+    if any(n >= MIN_RUNS_FOR_BAND for n in n_runs):
+        kinds.append("95% CI")
+    if not kinds:
+        return ""
+    return f" - mean over {'/'.join(map(str, sorted(set(n_runs))))} seeds, bars: " + \
+        " or ".join(kinds)
+
+
 def fig_clutter_grid(cells: Sequence[GridCell], title: str) -> Figure:
     """Median position error over the mu_FA x p_d grid, one panel per method (paper Fig. 9).
 
     The x axis is mu_FA (lines: p_d) when mu_FA is swept, else p_d; points are the mean over
-    runs (seeds) with 95 % t confidence intervals as error bars.
+    runs (seeds) with error bars from :func:`_error_bar`: 95 % t confidence intervals from 3
+    runs on, the range of 2 runs.
 
     Raises
     ------
@@ -579,6 +687,7 @@ def fig_clutter_grid(cells: Sequence[GridCell], title: str) -> Figure:
     markers = ["o", "s", "^", "D", "v", "P"]
     for k, panel in enumerate(panels):
         ax = axes[k // ncol][k % ncol]
+        tops: list[float] = []
         for j, lv in enumerate(lines):
             sel = [c for c in cells if c.panel == panel and line_of(c) == lv]
             sel.sort(key=lambda c: x_of(c))
@@ -587,25 +696,20 @@ def fig_clutter_grid(cells: Sequence[GridCell], title: str) -> Figure:
             xs = sorted({x_of(c) for c in cells})
             dodge = 0.012 * (xs[-1] - xs[0] if len(xs) > 1 else 1.0) * (j - (len(lines) - 1) / 2)
             x = np.array([x_of(c) for c in sel], dtype=float) + dodge  # bars side by side
-            stats = [mean_ci(np.asarray(c.values, dtype=float)) for c in sel]
-            mean = np.array([float(m) for m, _, _ in stats])
-            half = np.array([float(h) for _, h, _ in stats])
-            half = np.where(np.isfinite(half), half, 0.0)
-            ax.errorbar(x, mean, yerr=[np.minimum(half, mean), half],  # errors are >= 0
+            mean, below, above, _ = np.array([_error_bar(c.values) for c in sel]).T
+            tops.append(np.nanmax(mean + above))
+            ax.errorbar(x, mean, yerr=[below, above],
                         marker=markers[j % len(markers)], capsize=3, markersize=5,
                         label=f"$p_d$ = {lv:g}" if lv is not None else "median",
                         color=f"C{j}")
         ax.set_title(panel)
         ax.set_xlabel(xlabel)
         ax.set_xticks(sorted({x_of(c) for c in cells}))
-        ax.set_ylim(bottom=0.0)
+        ax.set_ylim(0.0, 1.12 * max(tops) if tops and max(tops) > 0 else None)
         ax.set_ylabel("median 2-D position error [m]")
         if lines != [None]:
             ax.legend(loc="best")
     for k in range(len(panels), nrow * ncol):
         axes[k // ncol][k % ncol].set_visible(False)
-    n_runs = sorted({int(np.isfinite(np.asarray(c.values, dtype=float)).sum()) for c in cells})
-    if n_runs != [1]:
-        title += f" - mean over {'/'.join(map(str, n_runs))} seeds, bars: 95% CI"
-    fig.suptitle(title)
+    fig.suptitle(title + _bars_note([_error_bar(c.values)[3] for c in cells]))
     return fig

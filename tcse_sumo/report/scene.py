@@ -22,10 +22,10 @@ from shapely.geometry import MultiPoint, Polygon
 
 from ..configtools import load_toml
 from ..errors import ConfigError, TcseError
-from ..evaluation import ERRORS
-from ..evaluation import plane_of_polygon
+from ..evaluation import ERRORS, path_coverage, plane_of_polygon
 from ..geometry import reflect_points, segment_plane_intersection
 from ..rundir import (
+    BASE_STATION_COLUMN,
     ESTIMATES,
     ESTIMATES_STEM,
     MAP_FILE,
@@ -70,7 +70,11 @@ class MapScene:
     true_vts : (T, 3) float [m], distinct virtual transmitters of detected non-LoS paths
     planes : dict surface id -> ((3,) normal, offset), the true planes n.x + d = 0
     paths : dict of column arrays or None, detected LoS and first-order reflections of
-        ``truth/paths`` (step, vehicle, kind, surface, vt_x, vt_y, vt_z)
+        ``truth/paths`` (step, vehicle, kind, surface, vt_x, vt_y, vt_z, and base_station when
+        the run has several)
+    vehicles : dict of column arrays, ``truth/vehicles`` (step, vehicle, x, y, z, heading_rad)
+    covered : (R,) bool per row of ``vehicles``, the vehicle-step received a detected path
+        (all False without ``truth/paths``)
     notes : list of str, what could not be drawn and why
     """
 
@@ -85,12 +89,33 @@ class MapScene:
     true_vts: np.ndarray
     planes: dict[str, tuple[np.ndarray, float]]
     paths: dict[str, np.ndarray] | None = field(repr=False)
+    vehicles: dict[str, np.ndarray] = field(repr=False, default_factory=dict)
+    covered: np.ndarray = field(repr=False, default_factory=lambda: np.zeros(0, dtype=bool))
     notes: list[str] = field(default_factory=list)
 
     @property
     def base_station(self) -> np.ndarray:
         """(3,) float [m], the first base station (the one of single-station estimators)."""
         return self.base_stations[0]
+
+    @property
+    def coverage_xy(self) -> np.ndarray:
+        """(K, 2) float [m], the vehicle positions that received a detected path."""
+        if not self.covered.any():
+            return np.zeros((0, 2))
+        return np.c_[self.vehicles["x"][self.covered], self.vehicles["y"][self.covered]]
+
+    @property
+    def serving_stations(self) -> np.ndarray:
+        """(S, 3) float [m], the base stations with at least one detected path (all of them
+        without ``truth/paths``)."""
+        if self.paths is None:
+            return self.base_stations
+        if "base_station" in self.paths:
+            used = set(np.unique(self.paths["base_station"].astype(str)).tolist())
+        else:  # a single station: it served when any path was detected
+            used = set(self.station_ids[:1]) if len(self.paths["step"]) else set()
+        return self.base_stations[np.array([i in used for i in self.station_ids], dtype=bool)]
 
     def station_of(self, ident: str) -> np.ndarray:
         """(3,) float [m], the base station of id ``ident`` (the first when unknown)."""
@@ -334,13 +359,18 @@ def load_scene(run_dir: str | Path, matched_surfaces: Sequence[str] = ()) -> Map
         footprints, facades, planes = [], {}, {}
     reflecting = set(matched_surfaces)
     paths, vts = None, np.zeros((0, 3))
+    vehicles = read_table(run_dir / TRUTH_VEHICLES_STEM, {k: TRUTH_VEHICLES[k] for k in (
+        "step", "vehicle", "x", "y", "z", "heading_rad")})
+    covered = np.zeros(len(vehicles["step"]), dtype=bool)
     try:
-        has_paths = bool(table_columns(run_dir / TRUTH_PATHS_STEM))
+        columns = table_columns(run_dir / TRUTH_PATHS_STEM)
     except TcseError:
-        has_paths = False
-    if has_paths:
+        columns = []
+    if columns:
         cols = ("step", "vehicle", "kind", "surface", "vt_x", "vt_y", "vt_z", "detected")
-        table = read_table(run_dir / TRUTH_PATHS_STEM, {k: TRUTH_PATHS[k] for k in cols})
+        extra = [BASE_STATION_COLUMN] if BASE_STATION_COLUMN in columns else []
+        table = read_table(run_dir / TRUTH_PATHS_STEM, {k: TRUTH_PATHS[k] for k in cols}, extra)
+        covered = path_coverage(vehicles, table, info.station_ids)[0]
         kind = table["kind"].astype(str)
         det = table["detected"] == 1
         nonlos = det & (kind != "los") & (kind != "clutter")
@@ -359,7 +389,7 @@ def load_scene(run_dir: str | Path, matched_surfaces: Sequence[str] = ()) -> Map
         antenna_height_m=info.antenna_height_m,
         lanes=list(lanes), road=road, buildings=footprints, facades=facades,
         reflecting=frozenset(r for r in reflecting if r in facades), true_vts=vts,
-        planes=planes, paths=paths, notes=notes,
+        planes=planes, paths=paths, vehicles=vehicles, covered=covered, notes=notes,
     )
 
 
@@ -436,14 +466,24 @@ def _track(table: Mapping[str, np.ndarray], vehicle: str) -> np.ndarray:
     return np.c_[table["x"][sel], table["y"][sel]][order]
 
 
+def _well_covered(vehicles: np.ndarray, covered: np.ndarray) -> set[str]:
+    """The vehicles with at least the median number of covered steps among those with any
+    (in a city most vehicles cross coverage only briefly)."""
+    names, counts = np.unique(vehicles[covered].astype(str), return_counts=True)
+    if names.size == 0:
+        return set()
+    return set(names[counts >= np.median(counts)].tolist())
+
+
 def load_overlay(scene: MapScene, record: RunRecord, n_trajectories: int = 4,
                  n_wakeups: int = 2) -> MapOverlay:
     """An estimator output over its scene: map, a few trajectories, wake-up examples.
 
     Vehicles are taken among those counted in the metrics (``vehicle_index >=
     skip_vehicles``): woken-up newcomers first (in opposite driving directions when possible),
-    then vehicles spread over the run. Reads ``errors`` (which vehicles, when woken),
-    ``estimates`` and ``truth/vehicles`` once each.
+    then vehicles spread over the run among those that received paths for at least the median
+    number of steps (:func:`_well_covered`; any vehicle when the run has no ``truth/paths``).
+    Reads ``errors`` (which vehicles, when woken) and ``estimates`` once each.
     """
     est_dir = record.est_dir
     cvts, reflectors = np.zeros((0, 3)), []
@@ -453,9 +493,7 @@ def load_overlay(scene: MapScene, record: RunRecord, n_trajectories: int = 4,
         reflectors = doc["surfaces"]
     errors = read_table(est_dir / "errors", {k: ERRORS[k] for k in
                                               ("step", "vehicle", "vehicle_index", "source")})
-    truth = read_table(record.run_dir / TRUTH_VEHICLES_STEM,
-                       {k: TRUTH_VEHICLES[k] for k in ("step", "vehicle", "x", "y", "z",
-                                                       "heading_rad")})
+    truth = scene.vehicles
     est = read_table(est_dir / ESTIMATES_STEM, {k: ESTIMATES[k] for k in
                                                 ("step", "vehicle", "x", "y")})
     counted = errors["vehicle_index"] >= record.skip_vehicles
@@ -479,6 +517,10 @@ def load_overlay(scene: MapScene, record: RunRecord, n_trajectories: int = 4,
     names = [w.vehicle for w in wakeups]
     entry = np.unique(errors["vehicle_index"][counted], return_index=True)[1]
     in_order = [v for v in errors["vehicle"][counted][entry].astype(str) if v not in names]
+    if scene.covered.any():  # vehicles that passed through coverage (well covered ones first)
+        good = _well_covered(truth["vehicle"], scene.covered)
+        seen = set(np.unique(truth["vehicle"][scene.covered].astype(str)).tolist())
+        in_order = [v for v in in_order if v in good] or [v for v in in_order if v in seen]
     names += _spread(in_order, n_trajectories - len(names))
     trajectories = [Trajectory(v, _track(truth, v), _track(est, v)) for v in names]
     return MapOverlay(record.method, record.run_id, cvts, reflectors, trajectories, wakeups)
