@@ -202,6 +202,15 @@ def test_single_run_tables(single_report, single_run):
     assert any(k.startswith("ms_per_step_") for k in tables["speed"][0])
     csv_rows = read_csv(single_report.index.parent / "position.csv")
     assert len(csv_rows) == 2 and "position_rmse_m" in csv_rows[0]
+    # speed: tcse ran in lockstep (timed with the simulation), dead reckoning offline
+    speed = {r["method"]: r for r in tables["speed"]}
+    assert speed["tcse"]["estimated"] == "in lockstep" and speed["tcse"]["real_time_factor"] > 0
+    assert speed["dead-reckoning"]["estimated"] == "offline"
+    assert math.isnan(speed["dead-reckoning"]["real_time_factor"])
+    text = single_report.index.read_text()
+    heading = text[text.index("<h3>Speed"):].split("</h3>")[0]
+    assert "offline" not in heading
+    assert text.count("<table>") == text.count('<div class="wide"><table>') >= 5  # they scroll
 
 
 # ---------------------------------------------------------------------------------------------
@@ -253,6 +262,29 @@ def test_batch_lists_failed_and_pending_runs(batch_report):
     text = batch_report.index.read_text()
     assert "&lt;singular&gt; &amp; broken" in text  # escaped
     assert "16 complete of 18 planned (1 failed, 1 pending)" in text
+
+
+def test_batch_map_prefers_a_run_with_wakeups(tmp_path, paper_config, single_run):
+    """The map of a method comes from a run where newcomers were woken up, when there is one
+    (``reproduce --quick``: the methods experiment sorts first and has none)."""
+    root = tmp_path / "batch"
+    plain = root / "runs" / "a-tcse-s1"
+    run_scenario(paper_config, plain, method="tcse", seconds=20.0, seed=1, skip_vehicles=SKIP)
+    assert json.loads((plain / "estimate" / "map.json").read_text())["cvts"]  # a map, too
+    woken = root / "runs" / "b-tcse-s3"
+    shutil.copytree(single_run, woken, ignore=shutil.ignore_patterns("dr"))
+    rows = []
+    for run_id, run_dir, seed in (("a-tcse-s1", plain, 1), ("b-tcse-s3", woken, 3)):
+        doc = _run_json(run_dir, run_id, "tcse", seed, {})
+        rows.append({"run_id": run_id, "experiment": "grid", "status": "complete",
+                     "scenario": "paper_road", "method": "tcse", "seed": seed,
+                     "seconds": BATCH_SECONDS, "skip_vehicles": SKIP, **doc["metrics"],
+                     "error": ""})
+    assert rows[0]["wakeup_woken"] == 0 and rows[1]["wakeup_woken"] > 0
+    write_summary(root / "summary.parquet", rows)
+    text = write_report(root, tmp_path / "report").index.read_text()
+    caption = text[text.index('<figure id="fig5_map_tcse"'):].split("</figure>")[0]
+    assert "b-tcse-s3" in caption and "newcomer(s) at their wake-up" in caption
 
 
 # ---------------------------------------------------------------------------------------------
