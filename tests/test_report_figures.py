@@ -8,6 +8,7 @@ errors spanning a chosen number of decades) and read back from the matplotlib ob
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import math
 import warnings
@@ -183,6 +184,29 @@ def test_map_trajectories_explained_and_estimates_on_top():
         assert np.linalg.norm(np.array(rgb) - facade) > 0.35, name  # not the facade brown
     assert by_gid["cvt"].get_zorder() > by_gid["true_vt"].get_zorder()
     assert by_gid["cvt"].get_zorder() > by_gid["image_point"].get_zorder()
+
+
+def test_map_leaves_blocks_enclosed_by_roads_open():
+    """A ring road: its paved ring is grey, the block inside it is not (holes kept)."""
+    from shapely.geometry import Polygon
+
+    scene, overlay = _scene()
+    ring = Polygon([(E0 + 120, N0 + 45), (E0 + 280, N0 + 45), (E0 + 280, N0 + 95),
+                    (E0 + 120, N0 + 95)],
+                   [[(E0 + 140, N0 + 50), (E0 + 260, N0 + 50), (E0 + 260, N0 + 90),
+                     (E0 + 140, N0 + 90)]])
+    scene = dataclasses.replace(scene, road=ring)
+    fig = fig_map(scene, overlay, "map")
+    fig.canvas.draw()
+    image = np.asarray(fig.canvas.buffer_rgba())[..., :3].astype(int)
+    ax = fig.axes[0]
+
+    def pixel(x, y):
+        px, py = ax.transData.transform((x, y))
+        return image[image.shape[0] - int(round(py)), int(round(px))]
+
+    assert pixel(E0 + 130, N0 + 66) == pytest.approx([220, 220, 220], abs=3)  # the road
+    assert pixel(E0 + 146, N0 + 66) == pytest.approx([255, 255, 255], abs=3)  # the block
 
 
 # ---------------------------------------------------------------------------------------------

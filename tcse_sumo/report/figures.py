@@ -24,8 +24,11 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
-from matplotlib.patches import Patch, Rectangle
+from matplotlib.patches import Patch, PathPatch, Rectangle
+from matplotlib.path import Path as MplPath
 from matplotlib.ticker import FuncFormatter, MaxNLocator
+from shapely.geometry import Polygon
+from shapely.geometry.polygon import orient
 
 from ..errors import TcseError
 from .digest import ErrorDigest, MapHistory
@@ -231,12 +234,20 @@ _C = {"road": "#dcdcdc", "lane": "#ffffff", "building": "#f1e6d2", "building_edg
       "true_path": "#d7301f", "est_path": "#2166ac", "bs": "#000000"}
 
 
+def _polygon_patch(poly: Polygon, **kwargs) -> PathPatch:
+    """A shapely polygon as a patch, its holes left open (blocks enclosed by roads)."""
+    poly = orient(poly, sign=1.0)  # exterior counter-clockwise, holes clockwise: nonzero rule
+    rings = [poly.exterior, *poly.interiors]
+    return PathPatch(MplPath.make_compound_path(
+        *[MplPath(np.asarray(r.coords)[:, :2], closed=True) for r in rings]), **kwargs)
+
+
 def _draw_scene(ax, scene: MapScene, overlay: MapOverlay, handles: dict) -> None:
     """Draw everything of the map on ``ax``; legend handles go to ``handles`` (label -> artist)."""
     if scene.road is not None and not scene.road.is_empty:
-        polys = getattr(scene.road, "geoms", [scene.road])
-        for poly in polys:
-            ax.fill(*poly.exterior.xy, color=_C["road"], zorder=0, linewidth=0)
+        for poly in getattr(scene.road, "geoms", [scene.road]):
+            if isinstance(poly, Polygon) and not poly.is_empty:
+                ax.add_patch(_polygon_patch(poly, facecolor=_C["road"], linewidth=0, zorder=0))
         handles["road"] = Patch(color=_C["road"])
     for lane in scene.lanes:
         ax.plot(lane[:, 0], lane[:, 1], color=_C["lane"], linewidth=0.8, linestyle=(0, (6, 6)),
@@ -291,7 +302,7 @@ def _draw_scene(ax, scene: MapScene, overlay: MapOverlay, handles: dict) -> None
     for k, tr in enumerate(overlay.trajectories):
         c = _TRACK_COLORS[k % len(_TRACK_COLORS)]
         # earlier tracks wider: vehicles on the same lane stay visible as nested stripes
-        width = 1.0 + 2.4 * (n_tracks - 1 - k) / max(n_tracks - 1, 1)
+        width = 1.2 + 1.6 * (n_tracks - 1 - k)
         ax.plot(tr.true_xy[:, 0], tr.true_xy[:, 1], color=c, linewidth=width, zorder=5,
                 solid_capstyle="butt", gid=f"track {tr.vehicle}")
         if len(tr.est_xy):

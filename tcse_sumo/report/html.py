@@ -56,7 +56,7 @@ def _cell(row: dict, col) -> tuple[str, str]:
     """(text, css class) of one table cell."""
     value = row.get(col.key)
     if col.kind == "stat":
-        mean = format_value(value, "float" if col.fmt == "int" else col.fmt)
+        mean = format_value(value, col.fmt)  # an "int" mean that is not whole: a float
         half = row.get(f"{col.key}_ci95")
         n, n_runs = row.get(f"{col.key}_n"), row.get("n_runs")
         text = mean

@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 
-from .load import BATCH, NotRun, ReportSource, RunGroup, RunRecord
+from .load import BATCH, NotRun, ReportSource, RunGroup, RunRecord, short_name
 from .stats import mean_ci
 
 __all__ = ["Column", "Table", "METRIC_TABLES", "metric_tables", "runs_table", "not_run_table",
@@ -79,7 +79,7 @@ METRIC_TABLES: dict[str, tuple[str, list[tuple[str, str, str]], str, str]] = {
         ("wakeup_position_p90_m", "position error p90 [m]", "float"),
         ("wakeup_sync_median_m", "sync error median [m]", "float"),
         ("wakeup_sync_mean_m", "sync error mean [m]", "float"),
-    ], "wakeup_newcomers", "newcomers without a GNSS fix"),
+    ], "wakeup_newcomers", "newcomers that lack a GNSS fix"),
     "map": ("Map accuracy at the end of the run", [
         ("cvt_gospa_m", "CVT GOSPA [m]", "float"), ("cvt_gospa_c", "GOSPA c [m]", "float"),
         ("cvt_gospa_p", "GOSPA p", "float"), ("cvt_missed", "CVTs missed", "float"),
@@ -153,6 +153,11 @@ def _speed_note(groups: Sequence[RunGroup]) -> str:
     return "Outputs estimated " + "; outputs estimated ".join(_TIMING[k][1] for k in kinds) + "."
 
 
+def _param_column(key: str) -> Column:
+    """A swept parameter's column, headed by its short name (``μ_FA``; the CSV keeps the key)."""
+    return Column(key, short_name(key), "text")
+
+
 def _stat_cells(runs: Sequence[RunRecord], key: str) -> dict[str, float]:
     values = np.array([r.row.get(key, math.nan) for r in runs], dtype=float)
     mean, half, n = mean_ci(values)
@@ -171,7 +176,7 @@ def _key_columns(source: ReportSource, groups: Sequence[RunGroup]) -> tuple[list
         cols.append(Column("experiment", "experiment", "text"))
     cols.append(Column("method", "method", "text"))
     keys = list(dict.fromkeys(k for g in groups for k in g.params))
-    cols += [Column(k, k, "text") for k in keys]
+    cols += [_param_column(k) for k in keys]
     if source.kind == BATCH:
         cols += [Column("n_runs", "runs", "int"), Column("seeds", "seeds", "text")]
     elif any(r.method != r.est_dir.name for g in groups for r in g.runs):
@@ -231,7 +236,7 @@ def metric_tables(source: ReportSource, groups: Sequence[RunGroup]) -> list[Tabl
         if name == "speed" and rows:
             notes.append(_speed_note(groups))
         if rows and len(rows) < len(groups):
-            notes.append(f"Methods without {why} are omitted.")
+            notes.append(f"{'Rows' if batch else 'Methods'} without {why} are omitted.")
         note = " ".join(notes)
         out.append(Table(name, title, shown, rows, note, "" if rows else f"no run has {why}"))
     return out
@@ -242,7 +247,7 @@ def runs_table(source: ReportSource) -> Table:
     keys = list(source.param_keys)
     cols = [Column("run_id", "run", "text"), Column("experiment", "experiment", "text"),
             Column("method", "method", "text"), Column("seed", "seed", "int")]
-    cols += [Column(k, k, "text") for k in keys]
+    cols += [_param_column(k) for k in keys]
     cols += [Column(k, h, "percent" if k == "wakeup_success_rate" else "float")
              for k, h in _RUN_COLUMNS]
     rows = []
@@ -260,7 +265,7 @@ def not_run_table(runs: Sequence[NotRun], keys: Sequence[str]) -> Table:
     """Planned runs that are not in the report (failed, pending, missing output)."""
     cols = [Column("run_id", "run", "text"), Column("experiment", "experiment", "text"),
             Column("method", "method", "text"), Column("seed", "seed", "int")]
-    cols += [Column(k, k, "text") for k in keys]
+    cols += [_param_column(k) for k in keys]
     cols += [Column("status", "status", "text"), Column("error", "error", "text")]
     rows = [{"run_id": r.run_id, "experiment": r.experiment, "method": r.method, "seed": r.seed,
              **{k: r.params.get(k) for k in keys}, "status": r.status, "error": r.error}
@@ -271,7 +276,7 @@ def not_run_table(runs: Sequence[NotRun], keys: Sequence[str]) -> Table:
 
 def grid_table(name: str, title: str, rows: list[dict[str, Any]], keys: Sequence[str]) -> Table:
     """The Fig. 9 grid as a table; ``rows`` carry panel, the grid keys and the median stats."""
-    cols = [Column("panel", "method", "text")] + [Column(k, k, "text") for k in keys]
+    cols = [Column("panel", "method", "text")] + [_param_column(k) for k in keys]
     cols += [Column("n_runs", "runs", "int"),
              Column("position_median_m", "median position error [m]", "stat")]
     return Table(name, title, cols, rows)
