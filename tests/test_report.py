@@ -351,6 +351,25 @@ def test_figures_without_map_or_wakeup(single_run, tmp_path):
     assert issubclass(NoData, TcseError)
 
 
+def test_map_trajectories_are_vehicles_that_received_paths(tmp_path, single_run):
+    """With paths detected only for a few vehicles, the drawn trajectories are among those."""
+    run = tmp_path / "run"
+    shutil.copytree(single_run, run)
+    paths = pq.read_table(run / "truth" / "paths.parquet")
+    dr = next(r for r in load_source(run).runs if r.method == "dead-reckoning")
+    counted = sorted({str(v) for v, i in zip(
+        pq.read_table(dr.est_dir / "errors.parquet", columns=["vehicle"])["vehicle"].to_pylist(),
+        pq.read_table(dr.est_dir / "errors.parquet", columns=["vehicle_index"])[
+            "vehicle_index"].to_pylist()) if i >= SKIP})
+    few = set(counted[-3:])
+    keep = pa.array([str(v) in few for v in paths["vehicle"].to_pylist()])
+    pq.write_table(paths.filter(keep), run / "truth" / "paths.parquet")
+    scene = load_scene(run)
+    assert set(np.unique(scene.vehicles["vehicle"][scene.covered]).tolist()) == few
+    overlay = load_overlay(scene, dr)  # dead reckoning: no wake-up, trajectories only
+    assert overlay.trajectories and {t.vehicle for t in overlay.trajectories} <= few
+
+
 def test_report_of_run_without_wakeup_or_map(tmp_path, single_run):
     """A run whose only output is dead reckoning: the map and wake-up figures are explained."""
     run = tmp_path / "run"
