@@ -153,11 +153,13 @@ def _map_figures(source: ReportSource, emit: _Emitter, notes: list[str]) -> None
             continue
         where = f"run {r.run_id}" if source.kind == BATCH else f"output {r.est_dir.name}/"
         sub = "" if overlay.has_map else " (no map: scene and trajectories only)"
-        caption = (f"Top view of {where}{sub}: roads, buildings, the facades that reflected "
-                   f"detected paths, the base station, true virtual transmitters vs estimated "
-                   f"CVTs, estimated reflectors (plane, edge extent and points, image point), "
-                   f"true (solid) and estimated (dotted) trajectories of "
-                   f"{len(overlay.trajectories)} vehicles")
+        caption = (f"Top view of {where}{sub}, framed on where vehicles received paths: roads, "
+                   f"buildings, the facades that reflected detected paths, the base station, "
+                   f"true virtual transmitters vs estimated CVTs, estimated reflectors (plane, "
+                   f"edge extent and points, image point), true (solid) and estimated (dotted) "
+                   f"trajectories of {len(overlay.trajectories)} vehicles"
+                   + (" that received paths (one colour each, named in the legend)"
+                      if scenes[r.run_dir].covered.any() else ""))
         if overlay.wakeups:
             caption += (f", and the true and reconstructed radio paths of "
                         f"{len(overlay.wakeups)} newcomer(s) at their wake-up (zoomed on the "

@@ -203,12 +203,15 @@ def _fit_ylim(ax, means: Sequence[np.ndarray]) -> None:
         ax.set_ylim(min(0.0, vals.min() - 0.1 * span), vals.max() + 0.1 * span)
 
 
-def _legend_below(fig: Figure, axes: Sequence[Any]) -> None:
-    """One legend of the labelled artists of ``axes`` under the figure, off the curves."""
+def _legend_below(fig: Figure, axes: Sequence[Any], order: Sequence[str] = ()) -> None:
+    """One legend of the labelled artists of ``axes`` under the figure, off the curves; labels
+    in ``order`` first, in that order."""
     handles: dict[str, Any] = {}
     for ax in axes:
         for h, label in zip(*ax.get_legend_handles_labels()):
             handles.setdefault(label, h)
+    rank = {label: k for k, label in enumerate(order)}
+    handles = dict(sorted(handles.items(), key=lambda kv: rank.get(kv[0], len(rank))))
     if handles:
         fig.legend(list(handles.values()), list(handles), loc="outside lower center",
                    ncol=min(len(handles), 4), frameon=False)
@@ -480,7 +483,7 @@ def fig_map_history(series: Sequence[Series]) -> Figure:
         ax.set_xlabel(r"vehicles seen (vehicle index $f_V$)")
         ax.set_ylabel(ylabel)
         ax.set_title(title)
-    _legend_below(fig, axes)
+    _legend_below(fig, axes, [s.label for s in series])
     fig.suptitle("Map accuracy vs number of vehicles" + _runs_note(series))
     return fig
 
@@ -693,12 +696,12 @@ def fig_clutter_grid(cells: Sequence[GridCell], title: str) -> Figure:
     ncol = min(len(panels), 3)
     nrow = int(math.ceil(len(panels) / ncol))
     fig = _figure(4.6 * ncol + 0.4, 3.9 * nrow + 0.3)
-    axes = fig.subplots(nrow, ncol, squeeze=False)
+    axes = fig.subplots(nrow, ncol, squeeze=False, sharey=True)  # panels compared at a glance
+    tops: list[float] = []
     lines = sorted({line_of(c) for c in cells}, key=lambda v: (v is None, -(v or 0.0)))
     markers = ["o", "s", "^", "D", "v", "P"]
     for k, panel in enumerate(panels):
         ax = axes[k // ncol][k % ncol]
-        tops: list[float] = []
         for j, lv in enumerate(lines):
             sel = [c for c in cells if c.panel == panel and line_of(c) == lv]
             sel.sort(key=lambda c: x_of(c))
@@ -716,10 +719,11 @@ def fig_clutter_grid(cells: Sequence[GridCell], title: str) -> Figure:
         ax.set_title(panel)
         ax.set_xlabel(xlabel)
         ax.set_xticks(sorted({x_of(c) for c in cells}))
-        ax.set_ylim(0.0, 1.12 * max(tops) if tops and max(tops) > 0 else None)
         ax.set_ylabel("median 2-D position error [m]")
+        ax.yaxis.set_tick_params(labelleft=True)
         if lines != [None]:
             ax.legend(loc="best")
+    axes[0][0].set_ylim(0.0, 1.12 * max(tops) if tops and max(tops) > 0 else None)
     for k in range(len(panels), nrow * ncol):
         axes[k // ncol][k % ncol].set_visible(False)
     fig.suptitle(title + _bars_note([_error_bar(c.values)[3] for c in cells]))
