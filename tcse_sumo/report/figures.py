@@ -351,14 +351,14 @@ def _box(points: Sequence[np.ndarray]) -> np.ndarray | None:
 def map_frame(scene: MapScene, overlay: MapOverlay) -> tuple[float, float, float, float]:
     """The map's limits (x0, x1, y0, y1) [m]: where vehicles received paths, the base stations
     that served them and the true virtual transmitters, with a margin; without any path, the
-    drawn trajectories and the base stations. Not the whole network: in a city the covered area
-    may be a small part of it."""
+    whole scene (base stations, lanes, buildings, the drawn trajectories). Not the whole network
+    otherwise: in a city the covered area may be a small part of it."""
     box = None
     if scene.covered.any():
         box = _box([scene.coverage_xy, scene.serving_stations[:, :2], scene.true_vts[:, :2]])
-    if box is None:
-        box = _box([scene.base_stations[:, :2]] + [t.true_xy for t in overlay.trajectories]
-                   + [w.true_pos[:2] for w in overlay.wakeups])
+    if box is None:  # nothing is known to be active: the whole scene
+        box = _box([scene.base_stations[:, :2], *scene.lanes, *scene.buildings]
+                   + [t.true_xy for t in overlay.trajectories])
     margin = max(8.0, 0.04 * float(np.max(box[1] - box[0])))
     lo, hi = box[0] - margin, box[1] + margin
     return lo[0], hi[0], lo[1], hi[1]
@@ -401,17 +401,18 @@ def fig_map(scene: MapScene, overlay: MapOverlay, title: str) -> Figure:
     paths with a zoomed panel each (the wake-up error is sub-metre).
     """
     zooms = overlay.wakeups[:2]
+    frame = map_frame(scene, overlay)
     if zooms:
         fig = _figure(14.0, 8.6)
         grid = fig.add_gridspec(2, 2, width_ratios=[2.6, 1.0])
         ax = fig.add_subplot(grid[:, 0])
         zoom_axes = [fig.add_subplot(grid[k, 1]) for k in range(len(zooms))]
-    else:
-        fig = _figure(10.5, 8.6)
+    else:  # as high as the frame needs (a straight road is a flat frame), plus the legend
+        aspect = (frame[3] - frame[2]) / (frame[1] - frame[0])
+        fig = _figure(10.5, float(np.clip(9.0 * aspect + 2.2, 4.5, 8.6)))
         ax, zoom_axes = fig.add_subplot(), []
     handles: dict[str, Any] = {}
     _draw_scene(ax, scene, overlay, handles)
-    frame = map_frame(scene, overlay)
     ax.set_xlim(frame[0], frame[1])
     ax.set_ylim(frame[2], frame[3])
     ax.set_aspect("equal")
