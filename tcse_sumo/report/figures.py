@@ -305,7 +305,7 @@ def _draw_scene(ax, scene: MapScene, overlay: MapOverlay, handles: dict) -> None
     for k, tr in enumerate(overlay.trajectories):
         c = _TRACK_COLORS[k % len(_TRACK_COLORS)]
         # earlier tracks wider: vehicles on the same lane stay visible as nested stripes
-        width = 1.2 + 1.6 * (n_tracks - 1 - k)
+        width = 1.5 + 2.5 * (n_tracks - 1 - k)
         ax.plot(tr.true_xy[:, 0], tr.true_xy[:, 1], color=c, linewidth=width, zorder=5,
                 solid_capstyle="butt", gid=f"track {tr.vehicle}")
         if len(tr.est_xy):
