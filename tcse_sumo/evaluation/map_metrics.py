@@ -8,7 +8,7 @@ from shapely.geometry import Point, Polygon
 
 from ..geometry import reflect_points
 
-__all__ = ["gospa", "plane_of_polygon", "map_metrics"]
+__all__ = ["gospa", "plane_of_polygon", "map_metrics", "reference_station"]
 
 
 def gospa(est: np.ndarray, truth: np.ndarray, c: float = 2.0, p: float = 2.0) -> dict:
@@ -63,6 +63,21 @@ def _edge_error(edge: np.ndarray, poly: np.ndarray, n: np.ndarray, d: float) -> 
     return float(np.mean(out)) if out else float("nan")
 
 
+def reference_station(stations: np.ndarray, edge: np.ndarray) -> np.ndarray:
+    """(3,) the base station an estimated reflector is judged and drawn with: the one nearest
+    its edge's centre (the first one when it has no edge).
+
+    Parameters
+    ----------
+    stations : (S, 3) or (3,) float [m]; edge : (K, 3) float [m], the reflector's edge points
+    """
+    stations = np.asarray(stations, dtype=float).reshape(-1, 3)
+    edge = np.asarray(edge, dtype=float).reshape(-1, 3)
+    if not len(edge):
+        return stations[0]
+    return stations[int(np.argmin(np.linalg.norm(stations - edge.mean(axis=0), axis=1)))]
+
+
 def map_metrics(map_doc: dict, surfaces: list[dict], true_vts: np.ndarray, bs: np.ndarray,
                 gospa_c: float = 2.0, gospa_p: float = 2.0) -> dict:
     """Errors of the estimated reflectors and CVTs.
@@ -95,8 +110,7 @@ def map_metrics(map_doc: dict, surfaces: list[dict], true_vts: np.ndarray, bs: n
         n = np.asarray(s["normal"], dtype=float)
         d = float(s["offset"])
         edge = np.asarray(s.get("edge", []), dtype=float).reshape(-1, 3)
-        ref = stations[int(np.argmin(np.linalg.norm(stations - edge.mean(axis=0), axis=1)))
-                       if len(edge) else 0]
+        ref = reference_station(stations, edge)
         img = reflect_points(ref, n, d)
         if not truth:
             break

@@ -31,6 +31,7 @@ from shapely.geometry import Polygon
 from shapely.geometry.polygon import orient
 
 from ..errors import TcseError
+from ..evaluation.map_metrics import reference_station
 from .digest import ErrorDigest, MapHistory
 from .scene import MapOverlay, MapScene
 from .stats import bin_edges, binned_mean, common_grid, interp_on_grid, mean_ci, weighted_quantiles
@@ -272,7 +273,8 @@ def _draw_scene(ax, scene: MapScene, overlay: MapOverlay, handles: dict) -> None
             continue  # a horizontal plane has no top view line
         u /= np.linalg.norm(u)
         edge = np.asarray(refl["edge"], dtype=float).reshape(-1, 3)
-        foot = scene.base_station - (n @ scene.base_station + d) * n
+        ref = reference_station(scene.base_stations, edge)  # as the map metrics judge it
+        foot = ref - (n @ ref + d) * n
         if len(edge):
             s = (edge - foot) @ u
             lo, hi = s.min(), s.max()
@@ -289,7 +291,7 @@ def _draw_scene(ax, scene: MapScene, overlay: MapOverlay, handles: dict) -> None
                            zorder=4, solid_capstyle="butt")
             handles["estimated reflector edge extent"] = h
             ax.plot(edge[:, 0], edge[:, 1], "o", color=_C["est"], markersize=2.5, zorder=5)
-        image = scene.base_station - 2.0 * (n @ scene.base_station + d) * n
+        image = ref - 2.0 * (n @ ref + d) * n
         handles[r"estimated image point $R_l$"] = ax.scatter(
             image[0], image[1], marker="D", s=90, facecolor="none", edgecolor=_C["est"],
             linewidth=1.4, zorder=6, gid="image_point")
