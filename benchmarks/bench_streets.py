@@ -25,10 +25,12 @@ from __future__ import annotations
 
 import argparse
 import json
+import logging
 import os
 import sys
 import tempfile
 from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
 
 import _common  # noqa: E402,F401  (sets the BLAS / OpenMP thread variables before numpy)
 
@@ -43,15 +45,22 @@ from tcse_sumo.scenario import load_scenario  # noqa: E402
 
 def simulate(job: tuple) -> str:
     toml, seconds, seed, run_dir = job
-    pipeline.simulate(load_scenario(toml), run_dir, seconds=seconds, seed=seed)
+    if os.path.isfile(os.path.join(run_dir, "simulation.json")):
+        return run_dir  # complete (--work-dir): reused
+    pipeline.simulate(load_scenario(toml), run_dir, seconds=seconds, seed=seed, overwrite=True)
     return run_dir
 
 
 def estimate(job: tuple) -> dict:
     run_dir, out_dir, method, options, seed, seconds = job
-    res = pipeline.estimate(run_dir, out_dir, method=method, seed=seed, options=options or None,
-                            map_history_s=0)
-    m = pipeline.evaluate(run_dir, out_dir)
+    if os.path.isfile(os.path.join(out_dir, "metrics.json")):  # complete (--work-dir): reused
+        m = pipeline.evaluate(run_dir, out_dir)
+        steps = json.loads(Path(out_dir, "estimator.json").read_text()).get("steps")
+    else:
+        steps = pipeline.estimate(run_dir, out_dir, method=method, seed=seed,
+                                  options=options or None, map_history_s=0,
+                                  overwrite=True).steps
+        m = pipeline.evaluate(run_dir, out_dir)
     errors = read_errors(out_dir)
     late = errors["time_s"] > seconds / 2
     cov = m.position_error_covered_m
@@ -62,7 +71,7 @@ def estimate(job: tuple) -> dict:
             "covered_median_m": cov.median if cov else float("nan"),
             "clock_bias_mean_m": m.clock_bias_error_m.mean,
             "radio_coverage": (m.radio_coverage or {}).get("covered_share"),
-            "steps": res.steps, "wakeup": wakeups(errors, first_with_paths(run_dir))}
+            "steps": steps, "wakeup": wakeups(errors, first_with_paths(run_dir))}
 
 
 def add_common(run_dir: str, results: dict, seconds: float) -> None:
@@ -93,6 +102,10 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--ground-probability", type=float, default=0.5)
     ap.add_argument("--rotate", action="store_true")
     ap.add_argument("--utm", action="store_true")
+    ap.add_argument("--work-dir", default=None,
+                    help="where the layouts, runs and estimates go (default: a new temporary "
+                         "folder); the runs and estimates already complete there are reused, "
+                         "so an interrupted benchmark resumes with the same arguments")
     ap.add_argument("--gnss-until", type=float, default=None,
                     help="newcomers get GNSS until this time [s] (default: 2/3 of the run)")
     args = ap.parse_args(argv)
@@ -104,7 +117,8 @@ def main(argv: list[str] | None = None) -> None:
                           ground_probability=args.ground_probability)
     gnss_until = args.gnss_until if args.gnss_until is not None else 2 * args.seconds / 3
     master = np.random.default_rng(args.layout_seed)
-    tmp = tempfile.mkdtemp(prefix="bench_streets_")
+    tmp = args.work_dir or tempfile.mkdtemp(prefix="bench_streets_")
+    logging.getLogger("bench").info("work directory %s", tmp)
     layouts, tomls = [], []
     for i in range(args.layouts):
         layout = sample_street(master, ranges, duration_s=args.seconds + 60)
@@ -132,7 +146,7 @@ def main(argv: list[str] | None = None) -> None:
                          "variants": {name: results[k + j] for j, (name, _, _) in
                                       enumerate(variants)}})
             k += len(variants)
-    for row, (run, _, _, _) in zip(rows, sims):  # the same vehicle-steps for every variant
+    for row, (_, _, _, run) in zip(rows, sims):  # the same vehicle-steps for every variant
         add_common(run, row["variants"], args.seconds)
     ref = variants[0][0]
     summary = {}
