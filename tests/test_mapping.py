@@ -311,6 +311,7 @@ def test_adaptive_image_points_discount_a_lagging_plane(paper_config, tmp_path):
 
 
 @pytest.mark.parametrize("field, value", [("image_point_fusion", "mean"),
+                                          ("image_point_variance", "spread"),
                                           ("image_point_misfit_rate", 0.0),
                                           ("image_point_std_m", 0.0)])
 def test_image_point_options_are_validated(field, value):
@@ -376,3 +377,26 @@ def test_no_reflector_belief_of_eq_20(paper_config, tmp_path):
     assert eta0[1] == pytest.approx(np.mean(1 - p_d * p_out)) and eta0[1] > 0.8
     assert eta0[2] == pytest.approx(1 - p_d * (p_in[0] + p_out[1]) / 2)
     assert eta0[3] == 1.0  # the base-station association is not an observation of CVT 3
+
+
+def test_toa_innovation_excess_estimates_the_vt_variance_along_the_path():
+    """r^2 - sigma^2 - g'Pg averages to u' Sigma_VT u: ToA innovations of paths from vehicles
+    with a known predicted covariance P to a VT off by N(0, s^2 I) recover s^2."""
+    from tcse_sumo.estimation.tcse.reflector_map import toa_innovation_excess
+
+    rng = np.random.default_rng(3)
+    k, h, sigma, s_vt = 200_000, 1.5, 0.2, 0.1
+    state_true = np.c_[rng.uniform(-50, 50, (k, 2)), rng.normal(0, 3, k)]
+    p = np.diag([0.05, 0.02, 0.01]) ** 2
+    state = state_true + rng.multivariate_normal(np.zeros(3), p, k)  # the predicted mean
+    vt_true = np.array([10.0, 30.0, 8.0])
+    vt = vt_true + rng.normal(0, s_vt, (k, 3))  # the image point the vehicles are told of
+    ant = np.c_[state_true[:, :2], np.full(k, h)]
+    toa = np.linalg.norm(vt_true - ant, axis=1) + state_true[:, 2] + rng.normal(0, sigma, k)
+    excess, own = toa_innovation_excess(vt, state, np.broadcast_to(p, (k, 3, 3)), toa, h, sigma)
+    assert own.shape == (k,) and np.all(own > 0) and np.all(own < 0.05**2 + 0.02**2 + 0.01**2)
+    assert np.mean(excess) == pytest.approx(s_vt**2, abs=0.002)
+    # an exact VT: nothing beyond the noise and the vehicles' share
+    excess0, _ = toa_innovation_excess(np.broadcast_to(vt_true, (k, 3)), state,
+                                       np.broadcast_to(p, (k, 3, 3)), toa, h, sigma)
+    assert np.mean(excess0) == pytest.approx(0.0, abs=0.002)

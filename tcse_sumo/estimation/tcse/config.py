@@ -42,6 +42,14 @@ class FeedbackConfig:
         image_point_std_m for the CVT
     image_point_std_m : std of R_l [m] (the floor of the adaptive one)
     image_point_misfit_rate : EWMA rate of m_l, per step in which the CVT is associated
+    image_point_variance : with ``"adaptive"`` fusion, the evidence behind R_l's variance:
+        ``"misfit"`` m_l / 3 (above); ``"innovation"`` q_l, the running mean (rate
+        ``image_point_misfit_rate`` per associated step) of the ToA innovation excess of the
+        CVT's paths, r^2 - sigma_ToA^2 - g' P g (r = ToA - |R_l - antenna| - b at the vehicle's
+        predicted mean, P its predicted covariance, g the gradient of the ToA in (x, y, b)): an
+        estimate of R_l's own per-axis variance along the path, where m_l also holds the CVT
+        mean's error (on generated streets the steered CVT's mean is 0.5-0.9 m off while R_l
+        is within 0.1 m per axis, and m_l / 3 reports 0.3-0.7 m)
     """
 
     reflective_probability: bool = False
@@ -54,11 +62,13 @@ class FeedbackConfig:
     image_point_fusion: Literal["adaptive", "replace"] = "adaptive"
     image_point_std_m: float = 0.1
     image_point_misfit_rate: float = 0.01
+    image_point_variance: Literal["misfit", "innovation"] = "misfit"
 
     def __post_init__(self) -> None:
         check_nonnegative(self, "edge_softness_m")
         check_probability(self, "reflective_floor", "crossover_alpha", "mutation_probability")
         check_choice(self, "image_point_fusion", ("adaptive", "replace"))
+        check_choice(self, "image_point_variance", ("misfit", "innovation"))
         check_positive(self, "image_point_std_m")
         if not 0.0 < self.image_point_misfit_rate <= 1.0:
             raise ConfigError("image_point_misfit_rate must be in (0, 1], got "

@@ -23,7 +23,33 @@ from .config import TcseConfig
 from .reflectors import Reflector, image_points, learn_many, reflecting_elements, reflective_probabilities
 from .sampling import steer_particles
 
-__all__ = ["MapView", "ReflectorMap"]
+__all__ = ["MapView", "ReflectorMap", "toa_innovation_excess"]
+
+
+def toa_innovation_excess(vt: np.ndarray, state: np.ndarray, cov: np.ndarray,
+                          toa_m: np.ndarray, antenna_height_m: float, sigma_toa_m: float
+                          ) -> tuple[np.ndarray, np.ndarray]:
+    """(K,) r^2 - sigma_ToA^2 - g' P g: what the squared ToA innovations of K paths hold beyond
+    the measurement noise and the vehicles' own uncertainty, an unbiased sample of the
+    variance of the VT along each path (``image_point_variance = "innovation"``).
+
+    Parameters
+    ----------
+    vt : (K, 3) the VT the paths are predicted from [m]
+    state, cov : (K, 3), (K, 3, 3) the vehicles' predicted (x, y, b) moments [m], [m^2]
+    toa_m : (K,) measured ToA (as a distance) [m]
+
+    Returns
+    -------
+    excess (K,) [m^2], and g' P g (K,) [m^2], the vehicles' share of the innovation variance
+    """
+    d = vt - np.concatenate([state[:, :2], np.full((len(state), 1), antenna_height_m)], axis=1)
+    rng_m = np.linalg.norm(d, axis=1)
+    g = np.concatenate([-d[:, :2] / np.maximum(rng_m, 1e-9)[:, None],
+                        np.ones((len(d), 1))], axis=1)  # d(range + b)/d(x, y, b)
+    r = toa_m - rng_m - state[:, 2]
+    own = np.einsum("ki,kij,kj->k", g, cov, g)
+    return r**2 - sigma_toa_m**2 - own, own
 
 
 class MapView:
@@ -52,11 +78,14 @@ class ReflectorMap:
     p_d : detection probability (eq. 20)
     offset_scale : sigma_d / sigma_theta [m/rad] of the run's noise (FTRL scaling, Table I)
     rng : the estimator's generator (the sampling strategy)
+    sigma_toa_m : the run's ToA noise [m] (``image_point_variance = "innovation"``)
     """
 
     def __init__(self, config: TcseConfig, stations: np.ndarray, p_d: float,
-                 offset_scale: float, rng: np.random.Generator) -> None:
+                 offset_scale: float, rng: np.random.Generator, sigma_toa_m: float = 0.2
+                 ) -> None:
         self.config, self.p_d, self.rng = config, p_d, rng
+        self.sigma_toa_m = sigma_toa_m
         self.stations = np.asarray(stations, dtype=float).reshape(-1, 3)
         self.offset_scale = offset_scale
         self.reflectors: list[Reflector] = []
@@ -111,7 +140,7 @@ class ReflectorMap:
         fb = self.config.feedback
         # cached until the map, the CVT moments, the misfits or the options change
         key = (self._version, cvts.version, fb,
-               np.array([r.misfit_m2 for r in self.reflectors]).tobytes())
+               np.array([(r.misfit_m2, r.innovation_m2) for r in self.reflectors]).tobytes())
         if self._moments is not None and self._moments[0] == key:
             return self._moments[1]
         view = self.view(cvts)
@@ -122,8 +151,11 @@ class ReflectorMap:
             if fb.image_point_fusion == "replace":
                 mean[j], cov[j] = view.images[j], var[:, None, None] * np.eye(3)
             else:  # R_l and the CVT as two estimates of the VT, R_l discounted by its misfit
-                misfit = np.array([self.reflectors[l].misfit_m2 for l in view.reflector[j]])
-                var = np.maximum(var, np.nan_to_num(misfit / 3, nan=np.inf))
+                if fb.image_point_variance == "innovation":
+                    q = np.array([self.reflectors[l].innovation_m2 for l in view.reflector[j]])
+                else:
+                    q = np.array([self.reflectors[l].misfit_m2 for l in view.reflector[j]]) / 3
+                var = np.maximum(var, np.nan_to_num(q, nan=np.inf))
                 mean[j], cov[j] = fuse_isotropic(mean[j], cov[j], view.images[j], var)
         self._moments = (key, (mean, cov))
         return mean, cov
@@ -173,6 +205,8 @@ class ReflectorMap:
                 filt.stats["elements"] += int(use.sum())
                 if cfg.feedback.image_point_fusion == "adaptive":
                     self._track_misfit(cvts, np.unique(target[cv][use]))
+                    if cfg.feedback.image_point_variance == "innovation":
+                        self._track_innovation(filt, prediction, assoc)
         if prediction.every(cfg.mapping.edge_every_steps):
             for r in self.reflectors:
                 r.estimate_edge()  # eqs. (31)-(32)
@@ -192,6 +226,29 @@ class ReflectorMap:
         for l, v in zip(refl.tolist(), d2.tolist()):
             r = self.reflectors[l]
             r.misfit_m2 = v if np.isnan(r.misfit_m2) else (1 - a) * r.misfit_m2 + a * v
+
+    def _track_innovation(self, filt, prediction: Prediction, assoc: Association) -> None:
+        """q_l <- (1 - a) q_l + a mean(ToA innovation excess) over this step's paths of CVTs
+        with a reliable reflector, the paths predicted from R_l (a prior to this update), from
+        the vehicles whose own ToA uncertainty g' P g is within sigma_ToA^2 (a newcomer's
+        metres of uncertainty would drown the centimetres sought)."""
+        cv = assoc.to_cvt
+        view = self.view(filt.cvts)
+        t = assoc.target[cv]
+        ok = view.reliable[t]
+        if not ok.any():
+            return
+        rows, t = assoc.row[cv][ok], t[ok]
+        excess, own = toa_innovation_excess(view.images[t], prediction.mean[rows],
+                                            prediction.cov[rows], assoc.z[cv][ok, 0],
+                                            filt.geometry.antenna_height_m, self.sigma_toa_m)
+        sharp = own <= self.sigma_toa_m**2
+        refl, excess = view.reflector[t][sharp], excess[sharp]
+        a = self.config.feedback.image_point_misfit_rate
+        for l in np.unique(refl).tolist():
+            v = float(np.mean(excess[refl == l]))
+            r = self.reflectors[l]
+            r.innovation_m2 = v if np.isnan(r.innovation_m2) else (1 - a) * r.innovation_m2 + a * v
 
     def _associate_reflectors(self, filt, prediction: Prediction, assoc: Association) -> None:
         """Reflector-CVT association by BP (Sec. III-B, eqs. 17-22); new reflectors.

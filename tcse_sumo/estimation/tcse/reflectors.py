@@ -265,6 +265,9 @@ class Reflector:
     offset_scale : sigma_d / sigma_theta [m/rad] (sets lambda_ref and the default offset rate)
     misfit_m2 : running mean squared distance [m^2] between the image point and the mean of
         the CVT it explains (kept by the estimator; NaN until first measured)
+    innovation_m2 : running per-axis variance [m^2] of the image point seen in the ToA
+        innovations of the paths of its CVT (``image_point_variance = "innovation"``; NaN
+        until first measured)
     station : int, the base station (index) whose CVT founded the reflector: the plane is one
         surface for every base station; this one's image point is its reference (merges,
         ``map.json``)
@@ -286,6 +289,7 @@ class Reflector:
     _pending: list = field(default_factory=list)
     _n_pending: int = 0
     misfit_m2: float = float("nan")
+    innovation_m2: float = float("nan")
     station: int = 0
 
     @property

@@ -47,7 +47,8 @@ class Tcse(Estimator):
         if cfg.mapping.enabled:
             offset_scale = noise.sigma_toa_m / max(np.deg2rad(noise.sigma_aoa_deg), 1e-6)
             self.map = ReflectorMap(cfg, info.station_positions,
-                                    info.clutter.detection_probability, offset_scale, rng)
+                                    info.clutter.detection_probability, offset_scale, rng,
+                                    sigma_toa_m=noise.sigma_toa_m)
             if fb.reflective_probability:
                 visibility = ReflectiveVisibility(visibility, self.map)
             if fb.image_points:
