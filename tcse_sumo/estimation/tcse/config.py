@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 from ...configtools import (
-    check_choice, check_min_int, check_nonnegative, check_positive, check_probability,
+    check_choice, check_min_int, check_nonnegative, check_positive, check_probability, plain,
 )
 from ...errors import ConfigError
 from ..filter.config import CoopSlamConfig
@@ -72,7 +72,7 @@ class FeedbackConfig:
         check_positive(self, "image_point_std_m")
         if not 0.0 < self.image_point_misfit_rate <= 1.0:
             raise ConfigError("image_point_misfit_rate must be in (0, 1], got "
-                              f"{self.image_point_misfit_rate!r}")
+                              f"{plain(self.image_point_misfit_rate)}")
 
 
 @dataclass(frozen=True)
@@ -120,7 +120,7 @@ class WakeupConfig:
         check_nonnegative(self, "margin")
         if not self.max_std_m > 0:  # inf allowed, nan and <= 0 not
             raise ConfigError(f"max_std_m must be a number > 0 (inf: no limit), got "
-                              f"{self.max_std_m!r}")
+                              f"{plain(self.max_std_m)}")
 
 
 @dataclass(frozen=True)

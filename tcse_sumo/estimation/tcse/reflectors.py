@@ -16,7 +16,7 @@ from typing import Literal
 
 import numpy as np
 
-from ...configtools import check_min_int, check_positive, check_probability
+from ...configtools import check_min_int, check_positive, check_probability, plain
 from ...errors import ConfigError
 from ...geometry import reflect_points, wrap_angle
 from ..gaussian import wrap_small
@@ -91,7 +91,7 @@ class MappingConfig:
         if self.l_alpha_offset != "normalised":
             if isinstance(self.l_alpha_offset, str):
                 raise ConfigError("l_alpha_offset must be a number > 0 or 'normalised', got "
-                                  f"{self.l_alpha_offset!r}")
+                                  f"{plain(self.l_alpha_offset)}")
             check_positive(self, "l_alpha_offset")
         check_probability(self, "f0", "edge_quantile")
 
