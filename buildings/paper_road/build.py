@@ -8,9 +8,25 @@ the base station at (50, 0, 8) m, subject to no two triangles of virtual transmi
 congruent within 1 m (the "no ternary isomorphism" assumption of Sec. V-A).
 
     python buildings/paper_road/build.py [--candidates 400] [--seed 7]
+        [--min-reflecting-positions N] [--out TAG]
 
 writes ``paper_road.geojson`` (footprints + heights, network frame) and ``layout.json`` (the
-achieved path-count distribution) next to this file.
+achieved path-count distribution) next to this file; with ``--out TAG``
+``paper_road_TAG.geojson`` and ``layout_TAG.json`` instead.
+
+``--min-reflecting-positions N`` (default 0: no constraint) keeps only layouts in which every
+building gives a first-order facade reflection at >= N of the sampled positions. Vehicles drive
+x in [0, 100], so a facade parallel to the road reflects only around x in ~[25, 75]: without the
+constraint the end buildings may never reflect. The shipped layouts:
+
+    python buildings/paper_road/build.py --candidates 1500 --seed 7             # paper_road
+    python buildings/paper_road/build.py --candidates 1500 --seed 7 \
+        --min-reflecting-positions 10 --out all10                               # paper_road_all10
+
+With the constraint the buildings are drawn one by one and a draw is drawn again when, with
+the buildings placed before it, some building (it, or one it shadows) reflects at fewer than N
+positions or the congruence margin of the VTs so far is under 1 m (both only get worse with
+more buildings); without it the draws are exactly those of the original search.
 """
 
 from __future__ import annotations
@@ -28,10 +44,21 @@ HERE = Path(__file__).resolve().parent
 BS = np.array([50.0, 0.0, 8.0])
 LANES_Y = (-1.6, 1.6)
 ANTENNA_Z = 1.5
+MIN_MARGIN_M = 1.0
 
 
-def sample_layout(rng: np.random.Generator) -> list[dict]:
-    """Ten buildings: footprint polygon (list of xy), height, id."""
+def positions() -> np.ndarray:
+    """The sampled vehicle antenna positions: x = 0..100 m every 1 m on both lanes (202)."""
+    xs = np.arange(0.0, 100.0 + 1e-9, 1.0)
+    return np.array([[x, y, ANTENNA_Z] for y in LANES_Y for x in xs])
+
+
+def sample_layout(rng: np.random.Generator, accept=None) -> list[dict]:
+    """Ten buildings: footprint polygon (list of xy), height, id.
+
+    ``accept`` (optional): called with the buildings placed so far plus a drawn one; a draw it
+    rejects is drawn again (at most 50 draws per building, as for overlaps).
+    Without it the draws are those of the original search (the shipped ``paper_road``)."""
     out = []
     for side, name in ((1.0, "N"), (-1.0, "S")):
         slots = np.linspace(12.0, 88.0, 6)
@@ -53,9 +80,12 @@ def sample_layout(rng: np.random.Generator) -> list[dict]:
                     continue
                 if any(fp.buffer(1.0).intersects(o) for o in footprints):
                     continue
-                footprints.append(fp)
                 coords = [list(map(float, c)) for c in fp.exterior.coords]
-                out.append({"id": f"{name}{k + 1}", "footprint": coords, "height": float(height)})
+                building = {"id": f"{name}{k + 1}", "footprint": coords, "height": float(height)}
+                if accept is not None and not accept(out + [building]):
+                    continue
+                footprints.append(fp)
+                out.append(building)
                 break
             else:
                 return []
@@ -78,23 +108,90 @@ def to_geojson(layout: list[dict]) -> dict:
     }
 
 
-def evaluate(layout: list[dict], tmp: Path) -> tuple[float, float, dict[int, int]]:
-    """(share of positions with >= 4 paths, congruence margin [m], path-count histogram)."""
+def trace_positions(geojson: Path):
+    """The order-1 paths (LoS, ground, facade reflections) from the base station to
+    :func:`positions` in the buildings of ``geojson`` (a ``PathTable``)."""
     from tcse_sumo.raytrace import ImageSourceTracer, RadioConfig
     from tcse_sumo.scene import BuildingsConfig, load_scene
 
-    tmp.write_text(json.dumps(to_geojson(layout)))
-    scene = load_scene(BuildingsConfig(sources=(tmp,)))
+    scene = load_scene(BuildingsConfig(sources=(geojson,)))
     tracer = ImageSourceTracer(scene, BS, RadioConfig(max_order=1, ground=True))
-    xs = np.arange(0.0, 100.0 + 1e-9, 1.0)
-    rx = np.array([[x, y, ANTENNA_Z] for y in LANES_Y for x in xs])
-    paths = tracer.trace(rx)
-    counts = np.bincount(paths.rx_index, minlength=len(rx))
+    return tracer.trace(positions())
+
+
+def reflecting_positions(paths, building_ids) -> dict[str, int]:
+    """Building id -> the number of receivers (rows of ``positions()``) with at least one
+    first-order reflection off one of its surfaces (ids ``<building>/<k>``); 0 for a building
+    that never reflects."""
+    from tcse_sumo.raytrace import KIND_CODES
+
+    first = paths.kind == KIND_CODES["reflection"]
+    building = np.array([str(s).split("/", 1)[0] for s in paths.surfaces[first]], dtype=object)
+    rx = paths.rx_index[first]
+    return {b: int(np.unique(rx[building == b]).size) for b in building_ids}
+
+
+def evaluate(layout: list[dict], tmp: Path) -> tuple[float, float, dict[int, int], dict[str, int]]:
+    """(share of positions with >= 4 paths, congruence margin [m], path-count histogram,
+    building id -> positions with a first-order reflection off it)."""
+    tmp.write_text(json.dumps(to_geojson(layout)))
+    paths = trace_positions(tmp)
+    counts = np.bincount(paths.rx_index, minlength=len(positions()))
     share = float(np.mean(counts >= 4))
     vts = np.unique(np.round(paths.vt, 6), axis=0)
     margin = congruence_margin(vts)
     hist = {int(k): int(v) for k, v in zip(*np.unique(counts, return_counts=True))}
-    return share, margin, hist
+    return share, margin, hist, reflecting_positions(paths, [b["id"] for b in layout])
+
+
+def acceptable(margin: float, reflecting: dict[str, int], min_reflecting: int = 0,
+               min_margin: float = MIN_MARGIN_M) -> bool:
+    """Whether a candidate meets the constraints: congruence margin >= ``min_margin`` and every
+    building reflecting at >= ``min_reflecting`` positions."""
+    return margin >= min_margin and all(n >= min_reflecting for n in reflecting.values())
+
+
+def reflect_check(tmp: Path, min_reflecting: int, min_margin: float = MIN_MARGIN_M):
+    """The ``accept`` of :func:`sample_layout` for ``--min-reflecting-positions``: with the
+    buildings placed so far and the drawn one, every one of them reflects at >= ``min_reflecting``
+    positions (shadowing included: a nearer neighbour can hide a facade) and the virtual
+    transmitters so far keep the congruence margin >= ``min_margin``. Both only get worse as
+    buildings are added (more VTs, more triangles; more shadowing), so a draw that fails is
+    hopeless and is drawn again; :func:`evaluate` judges the whole layout at the end."""
+    def accept(buildings: list[dict]) -> bool:
+        tmp.write_text(json.dumps(to_geojson(buildings)))
+        paths = trace_positions(tmp)
+        counts = reflecting_positions(paths, [b["id"] for b in buildings])
+        if any(n < min_reflecting for n in counts.values()):
+            return False
+        return congruence_margin(np.unique(np.round(paths.vt, 6), axis=0)) >= min_margin
+    return accept
+
+
+def search(candidates: int, seed: int, tmp: Path, min_reflecting: int = 0,
+           log=print) -> tuple | None:
+    """The best acceptable candidate of ``candidates`` seeded draws:
+    ``(share, margin, hist, reflecting, layout, index)``, or None."""
+    rng = np.random.default_rng(seed)
+    accept = reflect_check(tmp, min_reflecting) if min_reflecting > 0 else None
+    best = None
+    try:
+        for i in range(candidates):
+            layout = sample_layout(rng, accept)
+            if not layout:
+                continue
+            share, margin, hist, reflecting = evaluate(layout, tmp)
+            if not acceptable(margin, reflecting, min_reflecting):
+                continue
+            if best is None or share > best[0]:
+                best = (share, margin, hist, reflecting, layout, i)
+                if log:
+                    log(f"candidate {i}: {100 * share:.1f}% of positions with >= 4 paths, "
+                        f"congruence margin {margin:.2f} m, fewest reflecting positions of a "
+                        f"building {min(reflecting.values())}")
+    finally:
+        tmp.unlink(missing_ok=True)
+    return best
 
 
 def congruence_margin(points: np.ndarray) -> float:
@@ -115,28 +212,21 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--candidates", type=int, default=400)
     ap.add_argument("--seed", type=int, default=7)
+    ap.add_argument("--min-reflecting-positions", type=int, default=0, metavar="N",
+                    help="every building must give a first-order reflection at >= N of the "
+                         "202 positions (default 0: no constraint)")
+    ap.add_argument("--out", default="", metavar="TAG",
+                    help="write paper_road_TAG.geojson and layout_TAG.json (default: "
+                         "paper_road.geojson and layout.json)")
     args = ap.parse_args()
-    rng = np.random.default_rng(args.seed)
-    tmp = HERE / "_candidate.geojson"
-    best = None
-    try:
-        for i in range(args.candidates):
-            layout = sample_layout(rng)
-            if not layout:
-                continue
-            share, margin, hist = evaluate(layout, tmp)
-            if margin < 1.0:
-                continue
-            if best is None or share > best[0]:
-                best = (share, margin, hist, layout)
-                print(f"candidate {i}: {100 * share:.1f}% of positions with >= 4 paths, "
-                      f"congruence margin {margin:.2f} m")
-    finally:
-        tmp.unlink(missing_ok=True)
+    suffix = f"_{args.out}" if args.out else ""
+    best = search(args.candidates, args.seed, HERE / f"_candidate{suffix}.geojson",
+                  args.min_reflecting_positions)
     if best is None:
         raise SystemExit("no valid layout found")
-    share, margin, hist, layout = best
-    (HERE / "paper_road.geojson").write_text(json.dumps(to_geojson(layout), indent=1) + "\n")
+    share, margin, hist, reflecting, layout, index = best
+    (HERE / f"paper_road{suffix}.geojson").write_text(
+        json.dumps(to_geojson(layout), indent=1) + "\n")
     total = sum(hist.values())
     summary = {
         "seed": args.seed,
@@ -148,7 +238,11 @@ def main() -> None:
         "positions": "x = 0..100 m every 1 m on both lanes (y = -1.6, +1.6), z = 1.5 m; "
                      "LoS + ground + first-order reflections",
     }
-    (HERE / "layout.json").write_text(json.dumps(summary, indent=2) + "\n")
+    if args.min_reflecting_positions:  # (the original layout.json has neither key)
+        summary["min_reflecting_positions"] = args.min_reflecting_positions
+        summary["candidate_index"] = index
+        summary["reflecting_positions_per_building"] = reflecting
+    (HERE / f"layout{suffix}.json").write_text(json.dumps(summary, indent=2) + "\n")
     print(json.dumps(summary, indent=2))
 
 
