@@ -48,7 +48,7 @@ def test_scenarios_lists_shipped(capsys):
     code, out, err = run_cli(capsys, "scenarios")
     assert code == 0 and err == ""
     names = [line.split()[0] for line in out.splitlines() if line.strip()]
-    assert {"paper_road", "urban_grid"} <= set(names)
+    assert {"paper_road", "paper_road_all10", "urban_grid"} <= set(names)
     assert str(SHIPPED_DIR / "paper_road.toml") in out
 
 

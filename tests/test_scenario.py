@@ -30,7 +30,7 @@ def _build(data: dict) -> ScenarioConfig:
     return ScenarioConfig.from_dict(data, SHIPPED_DIR, where="test.toml")
 
 
-@pytest.mark.parametrize("name", ["paper_road", "urban_grid"])
+@pytest.mark.parametrize("name", ["paper_road", "paper_road_all10", "urban_grid"])
 def test_shipped_scenarios_load(name):
     config = load_scenario(name)
     assert config.name == name
@@ -64,7 +64,7 @@ def test_paper_road_matches_the_paper():
 
 def test_shipped_scenarios_are_listed():
     listed = {name: (path, desc) for name, path, desc in list_scenarios()}
-    assert {"paper_road", "urban_grid"} <= set(listed)
+    assert {"paper_road", "paper_road_all10", "urban_grid"} <= set(listed)
     assert listed["paper_road"][0] == SHIPPED_DIR / "paper_road.toml"
     assert listed["paper_road"][1] == _shipped()["scenario"]["description"]
 
