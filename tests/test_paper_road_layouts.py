@@ -59,11 +59,11 @@ def test_all10_every_building_reflects(build):
     assert a == b
 
 
-def test_paper_road_end_buildings_never_reflect(build):
+def test_paper_road_end_buildings_never_reflect(build, tmp_path):
     """Why paper_road_all10 exists: in paper_road.geojson N1, N5 and S5 never reflect."""
     counts = _reflecting(build, HERE / "paper_road.geojson")
     assert {b for b, n in counts.items() if n == 0} == {"N1", "N5", "S5"}
-    assert not build.reflect_check(HERE / "_test_check.geojson", 10)(
+    assert not build.reflect_check(tmp_path / "check.geojson", 10)(
         _layout(HERE / "paper_road.geojson"))
 
 
