@@ -12,7 +12,7 @@ fix), runs the estimator and reports:
   ``--reflection-seconds`` (path rows: one per vehicle and step);
 - the median / mean 2-D error and the mean clock-bias error over every row and after the first
   ``--skip-vehicles`` vehicles;
-- the wake-up of newcomers without GNSS (``bench_streets.wakeups``: woken, share within 2 s,
+- the wake-up of newcomers without GNSS (``_wakeup.wakeups``: woken, share within 2 s,
   first wake-up error q50 / q90, share > 3 m off);
 - the reflectors mapped, the true buildings they are matched to (``metrics.json``
   ``extra.map.reflectors``), and how many of those have an image point within 1 m;
@@ -42,7 +42,7 @@ import _common  # noqa: E402,F401  (sets the BLAS / OpenMP thread variables befo
 
 import numpy as np  # noqa: E402
 
-from bench_streets import first_with_paths, wakeups  # noqa: E402
+from _wakeup import first_with_paths, wakeups  # noqa: E402
 from tcse_sumo import pipeline  # noqa: E402
 from tcse_sumo.evaluation import read_errors  # noqa: E402
 from tcse_sumo.scenario import load_scenario, with_overrides  # noqa: E402
