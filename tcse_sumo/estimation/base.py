@@ -101,6 +101,12 @@ class Estimator(ABC):
         an empty one."""
         return MapEstimate()
 
+    def role_seconds(self) -> dict[str, float]:
+        """Wall-clock seconds spent per role so far, ``{role: seconds}``
+        (:mod:`~.filter.timing`); empty for a method that is not composed of roles."""
+        timer = getattr(getattr(self, "filter", None), "timings", None)
+        return dict(timer.seconds) if timer is not None else {}
+
     def finish(self) -> MapEstimate:
         """Called once after the last step; returns the estimated map."""
         return self.current_map()

@@ -45,6 +45,7 @@ from .predictor import OdometryPredictor, Prediction
 from .recovery import LostVehicleRecovery
 from .resampler import Resampler
 from .state import CvtMap, VehicleBank, VtBuffer
+from .timing import RoleTimer
 from .updater import TeamUpdater, gnss_update
 
 __all__ = ["VehicleInitiator", "MapExtension", "CoopSlamFilter", "CoopSlam", "ChannelSlam"]
@@ -83,6 +84,7 @@ class CoopSlamFilter:
     ----------
     bank : VehicleBank; cvts : CvtMap; buffer : VtBuffer
     stats : Counter of association and map events
+    timings : RoleTimer, wall-clock seconds per role (:data:`.timing.ROLES`)
     """
 
     def __init__(self, info: RunInfo, rng: np.random.Generator, config: CoopSlamConfig, *,
@@ -111,6 +113,7 @@ class CoopSlamFilter:
         self.extensions = list(extensions)
         self._first_step: int | None = None  # the clock of periodic work starts here
         self.stats: Counter = Counter()
+        self.timings = RoleTimer()
 
     # -- vehicles entering and leaving ---------------------------------------------------------
 
@@ -186,13 +189,17 @@ class CoopSlamFilter:
         return assoc.subset(ok), seen_now
 
     def step(self, inp: StepInput) -> StepEstimate:
+        timer = self.timings
+        t = timer.now()
         odo = inp.odometry
         bank, cvts = self.bank, self.cvts
         self._drop_departed(set(odo.vehicles.tolist()))
         self._initialise_with_gnss(inp)
+        t = timer.lap("entry", t)
         woken: set[str] = set()
         for initiator in self.vehicle_initiators:
             woken |= initiator.initialise(inp, self)
+        t = timer.lap("wakeup", t)
         odo_row_of = bank.rows_of(odo.vehicles.tolist())
         tracked = odo_row_of >= 0
         rows = odo_row_of[tracked]
@@ -205,27 +212,36 @@ class CoopSlamFilter:
             self._first_step = inp.step
         elapsed = inp.step - (inp.step if self._first_step is None else self._first_step)
         prediction = Prediction(inp.step, odo_row_of, rows, *bank.moments(), elapsed=elapsed)
+        t = timer.lap("prediction", t)
         assoc, seen_now = self._associate(inp, prediction)
+        t = timer.lap("association", t)
         cvt_rows = np.unique(assoc.target[assoc.to_cvt])
         self.updater.update(bank, cvts, prediction, assoc, self.vt_view)
         if len(cvt_rows):
             cvts.n_obs += np.bincount(assoc.target[assoc.to_cvt], minlength=len(cvts))
             cvts.last_seen[cvt_rows] = inp.step
+        t = timer.lap("update", t)
         self.resampler.resample(bank, rows, cvts, cvt_rows)
+        t = timer.lap("resampling", t)
         for ext in self.extensions:
             ext.after_update(self, prediction, assoc)
+        t = timer.lap("mapping", t)
         recovered = self.recovery.recover(bank, rows)
         if recovered:
             self.stats["recovered"] += recovered
+        t = timer.lap("recovery", t)
         for r in rows:
             bank.seen[r] = seen_now.get(r, set())
         bank.age[rows] += 1
+        t = timer.lap("bookkeeping", t)
         if prediction.every(self.config.initiation.every_steps):
             self.stats["cvts_created"] += self.initiator.establish(self.buffer, cvts, inp.step)
+            t = timer.lap("establishment", t)
             merged, deleted = self.deleter.maintain(cvts, inp.step)
             self.stats["cvts_merged"] += merged
             self.stats["cvts_pruned"] += deleted
             # vehicle "seen" sets refer to CVT ids, which survive merges and deletion unchanged
+            t = timer.lap("deletion", t)
         # estimates: the weighted mean of each tracked vehicle's particles
         est = np.full((len(odo.vehicles), 3), np.nan)
         if len(rows):
@@ -233,6 +249,8 @@ class CoopSlamFilter:
         source = np.where(tracked, "slam", "unknown").astype(object)
         if woken:
             source[np.isin(odo.vehicles, list(woken))] = "wakeup"
+        timer.lap("output", t)
+        timer.steps += 1
         return StepEstimate(inp.step, inp.time_s, odo.vehicles, est[:, 0], est[:, 1], est[:, 2],
                             source)
 

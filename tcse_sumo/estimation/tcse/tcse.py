@@ -62,8 +62,9 @@ class Tcse(Estimator):
     def step(self, inp: StepInput) -> StepEstimate:
         out = self.filter.step(inp)
         if self.relock is not None:
-            self.relock.exempt(set(out.vehicles[out.source == "wakeup"].tolist()))
-            self.relock.check(inp, self.filter)
+            with self.filter.timings("relock"):
+                self.relock.exempt(set(out.vehicles[out.source == "wakeup"].tolist()))
+                self.relock.check(inp, self.filter)
         return out
 
     def current_map(self) -> MapEstimate:
