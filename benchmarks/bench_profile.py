@@ -1,0 +1,361 @@
+"""Estimator cost per role and per step (issue 14's profile) — prints JSON.
+
+    python benchmarks/bench_profile.py [--scenarios paper_road,urban_grid,city]
+        [--seconds paper_road=120,urban_grid=60,city=20] [--methods coop-slam,tcse] [--seed 1]
+    python benchmarks/bench_profile.py --growth
+        [--lengths 110,220,440,880,1760] [--measure-s 30] [--figure benchmarks/results/bench_profile_growth.png]
+
+Profile mode: each scenario is simulated once (``pipeline.simulate``, no estimator: its stage
+timings are the simulator side's ms per step), then every method runs offline over the run
+directory, single-threaded and pinned to one CPU (after a throw-away warm-up of
+``WARMUP_STEPS`` steps per method, so first-call costs are left out), exactly as ``pipeline.estimate`` builds it
+(same seed generators, same options) but without writing its estimates, so the timings are
+the estimator's alone. Per method: ms per step of every role of the filter
+(:mod:`tcse_sumo.estimation.filter.timing`: ``Estimator.role_seconds()``), their total and the
+wall time of ``Estimator.step`` itself (the roles' coverage of it), mean vehicles and CVTs per
+step, and the ratio to the simulator side. For tcse the mapping role is split further
+(``mapping_detail``, measured by wrapping the reflector map's methods in this process only:
+reflector association, FTRL learning of reflecting elements, edges, sampling strategy) and the
+reflective probability, which runs inside the association, is timed on its own.
+
+Growth mode: straight two-way streets of the street generator (:mod:`tcse_sumo.layouts`) with
+paper_road's traffic (1413 veh/h per direction at 10 m/s, one lane each way), five facades per
+side and 100 m, one base station, the ground reflection on: the road length sets the vehicles
+present (110 m: ~8 on average, 1760 m: ~128). Each street is simulated for the fill time (length / 10 m/s)
+plus ``--measure-s``, and ms per step is measured over the last ``--measure-s`` (the road full,
+the map formed) against the vehicles and the CVTs present. A log-log slope of 1 is linear.
+
+The machine may be shared: ``os.getloadavg()`` is recorded at the start and end of every run.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import _common  # noqa: E402  (sets the thread variables before numpy is imported)
+
+import argparse  # noqa: E402
+import os  # noqa: E402
+import subprocess  # noqa: E402
+import tempfile  # noqa: E402
+import time  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+from _common import emit, log, machine_info, pin_to_one_cpu, setup_logging  # noqa: E402
+
+DEFAULT_SECONDS = {"paper_road": 120.0, "urban_grid": 60.0, "city": 20.0}
+SIM_STAGES = ("sumo", "raytrace", "measurements", "io")
+SPEED_MPS = 10.0
+#: steps of a throw-away estimator run once per method and process before anything is timed
+WARMUP_STEPS = 100
+_WARMED: set[str] = set()
+
+
+def load() -> list[float]:
+    return [round(v, 2) for v in os.getloadavg()]
+
+
+def _timed(obj, attr: str, sink: dict, key: str) -> None:
+    """Wrap ``obj.attr`` (an instance's method or a module's function) to add its wall time to
+    ``sink[key]`` (nested calls of the same key are counted once)."""
+    inner = getattr(obj, attr)
+    depth = [0]
+
+    def wrapper(*args, **kwargs):
+        if depth[0]:
+            return inner(*args, **kwargs)
+        depth[0] += 1
+        t = time.perf_counter()
+        try:
+            return inner(*args, **kwargs)
+        finally:
+            sink[key] = sink.get(key, 0.0) + time.perf_counter() - t
+            depth[0] -= 1
+
+    setattr(obj, attr, wrapper)
+
+
+def _map_detail(est) -> dict[str, float] | None:
+    """Sub-timings of tcse's reflector map (None for a method without one)."""
+    rmap = getattr(est, "map", None)
+    if rmap is None:
+        return None
+    from tcse_sumo.estimation.tcse import reflector_map, reflectors
+
+    sink: dict[str, float] = {}
+    _timed(rmap, "_associate_reflectors", sink, "reflector_association")
+    _timed(rmap, "_steer", sink, "sampling_strategy")
+    _timed(rmap, "reflective_probability", sink, "reflective_probability (in association)")
+    _timed(reflector_map, "learn_many", sink, "ftrl_learning")
+    _timed(reflector_map, "reflecting_elements", sink, "reflecting_elements")
+    # edges: every reflector's estimate_edge (eqs. 31-32), the class's method in this process
+    if not hasattr(reflectors.Reflector, "_profile_orig_edge"):
+        reflectors.Reflector._profile_orig_edge = reflectors.Reflector.estimate_edge
+    orig = reflectors.Reflector._profile_orig_edge
+
+    def edge(self):
+        t = time.perf_counter()
+        try:
+            return orig(self)
+        finally:
+            sink["edges"] = sink.get("edges", 0.0) + time.perf_counter() - t
+
+    reflectors.Reflector.estimate_edge = edge
+    return sink
+
+
+def run_estimator(run_dir: Path, method: str, seed: int, detail: bool = True) -> dict:
+    """One method offline over a run; per-step arrays of role seconds, vehicles and CVTs."""
+    from tcse_sumo.estimation import make_estimator
+    from tcse_sumo.estimation.filter.timing import ROLES
+    from tcse_sumo.rundir import load_run
+    from tcse_sumo.pipeline import seed_generators
+
+    run = load_run(run_dir)
+    if method not in _WARMED:  # first calls (imports, caches) are not the steady cost
+        warm = make_estimator(method, run.info, np.random.default_rng(0), None)
+        for i, inp in enumerate(run.iter_steps()):
+            if i == WARMUP_STEPS:
+                break
+            warm.step(inp)
+        _WARMED.add(method)
+    _, est_rng = seed_generators(seed)
+    est = make_estimator(method, run.info, est_rng, None)
+    sink = _map_detail(est) if detail else None
+    roles = list(ROLES)
+    n = run.n_steps
+    per_role = np.zeros((n, len(roles)))
+    wall = np.zeros(n)
+    vehicles = np.zeros(n, dtype=np.int64)
+    cvts = np.zeros(n, dtype=np.int64)
+    reflectors = np.zeros(n, dtype=np.int64)
+    details = []
+    prev = np.zeros(len(roles))
+    load0 = load()
+    i = 0
+    for i, inp in enumerate(run.iter_steps()):
+        t = time.perf_counter()
+        est.step(inp)
+        wall[i] = time.perf_counter() - t
+        sec = est.role_seconds()
+        now = np.array([sec[r] for r in roles])
+        per_role[i], prev = now - prev, now
+        vehicles[i] = len(inp.odometry.vehicles)
+        cvts[i] = len(est.filter.cvts)
+        if getattr(est, "map", None) is not None:
+            reflectors[i] = len(est.map.reflectors)
+        if sink is not None:
+            details.append(dict(sink))
+    steps = i + 1
+    return {"roles": roles, "per_role": per_role[:steps], "wall": wall[:steps],
+            "vehicles": vehicles[:steps], "cvts": cvts[:steps],
+            "reflectors": reflectors[:steps], "details": details, "load": [load0, load()],
+            "slot_s": run.info.slot_s}
+
+
+def summarise(r: dict, window: slice = slice(None), sim_ms: float | None = None) -> dict:
+    """ms per step per role (and of the mapping's parts) over a window of steps."""
+    per_role, wall = r["per_role"][window], r["wall"][window]
+    steps = len(wall)
+    ms = {role: 1e3 * float(per_role[:, k].sum()) / max(steps, 1)
+          for k, role in enumerate(r["roles"])}
+    total = sum(ms.values())
+    step_ms = 1e3 * float(wall.sum()) / max(steps, 1)
+    out = {
+        "steps": steps,
+        "ms_per_step": ms,
+        "total_ms_per_step": total,
+        "step_wall_ms_per_step": step_ms,
+        "roles_cover_share_of_step_wall": total / step_ms if step_ms else None,
+        "share": {role: v / total for role, v in ms.items()} if total else {},
+        "real_time_factor": 1e3 * r["slot_s"] / step_ms if step_ms else None,
+        "vehicles_per_step": float(r["vehicles"][window].mean()) if steps else 0.0,
+        "cvts_per_step": float(r["cvts"][window].mean()) if steps else 0.0,
+        "cvts_at_end": int(r["cvts"][window][-1]) if steps else 0,
+        "load_average_start_end": r["load"],
+    }
+    if r["reflectors"].any():
+        out["reflectors_at_end"] = int(r["reflectors"][window][-1])
+    if r["details"]:
+        idx = np.arange(len(r["details"]))[window]
+        end = r["details"][idx[-1]]
+        before = r["details"][idx[0] - 1] if idx[0] > 0 else {}
+        out["mapping_detail_ms_per_step"] = {
+            k: 1e3 * (v - before.get(k, 0.0)) / max(steps, 1) for k, v in sorted(end.items())}
+    if sim_ms is not None:
+        out["ratio_to_simulator"] = step_ms / sim_ms if sim_ms else None
+    return out
+
+
+def simulate(config, run_dir: Path, seconds: float, seed: int) -> dict:
+    from tcse_sumo import pipeline
+
+    load0 = load()
+    sim, _ = pipeline.simulate(config, run_dir, seconds=seconds, seed=seed)
+    ms = {k: 1e3 * sim.stage_s.get(k, 0.0) / max(sim.steps, 1) for k in SIM_STAGES}
+    return {"steps": sim.steps, "simulated_s": sim.simulated_s,
+            "vehicles_per_step": sim.vehicle_steps / max(sim.steps, 1), "ms_per_step": ms,
+            "total_ms_per_step": sum(ms.values()), "load_average_start_end": [load0, load()]}
+
+
+def git_commit() -> str | None:
+    try:
+        return subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
+                              cwd=Path(__file__).parent, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return None
+
+
+def profile(args) -> dict:
+    from tcse_sumo.scenario import load_scenario
+
+    seconds = dict(DEFAULT_SECONDS)
+    for item in filter(None, args.seconds.split(",")):
+        name, _, value = item.partition("=")
+        seconds[name] = float(value)
+    out: dict = {"scenarios": {}}
+    for name in args.scenarios.split(","):
+        config = load_scenario(name)
+        with tempfile.TemporaryDirectory() as tmp:
+            log.info("%s: simulating %.0f s", name, seconds[name])
+            sim = simulate(config, Path(tmp) / "run", seconds[name], args.seed)
+            entry = {"seconds": seconds[name], "base_stations": len(config.stations),
+                     "simulator": sim, "methods": {}}
+            for method in args.methods.split(","):
+                r = run_estimator(Path(tmp) / "run", method, args.seed)
+                s = summarise(r, sim_ms=sim["total_ms_per_step"])
+                entry["methods"][method] = s
+                log.info("%s %s: %.2f ms/step (%s)", name, method, s["step_wall_ms_per_step"],
+                         ", ".join(f"{k} {v:.2f}" for k, v in s["ms_per_step"].items() if v))
+        out["scenarios"][name] = entry
+    return out
+
+
+def growth(args) -> dict:
+    from tcse_sumo.layouts import StreetRanges, sample_street, write_street
+    from tcse_sumo.scenario import load_scenario
+
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for length in (float(v) for v in args.lengths.split(",")):
+            k = max(int(round(5 * length / 100.0)), 1)  # facades per side
+            ranges = StreetRanges(road_length_m=(length, length), facades_per_side=(k, k),
+                                  base_stations=(1, 1), speed_mps=(SPEED_MPS, SPEED_MPS),
+                                  flow_veh_per_h=1413.0, ground_probability=1.0,
+                                  order2_probability=0.0)
+            fill_s = length / SPEED_MPS
+            seconds = fill_s + args.measure_s
+            layout = sample_street(np.random.default_rng(args.layout_seed), ranges,
+                                   duration_s=seconds + 10.0)
+            toml = write_street(layout, Path(tmp) / f"street{int(length)}", duration_s=seconds,
+                                gnss_until_s=None)
+            config = load_scenario(toml)
+            run_dir = Path(tmp) / f"run{int(length)}"
+            log.info("growth: %.0f m street, simulating %.0f s", length, seconds)
+            sim = simulate(config, run_dir, seconds, args.seed)
+            row = {"road_length_m": length, "facades": len(layout.buildings),
+                   "simulated_s": seconds, "measured_s": args.measure_s, "simulator": sim,
+                   "methods": {}}
+            for method in args.methods.split(","):
+                r = run_estimator(run_dir, method, args.seed)
+                n_measure = int(round(args.measure_s / r["slot_s"]))
+                s = summarise(r, slice(len(r["wall"]) - n_measure, None))
+                row["methods"][method] = s
+                log.info("growth %.0f m %s: %.1f vehicles, %.0f CVTs, %.2f ms/step", length,
+                         method, s["vehicles_per_step"], s["cvts_per_step"],
+                         s["step_wall_ms_per_step"])
+            rows.append(row)
+    fits = {}
+    for method in args.methods.split(","):
+        v = np.array([row["methods"][method]["vehicles_per_step"] for row in rows])
+        c = np.array([row["methods"][method]["cvts_per_step"] for row in rows])
+        ms = np.array([row["methods"][method]["step_wall_ms_per_step"] for row in rows])
+        fits[method] = {
+            "loglog_slope_vs_vehicles": float(np.polyfit(np.log(v), np.log(ms), 1)[0]),
+            "loglog_slope_vs_cvts": float(np.polyfit(np.log(np.maximum(c, 1)), np.log(ms), 1)[0]),
+            "ms_per_vehicle_step": (ms / v).tolist(),
+        }
+    out = {"streets": rows, "fits": fits,
+           "street": "straight two-way road, 1 lane each way, 1413 veh/h per direction at "
+                     "10 m/s, 5 facades per side and 100 m, 1 base station, ground on, order 1"}
+    if args.figure:
+        figure(rows, args.methods.split(","), Path(args.figure))
+        out["figure"] = str(args.figure)
+    return out
+
+
+def figure(rows: list[dict], methods: list[str], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from matplotlib.ticker import NullFormatter, ScalarFormatter
+
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+    for method, marker in zip(methods, "os^"):
+        v = np.array([r["methods"][method]["vehicles_per_step"] for r in rows])
+        c = np.array([r["methods"][method]["cvts_per_step"] for r in rows])
+        ms = np.array([r["methods"][method]["step_wall_ms_per_step"] for r in rows])
+        axes[0].loglog(v, ms, marker + "-", label=method)
+        axes[1].loglog(c, ms, marker + "-", label=method)
+        axes[2].semilogx(v, ms / v, marker + "-", label=method)
+    axes[2].set_xlabel("vehicles present (mean)")
+    axes[2].set_ylabel("ms per vehicle and step (flat: linear)")
+    axes[2].set_ylim(bottom=0)
+    axes[2].grid(True, which="both", alpha=0.3)
+    axes[2].legend()
+    for ax, xlabel in zip(axes[:2], ("vehicles present (mean)", "CVTs (mean)")):
+        lo, hi = ax.get_xlim()
+        ylo = ax.get_lines()[0].get_ydata()[0]
+        x0 = ax.get_lines()[0].get_xdata()[0]
+        xs = np.array([x0, hi])
+        ax.loglog(xs, ylo * xs / x0, "k:", lw=1, label="linear")
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel("estimator ms per step")
+        ax.yaxis.set_major_formatter(ScalarFormatter())
+        ax.yaxis.set_minor_formatter(NullFormatter())
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend()
+    for ax in axes:
+        ax.xaxis.set_major_formatter(ScalarFormatter())
+        ax.xaxis.set_minor_formatter(NullFormatter())
+    lengths = [r["road_length_m"] for r in rows]
+    fig.suptitle(f"Estimator cost growth: straight streets {min(lengths):.0f}-{max(lengths):.0f}"
+                 " m at paper_road's traffic density (road full, last "
+                 f"{rows[0]['measured_s']:.0f} s of each run)")
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--scenarios", default="paper_road,urban_grid,city")
+    ap.add_argument("--seconds", default="", help="per scenario, e.g. city=20,paper_road=120")
+    ap.add_argument("--methods", default="coop-slam,tcse")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--growth", action="store_true")
+    ap.add_argument("--lengths", default="110,220,440,880,1760")
+    ap.add_argument("--measure-s", type=float, default=30.0)
+    ap.add_argument("--layout-seed", type=int, default=3)
+    ap.add_argument("--figure", default="")
+    ap.add_argument("--no-pin", action="store_true")
+    ap.add_argument("--verbose", action="store_true")
+    args = ap.parse_args()
+    setup_logging(args.verbose)
+    cpu = None if args.no_pin else pin_to_one_cpu()
+    doc = {"benchmark": "profile-growth" if args.growth else "profile",
+           "machine": machine_info(cpu), "commit": git_commit(),
+           "settings": {k: v for k, v in vars(args).items()}}
+    doc.update(growth(args) if args.growth else profile(args))
+    doc["load_average_end"] = load()
+    emit(doc)
+
+
+if __name__ == "__main__":
+    main()
