@@ -3,17 +3,20 @@
     python benchmarks/bench_profile.py [--scenarios paper_road,urban_grid,city]
         [--seconds paper_road=120,urban_grid=60,city=20] [--methods coop-slam,tcse] [--seed 1]
     python benchmarks/bench_profile.py --growth
-        [--lengths 110,220,440,880,1760] [--measure-s 30] [--figure benchmarks/results/bench_profile_growth.png]
+        [--lengths 110,220,440,880,1760] [--measure-s 30]
+        [--figure benchmarks/results/bench_profile_growth.png]
 
 Profile mode: each scenario is simulated once (``pipeline.simulate``, no estimator: its stage
 timings are the simulator side's ms per step), then every method runs offline over the run
-directory, single-threaded and pinned to one CPU (after a throw-away warm-up of
-``WARMUP_STEPS`` steps per method, so first-call costs are left out), exactly as ``pipeline.estimate`` builds it
-(same seed generators, same options) but without writing its estimates, so the timings are
-the estimator's alone. Per method: ms per step of every role of the filter
+directory, single-threaded and pinned to one CPU (after a throw-away warm-up of ``WARMUP_STEPS``
+steps per method, so first-call costs are left out), exactly as ``pipeline.estimate`` builds it
+(same seed generators, same options) but without writing its estimates, so the timings are the
+estimator's alone. Every estimator figure is CPU time of this process (``time.process_time``,
+the role timer's clock here), less inflated by a shared machine's load than wall time, which is
+reported beside it (``wall_over_cpu``). Per method: ms per step of every role of the filter
 (:mod:`tcse_sumo.estimation.filter.timing`: ``Estimator.role_seconds()``), their total and the
-wall time of ``Estimator.step`` itself (the roles' coverage of it), mean vehicles and CVTs per
-step, and the ratio to the simulator side. For tcse the mapping role is split further
+time of ``Estimator.step`` itself (the roles' coverage of it), mean vehicles and CVTs per step,
+and the ratio to the simulator side. For tcse the mapping role is split further
 (``mapping_detail``, measured by wrapping the reflector map's methods in this process only:
 reflector association, FTRL learning of reflecting elements, edges, sampling strategy) and the
 reflective probability, which runs inside the association, is timed on its own.
@@ -21,9 +24,10 @@ reflective probability, which runs inside the association, is timed on its own.
 Growth mode: straight two-way streets of the street generator (:mod:`tcse_sumo.layouts`) with
 paper_road's traffic (1413 veh/h per direction at 10 m/s, one lane each way), five facades per
 side and 100 m, one base station, the ground reflection on: the road length sets the vehicles
-present (110 m: ~8 on average, 1760 m: ~128). Each street is simulated for the fill time (length / 10 m/s)
-plus ``--measure-s``, and ms per step is measured over the last ``--measure-s`` (the road full,
-the map formed) against the vehicles and the CVTs present. A log-log slope of 1 is linear.
+present (110 m: ~8 on average, 1760 m: ~128). Each street is simulated for the fill time (length
+/ 10 m/s) plus ``--measure-s``, and ms per step is measured over the last ``--measure-s`` (the
+road full, the map formed) against the vehicles and the CVTs present. A log-log slope of 1 is
+linear.
 
 The machine may be shared: ``os.getloadavg()`` is recorded at the start and end of every run.
 """
@@ -49,6 +53,9 @@ from _common import emit, log, machine_info, pin_to_one_cpu, setup_logging  # no
 DEFAULT_SECONDS = {"paper_road": 120.0, "urban_grid": 60.0, "city": 20.0}
 SIM_STAGES = ("sumo", "raytrace", "measurements", "io")
 SPEED_MPS = 10.0
+#: the clock of every estimator figure: CPU seconds of this (single-threaded, pinned) process,
+#: which other jobs on a shared machine inflate far less than wall time
+CLOCK = time.process_time
 #: steps of a throw-away estimator run once per method and process before anything is timed
 WARMUP_STEPS = 100
 _WARMED: set[str] = set()
@@ -110,7 +117,7 @@ def _map_detail(est) -> dict[str, float] | None:
 def run_estimator(run_dir: Path, method: str, seed: int, detail: bool = True) -> dict:
     """One method offline over a run; per-step arrays of role seconds, vehicles and CVTs."""
     from tcse_sumo.estimation import make_estimator
-    from tcse_sumo.estimation.filter.timing import ROLES
+    from tcse_sumo.estimation.filter.timing import ROLES, RoleTimer
     from tcse_sumo.rundir import load_run
     from tcse_sumo.pipeline import seed_generators
 
@@ -124,11 +131,13 @@ def run_estimator(run_dir: Path, method: str, seed: int, detail: bool = True) ->
         _WARMED.add(method)
     _, est_rng = seed_generators(seed)
     est = make_estimator(method, run.info, est_rng, None)
+    est.filter.timings = RoleTimer(clock=CLOCK)
     sink = _map_detail(est) if detail else None
     roles = list(ROLES)
     n = run.n_steps
     per_role = np.zeros((n, len(roles)))
     wall = np.zeros(n)
+    cpu = np.zeros(n)
     vehicles = np.zeros(n, dtype=np.int64)
     cvts = np.zeros(n, dtype=np.int64)
     reflectors = np.zeros(n, dtype=np.int64)
@@ -137,9 +146,9 @@ def run_estimator(run_dir: Path, method: str, seed: int, detail: bool = True) ->
     load0 = load()
     i = 0
     for i, inp in enumerate(run.iter_steps()):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), CLOCK()
         est.step(inp)
-        wall[i] = time.perf_counter() - t
+        wall[i], cpu[i] = time.perf_counter() - t, CLOCK() - c
         sec = est.role_seconds()
         now = np.array([sec[r] for r in roles])
         per_role[i], prev = now - prev, now
@@ -150,7 +159,7 @@ def run_estimator(run_dir: Path, method: str, seed: int, detail: bool = True) ->
         if sink is not None:
             details.append(dict(sink))
     steps = i + 1
-    return {"roles": roles, "per_role": per_role[:steps], "wall": wall[:steps],
+    return {"roles": roles, "per_role": per_role[:steps], "wall": wall[:steps], "cpu": cpu[:steps],
             "vehicles": vehicles[:steps], "cvts": cvts[:steps],
             "reflectors": reflectors[:steps], "details": details, "load": [load0, load()],
             "slot_s": run.info.slot_s}
@@ -158,18 +167,21 @@ def run_estimator(run_dir: Path, method: str, seed: int, detail: bool = True) ->
 
 def summarise(r: dict, window: slice = slice(None), sim_ms: float | None = None) -> dict:
     """ms per step per role (and of the mapping's parts) over a window of steps."""
-    per_role, wall = r["per_role"][window], r["wall"][window]
+    per_role, wall, cpu = r["per_role"][window], r["wall"][window], r["cpu"][window]
     steps = len(wall)
     ms = {role: 1e3 * float(per_role[:, k].sum()) / max(steps, 1)
           for k, role in enumerate(r["roles"])}
     total = sum(ms.values())
-    step_ms = 1e3 * float(wall.sum()) / max(steps, 1)
+    step_ms = 1e3 * float(cpu.sum()) / max(steps, 1)
+    wall_ms = 1e3 * float(wall.sum()) / max(steps, 1)
     out = {
         "steps": steps,
         "ms_per_step": ms,
         "total_ms_per_step": total,
-        "step_wall_ms_per_step": step_ms,
-        "roles_cover_share_of_step_wall": total / step_ms if step_ms else None,
+        "step_cpu_ms_per_step": step_ms,
+        "step_wall_ms_per_step": wall_ms,
+        "wall_over_cpu": wall_ms / step_ms if step_ms else None,
+        "roles_cover_share_of_step": total / step_ms if step_ms else None,
         "share": {role: v / total for role, v in ms.items()} if total else {},
         "real_time_factor": 1e3 * r["slot_s"] / step_ms if step_ms else None,
         "vehicles_per_step": float(r["vehicles"][window].mean()) if steps else 0.0,
@@ -186,7 +198,9 @@ def summarise(r: dict, window: slice = slice(None), sim_ms: float | None = None)
         out["mapping_detail_ms_per_step"] = {
             k: 1e3 * (v - before.get(k, 0.0)) / max(steps, 1) for k, v in sorted(end.items())}
     if sim_ms is not None:
+        # the simulator side's stages are wall time (pipeline.simulate's stage timings)
         out["ratio_to_simulator"] = step_ms / sim_ms if sim_ms else None
+        out["ratio_to_simulator_wall"] = wall_ms / sim_ms if sim_ms else None
     return out
 
 
@@ -194,11 +208,16 @@ def simulate(config, run_dir: Path, seconds: float, seed: int) -> dict:
     from tcse_sumo import pipeline
 
     load0 = load()
+    c = time.process_time()
     sim, _ = pipeline.simulate(config, run_dir, seconds=seconds, seed=seed)
+    cpu_s = time.process_time() - c
     ms = {k: 1e3 * sim.stage_s.get(k, 0.0) / max(sim.steps, 1) for k in SIM_STAGES}
     return {"steps": sim.steps, "simulated_s": sim.simulated_s,
             "vehicles_per_step": sim.vehicle_steps / max(sim.steps, 1), "ms_per_step": ms,
-            "total_ms_per_step": sum(ms.values()), "load_average_start_end": [load0, load()]}
+            "total_ms_per_step": sum(ms.values()),
+            "cpu_ms_per_step": 1e3 * cpu_s / max(sim.steps, 1),  # this process: SUMO, tracing, I/O
+            "wall_ms_per_step": 1e3 * sim.wall_s / max(sim.steps, 1),
+            "load_average_start_end": [load0, load()]}
 
 
 def git_commit() -> str | None:
@@ -228,7 +247,7 @@ def profile(args) -> dict:
                 r = run_estimator(Path(tmp) / "run", method, args.seed)
                 s = summarise(r, sim_ms=sim["total_ms_per_step"])
                 entry["methods"][method] = s
-                log.info("%s %s: %.2f ms/step (%s)", name, method, s["step_wall_ms_per_step"],
+                log.info("%s %s: %.2f ms/step (%s)", name, method, s["step_cpu_ms_per_step"],
                          ", ".join(f"{k} {v:.2f}" for k, v in s["ms_per_step"].items() if v))
         out["scenarios"][name] = entry
     return out
@@ -266,13 +285,13 @@ def growth(args) -> dict:
                 row["methods"][method] = s
                 log.info("growth %.0f m %s: %.1f vehicles, %.0f CVTs, %.2f ms/step", length,
                          method, s["vehicles_per_step"], s["cvts_per_step"],
-                         s["step_wall_ms_per_step"])
+                         s["step_cpu_ms_per_step"])
             rows.append(row)
     fits = {}
     for method in args.methods.split(","):
         v = np.array([row["methods"][method]["vehicles_per_step"] for row in rows])
         c = np.array([row["methods"][method]["cvts_per_step"] for row in rows])
-        ms = np.array([row["methods"][method]["step_wall_ms_per_step"] for row in rows])
+        ms = np.array([row["methods"][method]["step_cpu_ms_per_step"] for row in rows])
         fits[method] = {
             "loglog_slope_vs_vehicles": float(np.polyfit(np.log(v), np.log(ms), 1)[0]),
             "loglog_slope_vs_cvts": float(np.polyfit(np.log(np.maximum(c, 1)), np.log(ms), 1)[0]),
@@ -299,7 +318,7 @@ def figure(rows: list[dict], methods: list[str], path: Path) -> None:
     for method, marker in zip(methods, "os^"):
         v = np.array([r["methods"][method]["vehicles_per_step"] for r in rows])
         c = np.array([r["methods"][method]["cvts_per_step"] for r in rows])
-        ms = np.array([r["methods"][method]["step_wall_ms_per_step"] for r in rows])
+        ms = np.array([r["methods"][method]["step_cpu_ms_per_step"] for r in rows])
         axes[0].loglog(v, ms, marker + "-", label=method)
         axes[1].loglog(c, ms, marker + "-", label=method)
         axes[2].semilogx(v, ms / v, marker + "-", label=method)

@@ -44,27 +44,30 @@ class RoleTimer:
     ----------
     seconds : {role: seconds}; every name of :data:`ROLES` from the start
     steps : number of filter steps timed
+
+    Parameters
+    ----------
+    clock : the clock read (default :func:`time.perf_counter`, wall time;
+        :func:`time.process_time` counts the process's CPU time, which a shared machine's
+        load inflates less)
     """
 
-    __slots__ = ("seconds", "steps")
+    __slots__ = ("seconds", "steps", "now")
 
-    def __init__(self) -> None:
+    def __init__(self, clock=time.perf_counter) -> None:
         self.seconds: dict[str, float] = dict.fromkeys(ROLES, 0.0)
         self.steps = 0
-
-    @staticmethod
-    def now() -> float:
-        return time.perf_counter()
+        self.now = clock  # time.process_time: CPU seconds of the process, whatever the load
 
     def lap(self, role: str, since: float) -> float:
         """Add the time since ``since`` to ``role``; returns now (the next lap's start)."""
-        now = time.perf_counter()
+        now = self.now()
         self.seconds[role] = self.seconds.get(role, 0.0) + (now - since)
         return now
 
     @contextmanager
     def __call__(self, role: str):
-        t = time.perf_counter()
+        t = self.now()
         try:
             yield
         finally:
@@ -91,9 +94,8 @@ class NullTimer(RoleTimer):
 
     __slots__ = ()
 
-    @staticmethod
-    def now() -> float:
-        return 0.0
+    def __init__(self) -> None:
+        super().__init__(clock=lambda: 0.0)
 
     def lap(self, role: str, since: float) -> float:
         return 0.0
