@@ -3,7 +3,7 @@
     python benchmarks/bench_profile.py [--scenarios paper_road,urban_grid,city]
         [--seconds paper_road=120,urban_grid=60,city=20] [--methods coop-slam,tcse] [--seed 1]
     python benchmarks/bench_profile.py --growth
-        [--lengths 110,220,440,880,1760] [--measure-s 30]
+        [--lengths 120,240,480,960,1920] [--measure-s 30]
         [--figure benchmarks/results/bench_profile_growth.png]
 
 Profile mode: each scenario is simulated once (``pipeline.simulate``, no estimator: its stage
@@ -22,9 +22,9 @@ reflector association, FTRL learning of reflecting elements, edges, sampling str
 reflective probability, which runs inside the association, is timed on its own.
 
 Growth mode: straight two-way streets of the street generator (:mod:`tcse_sumo.layouts`) with
-paper_road's traffic (1413 veh/h per direction at 10 m/s, one lane each way), five facades per
+paper_road's traffic density (one vehicle per 25.5 m and direction at 10 m/s, one lane each way), five facades per
 side and 100 m, one base station, the ground reflection on: the road length sets the vehicles
-present (110 m: ~8 on average, 1760 m: ~128). Each street is simulated for the fill time (length
+present (120 m: ~8 on average, 1920 m: ~128). Each street is simulated for the fill time (length
 / 10 m/s) plus ``--measure-s``, and ms per step is measured over the last ``--measure-s`` (the
 road full, the map formed) against the vehicles and the CVTs present. A log-log slope of 1 is
 linear.
@@ -56,8 +56,11 @@ SPEED_MPS = 10.0
 #: the clock of every estimator figure: CPU seconds of this (single-threaded, pinned) process,
 #: which other jobs on a shared machine inflate far less than wall time
 CLOCK = time.process_time
+#: the generator's headways are exponential but at least 1.5 s: a mean of 2.12 s gives the mean
+#: headway of paper_road's 1413 veh/h (2.55 s): 1.5 + 2.12 exp(-1.5 / 2.12) = 2.55
+FLOW_VEH_PER_H = 3600.0 / 2.12
 #: steps of a throw-away estimator run once per method and process before anything is timed
-WARMUP_STEPS = 100
+WARMUP_STEPS = 20
 _WARMED: set[str] = set()
 
 
@@ -75,11 +78,11 @@ def _timed(obj, attr: str, sink: dict, key: str) -> None:
         if depth[0]:
             return inner(*args, **kwargs)
         depth[0] += 1
-        t = time.perf_counter()
+        t = CLOCK()
         try:
             return inner(*args, **kwargs)
         finally:
-            sink[key] = sink.get(key, 0.0) + time.perf_counter() - t
+            sink[key] = sink.get(key, 0.0) + CLOCK() - t
             depth[0] -= 1
 
     setattr(obj, attr, wrapper)
@@ -104,11 +107,11 @@ def _map_detail(est) -> dict[str, float] | None:
     orig = reflectors.Reflector._profile_orig_edge
 
     def edge(self):
-        t = time.perf_counter()
+        t = CLOCK()
         try:
             return orig(self)
         finally:
-            sink["edges"] = sink.get("edges", 0.0) + time.perf_counter() - t
+            sink["edges"] = sink.get("edges", 0.0) + CLOCK() - t
 
     reflectors.Reflector.estimate_edge = edge
     return sink
@@ -263,7 +266,7 @@ def growth(args) -> dict:
             k = max(int(round(5 * length / 100.0)), 1)  # facades per side
             ranges = StreetRanges(road_length_m=(length, length), facades_per_side=(k, k),
                                   base_stations=(1, 1), speed_mps=(SPEED_MPS, SPEED_MPS),
-                                  flow_veh_per_h=1413.0, ground_probability=1.0,
+                                  flow_veh_per_h=FLOW_VEH_PER_H, ground_probability=1.0,
                                   order2_probability=0.0)
             fill_s = length / SPEED_MPS
             seconds = fill_s + args.measure_s
@@ -298,8 +301,8 @@ def growth(args) -> dict:
             "ms_per_vehicle_step": (ms / v).tolist(),
         }
     out = {"streets": rows, "fits": fits,
-           "street": "straight two-way road, 1 lane each way, 1413 veh/h per direction at "
-                     "10 m/s, 5 facades per side and 100 m, 1 base station, ground on, order 1"}
+           "street": "straight two-way road, 1 lane each way, paper_road's density (mean "
+                     "headway 2.55 s per direction) at 10 m/s, 5 facades per side and 100 m, 1 base station, ground on, order 1"}
     if args.figure:
         figure(rows, args.methods.split(","), Path(args.figure))
         out["figure"] = str(args.figure)
@@ -359,7 +362,7 @@ def main() -> None:
     ap.add_argument("--methods", default="coop-slam,tcse")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--growth", action="store_true")
-    ap.add_argument("--lengths", default="110,220,440,880,1760")
+    ap.add_argument("--lengths", default="120,240,480,960,1920")
     ap.add_argument("--measure-s", type=float, default=30.0)
     ap.add_argument("--layout-seed", type=int, default=3)
     ap.add_argument("--figure", default="")
