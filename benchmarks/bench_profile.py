@@ -4,7 +4,9 @@
         [--seconds paper_road=120,urban_grid=60,city=20] [--methods coop-slam,tcse] [--seed 1]
     python benchmarks/bench_profile.py --growth
         [--lengths 120,240,480,960,1920] [--measure-s 30]
-        [--figure benchmarks/results/bench_profile_growth.png]
+        [--figure benchmarks/results/bench_profile_growth.png] [--profile-json bench_profile.json]
+    python benchmarks/bench_profile.py --replot benchmarks/results/bench_profile_growth.json \
+        --profile-json benchmarks/results/bench_profile.json     # redraw the figure only
 
 Profile mode: each scenario is simulated once (``pipeline.simulate``, no estimator: its stage
 timings are the simulator side's ms per step), then every method runs offline over the run
@@ -26,8 +28,9 @@ paper_road's traffic density (one vehicle per 25.5 m and direction at 10 m/s, on
 side and 100 m, one base station, the ground reflection on: the road length sets the vehicles
 present (120 m: ~8 on average, 1920 m: ~128). Each street is simulated for the fill time (length
 / 10 m/s) plus ``--measure-s``, and ms per step is measured over the last ``--measure-s`` (the
-road full, the map formed) against the vehicles and the CVTs present. A log-log slope of 1 is
-linear.
+road full, the map formed) against the vehicles and the CVTs present. A log-log slope of 1
+against the vehicles is linear; the cost per vehicle and step against the CVTs says what the
+map adds.
 
 The machine may be shared: ``os.getloadavg()`` is recorded at the start and end of every run.
 """
@@ -290,69 +293,119 @@ def growth(args) -> dict:
                          method, s["vehicles_per_step"], s["cvts_per_step"],
                          s["step_cpu_ms_per_step"])
             rows.append(row)
+    out = {"streets": rows, "fits": growth_fits(rows, args.methods.split(",")),
+           "street": "straight two-way road, 1 lane each way, paper_road's density (mean "
+                     "headway 2.55 s per direction) at 10 m/s, 5 facades per side and 100 m, "
+                     "1 base station, ground on, order 1"}
+    if args.figure:
+        import json
+
+        profile_doc = (json.loads(Path(args.profile_json).read_text())
+                       if args.profile_json else None)
+        figure(rows, args.methods.split(","), Path(args.figure), profile_doc)
+        out["figure"] = str(args.figure)
+    return out
+
+
+def growth_fits(rows: list[dict], methods: list[str]) -> dict:
+    """Log-log slopes: of ms per step against vehicles (1: linear), and of ms per vehicle and
+    step against the CVTs (0: the CVTs cost nothing per vehicle; 1: V x C)."""
     fits = {}
-    for method in args.methods.split(","):
+    for method in methods:
         v = np.array([row["methods"][method]["vehicles_per_step"] for row in rows])
         c = np.array([row["methods"][method]["cvts_per_step"] for row in rows])
         ms = np.array([row["methods"][method]["step_cpu_ms_per_step"] for row in rows])
         fits[method] = {
             "loglog_slope_vs_vehicles": float(np.polyfit(np.log(v), np.log(ms), 1)[0]),
-            "loglog_slope_vs_cvts": float(np.polyfit(np.log(np.maximum(c, 1)), np.log(ms), 1)[0]),
+            "loglog_slope_per_vehicle_vs_cvts": float(
+                np.polyfit(np.log(np.maximum(c, 1)), np.log(ms / v), 1)[0]),
             "ms_per_vehicle_step": (ms / v).tolist(),
         }
-    out = {"streets": rows, "fits": fits,
-           "street": "straight two-way road, 1 lane each way, paper_road's density (mean "
-                     "headway 2.55 s per direction) at 10 m/s, 5 facades per side and 100 m, 1 base station, ground on, order 1"}
-    if args.figure:
-        figure(rows, args.methods.split(","), Path(args.figure))
-        out["figure"] = str(args.figure)
-    return out
+    return fits
 
 
-def figure(rows: list[dict], methods: list[str], path: Path) -> None:
+def figure(rows: list[dict], methods: list[str], path: Path,
+           profile_doc: dict | None = None) -> None:
+    """ms per step against vehicles; ms per vehicle and step against vehicles and against CVTs;
+    the scenarios of a profile document (``--profile-json``) as separate points."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
     from matplotlib.ticker import NullFormatter, ScalarFormatter
 
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+    fig, axes = plt.subplots(1, 3, figsize=(16, 4.6))
+    colors = {}
     for method, marker in zip(methods, "os^"):
         v = np.array([r["methods"][method]["vehicles_per_step"] for r in rows])
         c = np.array([r["methods"][method]["cvts_per_step"] for r in rows])
         ms = np.array([r["methods"][method]["step_cpu_ms_per_step"] for r in rows])
-        axes[0].loglog(v, ms, marker + "-", label=method)
-        axes[1].loglog(c, ms, marker + "-", label=method)
-        axes[2].semilogx(v, ms / v, marker + "-", label=method)
-    axes[2].set_xlabel("vehicles present (mean)")
-    axes[2].set_ylabel("ms per vehicle and step (flat: linear)")
-    axes[2].set_ylim(bottom=0)
-    axes[2].grid(True, which="both", alpha=0.3)
-    axes[2].legend()
-    for ax, xlabel in zip(axes[:2], ("vehicles present (mean)", "CVTs (mean)")):
-        lo, hi = ax.get_xlim()
-        ylo = ax.get_lines()[0].get_ydata()[0]
-        x0 = ax.get_lines()[0].get_xdata()[0]
-        xs = np.array([x0, hi])
-        ax.loglog(xs, ylo * xs / x0, "k:", lw=1, label="linear")
+        (line,) = axes[0].loglog(v, ms, marker + "-", label=f"{method}, streets")
+        colors[method] = line.get_color()
+        axes[1].semilogx(v, ms / v, marker + "-", color=line.get_color(), label=f"{method}, streets")
+        axes[2].semilogx(c, ms / v, marker + "-", color=line.get_color(), label=f"{method}, streets")
+        if method == methods[0]:
+            xs = np.array([v.min(), v.max()])
+            axes[0].loglog(xs, ms[0] * xs / v[0], "k:", lw=1, label="linear")
+    for name, sc in ((profile_doc or {}).get("scenarios") or {}).items():
+        for method, marker in zip(methods, "os^"):
+            m = sc["methods"].get(method)
+            if m is None:
+                continue
+            v, c, ms = m["vehicles_per_step"], max(m["cvts_per_step"], 1.0), m["step_cpu_ms_per_step"]
+            kw = dict(marker=marker, mfc="none", ms=9, color=colors.get(method, "k"), ls="none")
+            axes[0].loglog([v], [ms], **kw)
+            axes[1].semilogx([v], [ms / v], **kw)
+            axes[2].semilogx([c], [ms / v], **kw)
+            if method == methods[0]:
+                for ax, x, y in ((axes[0], v, ms), (axes[1], v, ms / v), (axes[2], c, ms / v)):
+                    ax.annotate(f" {name} ({sc['base_stations']} BS)", (x, y), fontsize=8)
+    axes[0].set_ylabel("estimator CPU ms per step")
+    axes[0].yaxis.set_major_formatter(ScalarFormatter())
+    axes[0].yaxis.set_minor_formatter(NullFormatter())
+    for ax, xlabel in zip(axes, ("vehicles present (mean)", "vehicles present (mean)",
+                                 "CVTs (mean)")):
         ax.set_xlabel(xlabel)
-        ax.set_ylabel("estimator ms per step")
-        ax.yaxis.set_major_formatter(ScalarFormatter())
-        ax.yaxis.set_minor_formatter(NullFormatter())
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend()
-    for ax in axes:
         ax.xaxis.set_major_formatter(ScalarFormatter())
         ax.xaxis.set_minor_formatter(NullFormatter())
+    for ax in axes[1:]:
+        ax.set_ylabel("CPU ms per vehicle and step (flat: linear)")
+        ax.set_yscale("log")
+        ax.yaxis.set_major_formatter(ScalarFormatter())
+        ax.yaxis.set_minor_formatter(NullFormatter())
+    for ax in axes:  # plain 1-2-5 ticks within the data's range
+        lo, hi = ax.get_ylim()
+        ticks = [t for t in (10.0 ** np.arange(-2, 4)[:, None] * [1, 2, 5]).ravel()
+                 if lo <= t <= hi]
+        ax.set_yticks(ticks)
+        ax.set_yticklabels([f"{t:g}" for t in ticks])
+        ax.set_ylim(lo, hi)
+    axes[0].legend(fontsize=8)
     lengths = [r["road_length_m"] for r in rows]
     fig.suptitle(f"Estimator cost growth: straight streets {min(lengths):.0f}-{max(lengths):.0f}"
-                 " m at paper_road's traffic density (road full, last "
-                 f"{rows[0]['measured_s']:.0f} s of each run)")
+                 " m, one base station, paper_road's traffic density (road full, last "
+                 f"{rows[0]['measured_s']:.0f} s of each run); open markers: the profiled "
+                 "scenarios", fontsize=10)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=120)
     plt.close(fig)
+
+
+def replot(args) -> dict:
+    """Redraw the figure (and the fits) of a growth document, with the profile's points."""
+    import json
+
+    doc = json.loads(Path(args.replot).read_text())
+    methods = list(doc["fits"])
+    profile_doc = json.loads(Path(args.profile_json).read_text()) if args.profile_json else None
+    doc["fits"] = growth_fits(doc["streets"], methods)
+    figure(doc["streets"], methods, Path(args.figure or doc["figure"]), profile_doc)
+    doc["figure"] = str(args.figure or doc["figure"])
+    if args.profile_json:
+        doc["figure_profile_points"] = str(args.profile_json)
+    return doc
 
 
 def main() -> None:
@@ -366,10 +419,17 @@ def main() -> None:
     ap.add_argument("--measure-s", type=float, default=30.0)
     ap.add_argument("--layout-seed", type=int, default=3)
     ap.add_argument("--figure", default="")
+    ap.add_argument("--profile-json", default="",
+                    help="a profile document whose scenarios the growth figure also shows")
+    ap.add_argument("--replot", default="", metavar="GROWTH_JSON",
+                    help="only redraw the figure (and fits) of a growth document; prints it")
     ap.add_argument("--no-pin", action="store_true")
     ap.add_argument("--verbose", action="store_true")
     args = ap.parse_args()
     setup_logging(args.verbose)
+    if args.replot:
+        emit(replot(args))
+        return
     cpu = None if args.no_pin else pin_to_one_cpu()
     doc = {"benchmark": "profile-growth" if args.growth else "profile",
            "machine": machine_info(cpu), "commit": git_commit(),
