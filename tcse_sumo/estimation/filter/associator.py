@@ -212,45 +212,85 @@ class BpAssociator:
         targets = np.concatenate([geo.stations, vt_mean])  # (N, 3), the stations first
         tcov = np.concatenate([np.zeros((nb, 3, 3)), vt_cov])
         ant = np.concatenate([mu[:, :2], np.full((len(rows), 1), geo.antenna_height_m)], axis=1)
-        hz, jac = predict_measurement(targets[None] - ant[:, None])  # (V, N, 3), (V, N, 3, 3)
+        p_vis = self.visibility(rows, ant, bank, cvts)
+        cand = self.candidates(rows, bank, cvts)
+        if multi:
+            # the base-station column serves every station's LoS; each vehicle's targets are
+            # only those of the stations it hears (the others could take none of its rows)
+            p_vis, cand = (np.concatenate([np.repeat(a[:, :1], nb, axis=1), a[:, 1:]], axis=1)
+                           for a in (p_vis, cand))
+            tsel, tvalid, los_col = self._heard_targets(sp, mmask, cvts)  # (V, N_h)
+            tgt, tgt_cov = targets[tsel], tcov[tsel]  # (V, N_h, 3), (V, N_h, 3, 3)
+            p_vis = np.take_along_axis(p_vis, tsel, axis=1)
+            cand = np.take_along_axis(cand, tsel, axis=1) & tvalid
+        else:
+            tgt, tgt_cov = targets[None], tcov[None]
+        hz, jac = predict_measurement(tgt - ant[:, None])  # (V, N, 3), (V, N, 3, 3)
         hz[..., 0] += mu[:, None, 2]
         hv = vehicle_jacobian(jac)
         s_cov = (geo.R + hv @ cov[:, None] @ np.swapaxes(hv, -1, -2)
-                 + jac @ tcov[None] @ np.swapaxes(jac, -1, -2))  # (V, N, 3, 3)
+                 + jac @ tgt_cov @ np.swapaxes(jac, -1, -2))  # (V, N, 3, 3)
         resid = wrap_residual(zp[:, None, :, :] - hz[:, :, None, :])  # (V, N, K, 3)
         s_inv, s_det = inv3(s_cov)  # (V, N, 3, 3)
         log_f = -0.5 * (quad_form_sym(resid[..., 0], resid[..., 1], resid[..., 2],
                                       s_inv[:, :, None])
                         + np.log(s_det)[..., None] + 3 * _LOG_2PI)  # (V, N, K)
-        p_vis = self.visibility(rows, ant, bank, cvts)
-        cand = self.candidates(rows, bank, cvts)
-        if multi:  # the base-station column serves every station's LoS
-            p_vis, cand = (np.concatenate([np.repeat(a[:, :1], nb, axis=1), a[:, 1:]], axis=1)
-                           for a in (p_vis, cand))
         p_obs = np.where(cand, self.p_d * p_vis, 0.0)
         log_beta = np.log(np.maximum(p_obs, 1e-300))[..., None] + log_f - self.log_lambda
         beta = np.exp(np.minimum(log_beta, 700.0))  # eq. (12)
         allowed = cand[..., None] & mmask[:, None, :]
-        if multi:
-            allowed &= np.swapaxes(self.station_compatible(sp, cvts), 1, 2)  # (V, N, K)
+        if multi:  # a row takes only its own station's LoS or CVTs
+            tst = self.target_stations(nb, cvts)[tsel]  # (V, N_h)
+            allowed &= tst[:, :, None] == sp[:, None, :]  # (V, N_h, K)
         beta = beta * allowed
         beta0 = np.maximum(1.0 - p_obs, 1e-6)  # eq. (10)
         prob, _ = bp_association(beta, beta0)  # eq. (14), (V, K, N + 1)
         best = most_probable_association(prob)[inverse, slot]  # eq. (15)
+        if multi:  # local target columns -> global targets (0: none)
+            best = np.where(best >= 1, tsel[inverse, np.maximum(best - 1, 0)] + 1, 0)
         target = np.full(len(meas_row), UNASSOCIATED, dtype=np.int64)
         target[(best >= 1) & (best <= nb)] = BASE_STATION  # the LoS of the row's station
         has_cvt = best >= nb + 1
         target[has_cvt] = best[has_cvt] - nb - 1
         # any path is at least as long as its station's LoS: P(toa - b - |bs - r| > -3 sigma_d)
         if multi:
-            los_resid = np.take_along_axis(resid[..., 0], sp[:, None, :], axis=1)[:, 0]
-            los_var = np.take_along_axis(s_cov[..., 0, 0], sp, axis=1)  # (V, K)
+            col = np.take_along_axis(los_col, sp, axis=1)  # (V, K) the row's LoS column
+            los_resid = np.take_along_axis(resid[..., 0], col[:, None, :], axis=1)[:, 0]
+            los_var = np.take_along_axis(s_cov[..., 0, 0], col, axis=1)  # (V, K)
             margin = los_resid + 3.0 * geo.noise.sigma_toa_m
             possible = ndtr(margin / np.sqrt(los_var))[inverse, slot]
         else:
             margin = resid[:, 0, :, 0] + 3.0 * geo.noise.sigma_toa_m
             possible = ndtr(margin / np.sqrt(s_cov[:, 0, 0, 0])[:, None])[inverse, slot]
         return target, possible
+
+    def _heard_targets(self, sp: np.ndarray, mmask: np.ndarray, cvts: CvtMap
+                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Each vehicle's targets when there are several base stations: the LoS of the
+        stations its rows come from, then those stations' CVTs, in the global target order.
+
+        Parameters
+        ----------
+        sp : (V, K) int, the station of each padded row; mmask : (V, K) bool, real rows
+
+        Returns
+        -------
+        tsel : (V, N_h) int, global target index of each local column (padding: 0)
+        valid : (V, N_h) bool, the real columns
+        los_col : (V, B) int, the local column of each station's LoS (0 where not heard)
+        """
+        nb = self.geometry.n_stations
+        heard = np.zeros((len(sp), nb), dtype=bool)
+        v_idx, k_idx = np.nonzero(mmask)
+        heard[v_idx, sp[v_idx, k_idx]] = True
+        sel = np.concatenate([heard, heard[:, cvts.station]], axis=1)  # (V, B + C)
+        n_sel = sel.sum(axis=1)
+        width = max(int(n_sel.max()), 1) if len(sel) else 1
+        order = np.argsort(~sel, axis=1, kind="stable")[:, :width]  # selected first, in order
+        valid = np.arange(width)[None, :] < n_sel[:, None]
+        tsel = np.where(valid, order, 0)
+        los_col = np.where(heard, np.cumsum(heard, axis=1) - 1, 0)
+        return tsel, valid, los_col
 
     def reassociate_uncertain(self, assoc: Association, bank: VehicleBank, cvts: CvtMap,
                               prediction: Prediction) -> Association:
