@@ -24,6 +24,23 @@ INFO = RunInfo(base_station=(0.0, 0.0, 10.0), slot_s=0.1, antenna_height_m=1.5)
 # -- belief propagation data association ---------------------------------------------------------
 
 
+def test_bp_batch_equals_each_entry_alone():
+    """A batch of association problems converging at different speeds (converged entries
+    leave the iteration) gives each entry's own BP result."""
+    rng = np.random.default_rng(8)
+    beta = rng.exponential(1.0, (7, 4, 5)) * (rng.random((7, 4, 5)) < 0.7)
+    beta[2] *= 1e-3  # nearly nothing to associate: converges at once
+    beta[5, :, :2] = 0.0  # padding columns
+    beta0 = rng.uniform(0.05, 0.9, (7, 4))
+    batch, iters = bp_association(beta, beta0)
+    alone = [bp_association(beta[i], beta0[i]) for i in range(len(beta))]
+    assert iters == max(it for _, it in alone)
+    for i, (prob, _) in enumerate(alone):
+        np.testing.assert_allclose(batch[i], prob, rtol=0, atol=1e-12)
+        np.testing.assert_array_equal(most_probable_association(batch[i]),
+                                      most_probable_association(prob))
+
+
 def test_bp_matches_brute_force_on_clear_cases():
     """Two CVTs, three measurements (one clutter), one CVT missed or not: BP == enumeration."""
     cases = [

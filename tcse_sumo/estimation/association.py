@@ -50,20 +50,34 @@ def bp_association(
         return np.zeros(lead + (0, n + 1)), 0
     if n == 0:
         return np.ones(lead + (p, 1)), 0
-    nu = np.ones(beta.shape)  # nu[..., n, p]: message p -> n
-    phi = np.zeros(beta.shape)
+    # the batch (the leading axes) flattened; an entry whose messages converged leaves the
+    # active set (its phi is final), so a batch costs what its slow entries need, not
+    # max_iter times all of them
+    beta_b = beta.reshape((-1, n, p))
+    beta0_b = np.broadcast_to(beta0, lead + (n,)).reshape((-1, n))
+    phi_out = np.zeros(beta_b.shape)
+    active = np.arange(len(beta_b))
+    b, b0 = beta_b, beta0_b[:, :, None]
+    nu = np.ones(b.shape)  # nu[., n, p]: message p -> n
     it = 0
     for it in range(1, max_iter + 1):
-        bn = beta * nu
+        bn = b * nu
         # CVT -> measurement (pi^epsilon of Sec. III-A2)
-        phi_new = beta / (beta0[..., :, None] + bn.sum(axis=-1, keepdims=True) - bn)
+        phi = b / (b0 + bn.sum(axis=-1, keepdims=True) - bn)
         # measurement -> CVT
-        s = phi_new.sum(axis=-2, keepdims=True)
-        nu_new = 1.0 / (1.0 + s - phi_new)
-        delta = np.max(np.abs(nu_new - nu))
-        nu, phi = nu_new, phi_new
-        if delta < tol:
+        s = phi.sum(axis=-2, keepdims=True)
+        nu_new = 1.0 / (1.0 + s - phi)
+        delta = np.max(np.abs(nu_new - nu), axis=(-2, -1))  # per batch entry
+        nu = nu_new
+        done = delta < tol
+        if done.all() or it == max_iter:
+            phi_out[active] = phi
             break
+        if done.any():
+            phi_out[active[done]] = phi[done]
+            keep = ~done
+            active, b, b0, nu = active[keep], b[keep], b0[keep], nu[keep]
+    phi = phi_out.reshape(beta.shape)
     denom = 1.0 + phi.sum(axis=-2)  # (..., P)
     prob = np.empty(lead + (p, n + 1))
     prob[..., 0] = 1.0 / denom  # eq. (14), o_p = 0
