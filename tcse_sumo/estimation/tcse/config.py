@@ -135,12 +135,13 @@ class RelockConfig:
     filter's own estimate does, by this log-likelihood ratio (each estimate scored on all the
     snapshots' paths, associated from it; :meth:`~.wakeup.RadioPositioner.explain`), so that
     a decoding that fits as well as the filter (a symmetric map) never moves a vehicle whose
-    filter is right. 0: off."""
+    filter is right. 0: off (measured: paper_road 8 paired runs median 0.0874 -> 0.0857 m,
+    ``docs/results.md``)."""
 
     enabled: bool = True
     gate_m: float = 3.0
     window_steps: int = 30
-    margin: float = 0.0
+    margin: float = 3.0
 
     def __post_init__(self) -> None:
         check_positive(self, "gate_m")
