@@ -201,16 +201,21 @@ TRUTH_VEHICLES_CSV = textwrap.dedent("""\
 
 
 
-@pytest.fixture
-def hand_run(tmp_path) -> Path:
-    """A hand-written CSV run directory (contract-only scenario.toml, text tables)."""
-    run = tmp_path / "hand_run"
+def write_hand_run(run: Path) -> Path:
+    """Write the hand-written CSV run directory (contract-only scenario.toml, text tables)
+    into ``run``."""
     (run / "truth").mkdir(parents=True)
     (run / "scenario.toml").write_text(CONTRACT_TOML)
     (run / "odometry.csv").write_text(ODOMETRY_CSV)
     (run / "measurements.csv").write_text(MEASUREMENTS_CSV)
     (run / "truth" / "vehicles.csv").write_text(TRUTH_VEHICLES_CSV)
     return run
+
+
+@pytest.fixture
+def hand_run(tmp_path) -> Path:
+    """A hand-written CSV run directory (contract-only scenario.toml, text tables)."""
+    return write_hand_run(tmp_path / "hand_run")
 
 
 @pytest.fixture

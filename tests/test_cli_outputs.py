@@ -144,15 +144,9 @@ def test_evaluate_refuses_an_estimate_of_another_run(two_runs, tmp_path, capsys)
 
 def _hand_like(tmp_path: Path) -> Path:
     """A complete hand-written run whose vehicles are not those of paper_road."""
-    from conftest import CONTRACT_TOML, MEASUREMENTS_CSV, ODOMETRY_CSV, TRUTH_VEHICLES_CSV
+    from conftest import write_hand_run
 
-    run = tmp_path / "hand"
-    (run / "truth").mkdir(parents=True)
-    (run / "scenario.toml").write_text(CONTRACT_TOML)
-    (run / "odometry.csv").write_text(ODOMETRY_CSV)
-    (run / "measurements.csv").write_text(MEASUREMENTS_CSV)
-    (run / "truth" / "vehicles.csv").write_text(TRUTH_VEHICLES_CSV)
-    return run
+    return write_hand_run(tmp_path / "hand")
 
 
 def test_report_refuses_a_mismatched_or_incomplete_run(two_runs, tmp_path, capsys):
