@@ -53,7 +53,10 @@ def simulate(job: tuple) -> str:
 
 def estimate(job: tuple) -> dict:
     run_dir, out_dir, method, options, seed, seconds = job
-    if os.path.isfile(os.path.join(out_dir, "metrics.json")):  # complete (--work-dir): reused
+    variant = {"method": method, "options": options or {}, "seed": seed}
+    stamp = Path(out_dir, "bench_variant.json")  # what the estimate in out_dir was run with
+    if (os.path.isfile(os.path.join(out_dir, "metrics.json")) and stamp.is_file()
+            and json.loads(stamp.read_text()) == variant):  # complete (--work-dir): reused
         m = pipeline.evaluate(run_dir, out_dir)
         steps = json.loads(Path(out_dir, "estimator.json").read_text()).get("steps")
     else:
@@ -61,6 +64,7 @@ def estimate(job: tuple) -> dict:
                                   options=options or None, map_history_s=0,
                                   overwrite=True).steps
         m = pipeline.evaluate(run_dir, out_dir)
+        stamp.write_text(json.dumps(variant))
     errors = read_errors(out_dir)
     late = errors["time_s"] > seconds / 2
     cov = m.position_error_covered_m
@@ -104,8 +108,9 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--utm", action="store_true")
     ap.add_argument("--work-dir", default=None,
                     help="where the layouts, runs and estimates go (default: a new temporary "
-                         "folder); the runs and estimates already complete there are reused, "
-                         "so an interrupted benchmark resumes with the same arguments")
+                         "folder); the runs and the estimates of the same variant (method, "
+                         "options, seed) already complete there are reused, so an interrupted "
+                         "benchmark resumes with the same arguments")
     ap.add_argument("--gnss-until", type=float, default=None,
                     help="newcomers get GNSS until this time [s] (default: 2/3 of the run)")
     args = ap.parse_args(argv)
