@@ -137,6 +137,8 @@ def build_parser() -> argparse.ArgumentParser:
                         help="table format (default: the scenario's [output] format)")
         sp.add_argument("--gui", action="store_true", help="watch in sumo-gui (TraCI)")
         sp.add_argument("--no-progress", action="store_true", help="no progress bar")
+        sp.add_argument("--no-cache", action="store_true",
+                        help="build the scene and the tracers afresh (no on-disk cache)")
 
     def add_placement_args(sp: argparse.ArgumentParser) -> None:
         sp.add_argument("--spacing", type=_positive, default=None,
@@ -313,13 +315,14 @@ def _cmd(args: argparse.Namespace) -> int:
             sim, _ = pipeline.simulate(
                 config, args.out, seconds=args.seconds, seed=args.seed, fmt=args.format,
                 gui=args.gui, progress=progress, overwrite=args.overwrite,
+                cache=not args.no_cache,
             )
             _print_simulation(sim)
             return 0
         result = pipeline.run_scenario(
             config, args.out, method=args.method, seconds=args.seconds, seed=args.seed,
             fmt=args.format, gui=args.gui, skip_vehicles=args.skip_vehicles, progress=progress,
-            overwrite=args.overwrite,
+            overwrite=args.overwrite, cache=not args.no_cache,
         )
         _print_simulation(result.simulation)
         print(f"estimator {args.method}: {result.estimate.out_dir}")
@@ -426,7 +429,7 @@ def _paths_arguments(sp: argparse.ArgumentParser) -> None:
                     help="include the ground reflection (default off, or the scenario's)")
     sp.add_argument("--no-pruning", action="store_true", help="exhaustive image search")
     sp.add_argument("--no-cache", action="store_true",
-                    help="load the buildings afresh (no on-disk scene cache)")
+                    help="build the scene and the tracers afresh (no on-disk cache)")
     sp.add_argument("--json", action="store_true", help="print JSON")
 
 

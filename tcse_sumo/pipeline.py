@@ -283,6 +283,7 @@ def simulate(
     gui_screenshots: Mapping[int, str | Path] | None = None,
     overwrite: bool = False,
     staged: bool = True,
+    cache: bool = True,
 ) -> tuple[SimulationResult, EstimateResult | None]:
     """Co-simulate a scenario and write its run directory.
 
@@ -307,6 +308,9 @@ def simulate(
     overwrite : replace the content of a non-empty ``out_dir`` (only once the run is complete)
     staged : False writes ``out_dir`` in place, with the incomplete-run marker until the end
         (for a caller that stages the directory itself, as the batch does; no emptiness check)
+    cache : reuse (and keep) the loaded scene and the tracers' transmitter-only
+        pre-computation in the on-disk cache (:mod:`tcse_sumo.scene.cache`,
+        :mod:`tcse_sumo.raytrace.cache`); the results are the same either way
 
     Returns
     -------
@@ -337,7 +341,8 @@ def simulate(
     if staged:
         check_out_dir(out_dir, overwrite)
     wall0 = time.perf_counter()
-    scene = build_scene(config)  # before anything is written: a scene error leaves nothing
+    # the scene before anything is written: a scene error leaves nothing
+    scene = build_scene(config, cache=cache)
     info = config.run_info()
     tracer = StationTracers(scene, info.station_positions, config.radio, info.station_ids)
     run = _SimulationRun(config, info, scene, tracer, seconds, seed, fmt, gui, n_steps,
@@ -657,18 +662,20 @@ def run_scenario(
     progress: bool = False,
     overwrite: bool = False,
     staged: bool = True,
+    cache: bool = True,
 ) -> RunResult:
     """Simulate, estimate in lockstep (no files in between) and evaluate one scenario run.
 
     Writes the run directory to ``out_dir`` and the estimator output (estimates, map.json,
-    metrics.json) to ``out_dir/estimate``; ``overwrite`` and ``staged`` as :func:`simulate`.
+    metrics.json) to ``out_dir/estimate``; ``overwrite``, ``staged`` and ``cache`` as
+    :func:`simulate`.
     """
     check_skip_vehicles(skip_vehicles)  # before the simulation, not after it
     out_dir = Path(out_dir)
     sim, est = simulate(
         config, out_dir, seconds=seconds, seed=seed, fmt=fmt, gui=gui, method=method,
         estimate_dir=out_dir / "estimate", progress=progress, overwrite=overwrite,
-        staged=staged,
+        staged=staged, cache=cache,
     )
     metrics = evaluate(out_dir, out_dir / "estimate", skip_vehicles=skip_vehicles)
     return RunResult(sim, est, metrics)

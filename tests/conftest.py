@@ -24,6 +24,18 @@ from tcse_sumo.rundir import (
 )
 from tcse_sumo.scenario import SHIPPED_DIR, ScenarioConfig, load_scenario
 
+@pytest.fixture(autouse=True, scope="session")
+def _session_cache_folder(tmp_path_factory):
+    """The on-disk scene and tracer caches of the whole test session live in a temporary
+    folder (never the user's ~/.cache); tests that check the cache set their own."""
+    from tcse_sumo.scene.cache import CACHE_ENV
+
+    mp = pytest.MonkeyPatch()
+    mp.setenv(CACHE_ENV, str(tmp_path_factory.mktemp("tcse_cache")))
+    yield
+    mp.undo()
+
+
 #: simulated seconds and master seed of the shared paper_road run
 PAPER_SECONDS = 10.0
 PAPER_SEED = 11

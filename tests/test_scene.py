@@ -587,7 +587,7 @@ def test_surface_index_inside_matches_the_polygon_and_its_blocking():
     np.testing.assert_array_equal(index.inside(pts, surface, max_rows=1), expected)
     # every surface's rectangle holds its triangles
     for s in range(len(scene.surfaces)):
-        tri = index._a[index.tri_start[s]:index.tri_start[s + 1]]
+        tri = index.tri_a[index.tri_start[s]:index.tri_start[s + 1]]
         assert np.all(np.linalg.norm(tri - index.sphere_centre[s], axis=1)
                       <= index.sphere_radius[s] + 1e-9)
     assert len(index.inside(np.zeros((0, 3)), np.zeros(0, dtype=int))) == 0

@@ -34,7 +34,9 @@ from ..configtools import check_nonnegative, check_positive
 from ..errors import ConfigError, GeometryError
 from ..geometry import direction_angles, reflect_points, segment_plane_intersection
 from ..scene import Scene
-from ..scene.surfaces import INSIDE_ROW_BYTES
+from ..scene.surfaces import INSIDE_ROW_BYTES, INSIDE_TOL
+from .cache import load_prepared, prepared_key, store_prepared
+from .kernels import cell_pair_counts, order1_in_cells
 from .paths import KIND_CODES, PathTable
 
 __all__ = ["RadioConfig", "ImageSourceTracer", "trace_transmitters", "free_space_gain_db", "max_path_length_m"]
@@ -250,37 +252,29 @@ class ImageSourceTracer:
             "reflection2": max_path_length_m(cfg, 2.0 * rl),
             "ground2": max_path_length_m(cfg, rl + gl),
         }
-        # order 1: surfaces the transmitter is in front of, within reach (and, pruned, sees)
-        candidates = np.zeros(0, dtype=np.int64)
-        if cfg.max_order >= 1 and n_surf:
-            front = self._normals @ tx + self._offsets > _SIDE_EPS_M
-            # the path is at least as long as the distance to the surface
-            reach = (np.linalg.norm(geo.sphere_centre - tx, axis=1) - geo.sphere_radius
-                     <= self._limit["reflection"])
-            candidates = np.flatnonzero(front & reach)
-            if cfg.visibility_pruning and candidates.size:
-                candidates = candidates[self._visible_from_tx(candidates)]
-        self.order1 = candidates
+        key = prepared_key(scene, tx, cfg, cell_m)
+        prepared = load_prepared(key)
+        if prepared is None:
+            prepared = self._prepare(cell_m)
+            store_prepared(key, prepared)
+        self.order1 = prepared["order1"]
         self.images1 = reflect_points(
-            tx[None, :], self._normals[candidates], self._offsets[candidates]
+            tx[None, :], self._normals[self.order1], self._offsets[self.order1]
         )  # (S1, 3) eq. (4)
-        self._cand1 = _Images(self.images1, np.full(candidates.size, self._limit["reflection"]),
+        self._cand1 = _Images(self.images1, np.full(self.order1.size, self._limit["reflection"]),
                               _ROW_BYTES[1])
-        self.order2 = np.zeros((0, 2), dtype=np.int64)
-        self.images2 = np.zeros((0, 3))
-        self._order2_img_a = np.zeros((0, 3))
-        if cfg.max_order >= 2:
-            self._prepare_order2()
+        self.order2 = prepared["order2"]
+        self._order2_img_a = prepared["order2_img_a"]
+        # eq. (4) twice: the transmitter mirrored by a, then by b
+        sb = self.order2[:, 1]
+        self.images2 = reflect_points(self._order2_img_a, self._pn[sb], self._pd[sb])
         self._cand2 = _Images(
             self.images2,
             np.where((self.order2 == self._ground_index).any(axis=1),
                      self._limit["ground2"], self._limit["reflection2"]),
             _ROW_BYTES[2],
         )
-        self._cells1 = self._cells2 = None
-        if cell_m is not None:
-            self._cells1 = self._cell_index(self._cand1, self.order1, cell_m)
-            self._cells2 = self._cell_index(self._cand2, self.order2[:, 1], cell_m)
+        self._cells1, self._cells2 = prepared["cells1"], prepared["cells2"]
         log.debug(
             "tracer: %d surfaces, %d order-1 candidates, %d order-2 pairs",
             n_surf, self.order1.size, len(self.order2),
@@ -288,10 +282,44 @@ class ImageSourceTracer:
 
     # -- transmitter-only pre-computation ------------------------------------------------------
 
+    def _prepare(self, cell_m: float | None) -> dict:
+        """What depends only on the transmitter: the order-1 surfaces and order-2 plane pairs
+        that can give a path, and the grid cells of their reflection wedges (the content of a
+        :mod:`~tcse_sumo.raytrace.cache` entry)."""
+        cfg, geo, tx = self.config, self._geo, self.tx
+        # order 1: surfaces the transmitter is in front of, within reach (and, pruned, sees)
+        candidates = np.zeros(0, dtype=np.int64)
+        if cfg.max_order >= 1 and geo.n_surfaces:
+            front = self._normals @ tx + self._offsets > _SIDE_EPS_M
+            # the path is at least as long as the distance to the surface
+            reach = (np.linalg.norm(geo.sphere_centre - tx, axis=1) - geo.sphere_radius
+                     <= self._limit["reflection"])
+            candidates = np.flatnonzero(front & reach)
+            if cfg.visibility_pruning and candidates.size:
+                candidates = candidates[self._visible_from_tx(candidates)]
+        images1 = reflect_points(tx[None, :], self._normals[candidates],
+                                 self._offsets[candidates])  # (S1, 3) eq. (4)
+        order2, img_a = np.zeros((0, 2), dtype=np.int64), np.zeros((0, 3))
+        if cfg.max_order >= 2:
+            order2, img_a = self._prepare_order2(candidates, images1)
+        out = {"order1": candidates, "order2": order2, "order2_img_a": img_a,
+               "cells1": None, "cells2": None}
+        if cell_m is not None:
+            sb = order2[:, 1]
+            images2 = reflect_points(img_a, self._pn[sb], self._pd[sb])
+            limit2 = np.where((order2 == self._ground_index).any(axis=1),
+                              self._limit["ground2"], self._limit["reflection2"])
+            out["cells1"] = self._cell_index(
+                images1, np.full(candidates.size, self._limit["reflection"]), candidates, cell_m)
+            out["cells2"] = self._cell_index(images2, limit2, sb, cell_m)
+        return out
+
     def _visible_from_tx(self, candidates: np.ndarray) -> np.ndarray:
         """(S1,) bool: some sample point of the surface is unobstructed from the transmitter."""
         points, owner = self.scene.surface_samples(self.config.visibility_spacing_m)
-        keep = np.flatnonzero(np.isin(owner, candidates))
+        wanted = np.zeros(len(self._ids), dtype=bool)
+        wanted[candidates] = True
+        keep = np.flatnonzero(wanted[owner])
         seen = np.zeros(len(self._ids), dtype=bool)
         for lo, hi in _ranges(keep.size, self._budget * _LEG_SHARE // _LEG_BYTES):
             pts = points[keep[lo:hi]]
@@ -299,8 +327,10 @@ class ImageSourceTracer:
             seen[owner[keep[lo:hi]][clear]] = True
         return seen[candidates]
 
-    def _prepare_order2(self) -> None:
-        """Ordered plane pairs (a, b) that can chain into a second-order path.
+    def _prepare_order2(self, order1: np.ndarray, images1: np.ndarray
+                        ) -> tuple[np.ndarray, np.ndarray]:
+        """Ordered plane pairs (a, b) that can chain into a second-order path, and the image of
+        the transmitter in a of each: (P, 2) int, (P, 3) float [m].
 
         Facade pairs (a in :attr:`order1`, b any other surface), facade -> ground and
         ground -> facade. Always: the image of a is in front of b, and the chain is within
@@ -313,9 +343,9 @@ class ImageSourceTracer:
         pairs, img_a = [], []
         n_cols = n_surf + 1
         step = self._budget * _PAIR_SHARE // (max(n_cols, 1) * _PAIR_TEST_BYTES)
-        for lo, hi in _ranges(self.order1.size, step):
-            sa = self.order1[lo:hi]
-            img = self.images1[lo:hi]
+        for lo, hi in _ranges(order1.size, step):
+            sa = order1[lo:hi]
+            img = images1[lo:hi]
             ok = np.zeros((hi - lo, n_cols), dtype=bool)
             ok[:, :n_surf] = self._pair_tests(img, sa, prune, self._limit["reflection2"])
             if cfg.ground:  # facade -> ground: the image above the ground
@@ -333,12 +363,9 @@ class ImageSourceTracer:
             bi = np.flatnonzero(ok)
             pairs.append(np.stack([np.full(bi.size, g_idx), bi], axis=1))
             img_a.append(np.broadcast_to(img_g, (bi.size, 3)))
-        if pairs:
-            self.order2 = np.concatenate(pairs).astype(np.int64)
-            self._order2_img_a = np.concatenate(img_a)
-        sb = self.order2[:, 1]
-        # eq. (4) twice: the transmitter mirrored by a, then by b
-        self.images2 = reflect_points(self._order2_img_a, self._pn[sb], self._pd[sb])
+        if not pairs:
+            return np.zeros((0, 2), dtype=np.int64), np.zeros((0, 3))
+        return np.concatenate(pairs).astype(np.int64), np.concatenate(img_a)
 
     def _pair_tests(self, img: np.ndarray, sa: np.ndarray | None, prune: bool,
                     limit: float) -> np.ndarray:
@@ -436,8 +463,12 @@ class ImageSourceTracer:
             & (np.where(valid, pv, -np.inf).max(axis=1) >= r[:, 2] - tol)
         )
 
-    def _cell_index(self, cand: _Images, plane: np.ndarray, cell: float) -> _CellIndex | None:
+    def _cell_index(self, images: np.ndarray, max_len: np.ndarray, plane: np.ndarray,
+                    cell: float) -> _CellIndex | None:
         """Rasterise the reflection wedges of the candidates onto an xy grid of ``cell`` [m].
+
+        images : (C, 3) float [m], the candidates' images; max_len : (C,) float [m], their
+        length limits.
 
         A candidate with image I whose last bounce is off plane ``plane`` (surface index; the
         ground or any other index >= ``len(surfaces)`` has no wedge) can only reach a receiver
@@ -454,11 +485,11 @@ class ImageSourceTracer:
         the transmitter is within the path's length of it, so the grid spans the transmitter
         +- the longest limit. None without a length limit (unbounded wedges).
         """
-        n_c = len(cand)
-        if n_c == 0 or not np.isfinite(cand.radius):
+        n_c = images.shape[0]
+        radius = float(np.max(max_len, initial=0.0))
+        if n_c == 0 or not np.isfinite(radius):
             return None
         geo = self._geo
-        radius = cand.radius
         origin = self.tx[:2] - radius
         n_side = int(np.ceil(2.0 * radius / cell)) + 1  # covers tx +- radius, edges included
         shape = (n_side, n_side)
@@ -466,7 +497,7 @@ class ImageSourceTracer:
         cx = np.repeat(origin[0] + centres, n_side)  # cell k = ix * n_side + iy
         cy = np.tile(origin[1] + centres, n_side)
         h = cell * np.sqrt(0.5) * (1.0 + 1e-9) + 1e-6  # half diagonal, with a margin
-        img = cand.images[:, :2]
+        img = images[:, :2]
         facade = plane < geo.n_surfaces
         wedge = np.zeros(n_c, dtype=bool)
         lo_dir = np.zeros((n_c, 2))
@@ -474,7 +505,7 @@ class ImageSourceTracer:
         if facade.any():
             f = np.flatnonzero(facade)
             s = plane[f]
-            behind = (np.einsum("ij,ij->i", self._normals[s], cand.images[f])
+            behind = (np.einsum("ij,ij->i", self._normals[s], images[f])
                       + self._offsets[s] < -_SIDE_EPS_M)
             e = geo.rect[s][:, :, :2] - img[f][:, None, :]  # (F, 4, 2) I -> corners
             m = e.mean(axis=1)
@@ -493,7 +524,7 @@ class ImageSourceTracer:
             wedge[f] = ok
             lo_dir[f[ok]] = d_lo[ok]
             hi_dir[f[ok]] = d_hi[ok]
-        reach2 = (cand.max_len + h) ** 2
+        reach2 = (max_len + h) ** 2
         cells_out, cand_out = [], []
         step = self._budget * _PAIR_SHARE // (cx.size * _CELL_TEST_BYTES)
         for lo, hi in _ranges(n_c, step):
@@ -555,7 +586,10 @@ class ImageSourceTracer:
             batch.add(self._los(rx, np.arange(lo, hi)))
             if self.config.ground:
                 batch.add(self._ground(rx, np.arange(lo, hi)))
-        if self.config.max_order >= 1:
+        if self.config.max_order >= 1 and self._cells1 is not None:
+            for ri, ci, points in self._order1_in_cells(rx):
+                batch.add(self._order1_candidate(rx, ri, ci, points))
+        elif self.config.max_order >= 1:
             for ri, ci in self._pair_blocks(rx, self._cand1, self._cells1):
                 batch.add(self._order1(rx, ri, ci))
         if self.config.max_order >= 2:
@@ -672,10 +706,42 @@ class ImageSourceTracer:
         # reflection point: where image -> receiver crosses the plane, inside the polygon
         p, _ = segment_plane_intersection(vt, rx[ri], self._normals[surf], self._offsets[surf])
         ok = self._inside(p, surf)
-        ri, surf, vt, p = ri[ok], surf[ok], vt[ok], p[ok]
+        return self._order1_candidate(rx, ri[ok], ci[ok], p[ok])
+
+    def _order1_in_cells(self, rx: np.ndarray):
+        """Blocks (ri, ci, points) of first-order reflections, from the grid cells.
+
+        The compiled :func:`~tcse_sumo.raytrace.kernels.order1_in_cells`: exactly the pairs and
+        reflection points of :meth:`_pair_blocks` then :meth:`_order1`, in the same order;
+        receivers in blocks of at most ``max_rows`` cell pairs (the memory budget).
+        """
+        cells, cand, geo = self._cells1, self._cand1, self._geo
+        nx, ny = cells.shape
+        origin = np.asarray(cells.origin, dtype=float)
+        counts = cell_pair_counts(rx[:, :2], origin, cells.cell, nx, ny, cells.indptr)
+        max_rows = max(min(int(self._budget * _PAIR_SHARE // cand.row_bytes), _MAX_BLOCK_ROWS), 1)
+        ends = np.cumsum(counts)
+        lo, n_rx = 0, rx.shape[0]
+        while lo < n_rx:
+            base = int(ends[lo - 1]) if lo else 0
+            hi = max(int(np.searchsorted(ends, base + max_rows, side="right")), lo + 1)
+            capacity = int(ends[hi - 1]) - base
+            if capacity:
+                yield order1_in_cells(
+                    rx, lo, hi, capacity, origin, cells.cell, nx, ny, cells.indptr,
+                    cells.indices, cand.images, cand.max_len, self.order1, self._normals,
+                    self._offsets, geo.sphere_centre, geo.sphere_radius, geo.tri_start,
+                    geo.tri_a, geo.tri_v0, geo.tri_v1, geo.tri_d00, geo.tri_d01, geo.tri_d11,
+                    geo.tri_denom, _SIDE_EPS_M, INSIDE_TOL)
+            lo = hi
+
+    def _order1_candidate(self, rx: np.ndarray, ri: np.ndarray, ci: np.ndarray,
+                          points: np.ndarray) -> dict:
+        """The candidate dict of first-order reflections of receivers ``ri`` off candidates
+        ``ci`` at reflection ``points`` ((K, 3) float [m])."""
         return self._candidate(
-            KIND_CODES["reflection"], ri, self._ids[surf], vt, p[:, None, :], rx,
-            self.config.reflection_loss_db,
+            KIND_CODES["reflection"], ri, self._ids[self.order1[ci]], self.images1[ci],
+            points[:, None, :], rx, self.config.reflection_loss_db,
         )
 
     def _order2(self, rx: np.ndarray, ri: np.ndarray, ci: np.ndarray) -> dict:

@@ -188,7 +188,11 @@ class TableWriter:
     def _open(self) -> None:
         if self._writer is None:
             if self.fmt == "parquet":
-                self._writer = pq.ParquetWriter(self.path, self.arrow_schema)
+                # dictionary pages only for text columns: on float columns (nearly all
+                # distinct) they cost more than half of the write time and save nothing
+                text = [f.name for f in self.arrow_schema if pa.types.is_string(f.type)]
+                self._writer = pq.ParquetWriter(self.path, self.arrow_schema,
+                                                use_dictionary=text)
             else:
                 self._writer = pacsv.CSVWriter(self.path, self.arrow_schema)
 

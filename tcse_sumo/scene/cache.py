@@ -38,7 +38,7 @@ from .projection import NetProjection
 from .scene import Scene
 from .surfaces import SurfaceSet, extract_surfaces
 
-__all__ = ["CACHE_ENV", "cache_dir", "scene_key", "load_scene_cached"]
+__all__ = ["CACHE_ENV", "cache_dir", "scene_key", "load_scene_cached", "write_entry"]
 
 log = logging.getLogger(__name__)
 
@@ -152,25 +152,35 @@ def load_scene_cached(
             with entry.open("rb") as fh:
                 buildings, surfaces = _unpack(pickle.load(fh))
             log.info("scene cache hit: %s", entry)
-            return Scene(buildings, surfaces)
+            scene = Scene(buildings, surfaces)
+            scene.cache_key = key
+            return scene
         except Exception as exc:  # a truncated or foreign file: rebuild it
             log.warning("scene cache entry %s unreadable (%s: %s); rebuilding",
                         entry, type(exc).__name__, exc)
     scene, buildings, surfaces = _build(config, projection)
+    scene.cache_key = key
+    write_entry(entry, pickle.dumps(_pack(buildings, surfaces), protocol=pickle.HIGHEST_PROTOCOL))
+    return scene
+
+
+def write_entry(entry: Path, data: bytes) -> None:
+    """Write a cache entry atomically (a temporary file renamed): concurrent processes at worst
+    write it twice. A folder that cannot be written is logged, not raised: the cache only
+    saves time."""
     try:
         entry.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=entry.parent, prefix=".scene-", suffix=".tmp")
+        fd, tmp = tempfile.mkstemp(dir=entry.parent, prefix=f".{entry.stem}-", suffix=".tmp")
         try:
             with os.fdopen(fd, "wb") as fh:
-                pickle.dump(_pack(buildings, surfaces), fh, protocol=pickle.HIGHEST_PROTOCOL)
+                fh.write(data)
             os.replace(tmp, entry)
         except BaseException:
             Path(tmp).unlink(missing_ok=True)
             raise
-        log.info("scene cached: %s", entry)
+        log.info("cached: %s", entry)
     except OSError as exc:
-        log.warning("cannot write the scene cache %s: %s", entry, exc)
-    return scene
+        log.warning("cannot write the cache entry %s: %s", entry, exc)
 
 
 def _build(config: BuildingsConfig, projection: NetProjection | None

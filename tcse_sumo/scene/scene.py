@@ -107,6 +107,10 @@ class Scene:
         self._watertight = np.array([bool(b.mesh.is_watertight) for b in self.buildings],
                                     dtype=bool)
         self._surface_index: SurfaceIndex | None = None
+        #: the scene cache's key of the inputs this scene was loaded from (None: not loaded
+        #: through :func:`~tcse_sumo.scene.cache.load_scene_cached`); tracers key their own
+        #: cached pre-computation on it
+        self.cache_key: str | None = None
         self._samples: dict[float, tuple[np.ndarray, np.ndarray]] = {}
         log.debug("scene: %d buildings, %d triangles, %d surfaces",
                   len(self.buildings), len(faces), len(self.surfaces))

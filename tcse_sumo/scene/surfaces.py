@@ -190,6 +190,10 @@ class SurfaceIndex:
     normals : (S, 3) float, unit normals; offsets : (S,) float [m] (n.x + d = 0)
     tri_start : (S + 1,) int, triangles of surface s are rows tri_start[s]:tri_start[s + 1] of
         the per-triangle arrays (every surface has at least one)
+    tri_a, tri_v0, tri_v1 : (T, 3) float [m], each triangle's first vertex and its edges to the
+        other two (triangles ordered by surface); tri_d00, tri_d01, tri_d11, tri_denom : (T,)
+        float, their dot products and Gram determinant (the barycentric set-up of
+        :meth:`inside`)
     rect : (S, 4, 3) float [m], corners (counter-clockwise in the plane frame) of a rectangle in
         the surface's plane containing all its triangles, widened by :data:`RECT_MARGIN_M`
     rect_uv : (S, 4) float [m], that rectangle as (u_min, u_max, v_min, v_max) in the plane frame
@@ -211,13 +215,13 @@ class SurfaceIndex:
         self.tri_start = np.searchsorted(owner, np.arange(n + 1))
         self._tri_count = np.diff(self.tri_start)
         # barycentric set-up of every triangle (the transmitter-independent half of the test)
-        self._a = tri[:, 0]
-        self._v0 = tri[:, 1] - self._a
-        self._v1 = tri[:, 2] - self._a
-        self._d00 = np.einsum("ij,ij->i", self._v0, self._v0)
-        self._d01 = np.einsum("ij,ij->i", self._v0, self._v1)
-        self._d11 = np.einsum("ij,ij->i", self._v1, self._v1)
-        self._denom = self._d00 * self._d11 - self._d01 * self._d01
+        self.tri_a = tri[:, 0]
+        self.tri_v0 = tri[:, 1] - self.tri_a
+        self.tri_v1 = tri[:, 2] - self.tri_a
+        self.tri_d00 = np.einsum("ij,ij->i", self.tri_v0, self.tri_v0)
+        self.tri_d01 = np.einsum("ij,ij->i", self.tri_v0, self.tri_v1)
+        self.tri_d11 = np.einsum("ij,ij->i", self.tri_v1, self.tri_v1)
+        self.tri_denom = self.tri_d00 * self.tri_d11 - self.tri_d01 * self.tri_d01
         # plane-frame bounding rectangles and spheres (for conservative culling only)
         self.centroids = np.asarray(surfaces.centroids, dtype=float).reshape(-1, 3)
         self.u, self.v = plane_basis(self.normals) if n else (np.zeros((0, 3)), np.zeros((0, 3)))
@@ -285,11 +289,11 @@ class SurfaceIndex:
             row_point = np.repeat(np.arange(lo, hi), cnt)
             first = self.tri_start[surface[lo:hi]]
             tri = np.repeat(first - (np.cumsum(cnt) - cnt), cnt) + np.arange(row_point.size)
-            v2 = points[row_point] - self._a[tri]
-            d20 = np.einsum("ij,ij->i", v2, self._v0[tri])
-            d21 = np.einsum("ij,ij->i", v2, self._v1[tri])
-            d00, d01, d11, denom = (x[tri] for x in (self._d00, self._d01, self._d11,
-                                                      self._denom))
+            v2 = points[row_point] - self.tri_a[tri]
+            d20 = np.einsum("ij,ij->i", v2, self.tri_v0[tri])
+            d21 = np.einsum("ij,ij->i", v2, self.tri_v1[tri])
+            d00, d01, d11, denom = (x[tri] for x in (self.tri_d00, self.tri_d01, self.tri_d11,
+                                                      self.tri_denom))
             with np.errstate(invalid="ignore", divide="ignore"):
                 v = (d11 * d20 - d01 * d21) / denom
                 w = (d00 * d21 - d01 * d20) / denom
