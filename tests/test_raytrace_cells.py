@@ -94,3 +94,47 @@ def test_city_same_paths_and_fewer_pairs(city):
     assert_tables_equal(a, b)
     t = culled.tracers[1]
     assert n_pairs(t, rx, t._cells1) < n_pairs(t, rx, None) / 3
+
+
+# -- ground paths below a blocked LoS -------------------------------------------------------
+
+
+def _box(bid: str, lo, hi) -> Building:
+    mesh = trimesh.creation.box(extents=np.subtract(hi, lo))
+    mesh.apply_translation(np.add(lo, hi) / 2.0)
+    return Building(id=bid, mesh=mesh, source="test")
+
+
+def test_prism_base_detection():
+    c = synthetic_city(9, seed=1)
+    assert Scene(c.buildings).prism_base_z == 0.0
+    _, tilted = tilted_city()
+    assert tilted.prism_base_z is None  # tilted walls: not prisms
+    raised = Scene([_box("a", (0, 0, 0), (5, 5, 10)), _box("b", (20, 0, 3), (25, 5, 12))])
+    assert raised.prism_base_z == 3.0
+    cfg = RadioConfig(max_order=1, ground=True, max_length_m=100.0)
+    assert not ImageSourceTracer(raised, np.array([10.0, 20.0, 10.0]), cfg)._ground_below_los
+    assert Scene([]).prism_base_z is None
+
+
+@pytest.mark.parametrize("cfg", [
+    RadioConfig(max_order=1, ground=True, max_length_m=150.0),
+    RadioConfig(max_order=2, ground=True, max_length_m=100.0),
+    RadioConfig(max_order=1, ground=True, ground_z_m=0.5, max_length_m=150.0),
+])
+def test_ground_below_blocked_los_same_paths(cfg):
+    """Skipping the ground paths whose LoS is blocked (prisms on the ground) drops no path."""
+    c = synthetic_city(49, seed=7, pitch_m=30.0, street_m=12.0)
+    scene = Scene(c.buildings)
+    rng = np.random.default_rng(4)
+    rx = c.street_points(500, rng)
+    rx[::6, 2] = rng.uniform(1.0, 25.0, rx[::6].shape[0])
+    span = c.n_side * c.pitch_m
+    for tx in ([span / 2, 1.5 * c.pitch_m + 6.0, 10.0], [6.0, span / 2 + 1.0, 45.0]):
+        fast = ImageSourceTracer(scene, np.array(tx), cfg)
+        assert fast._ground_below_los
+        slow = ImageSourceTracer(scene, np.array(tx), cfg)
+        slow._ground_below_los = False
+        a, b = fast.trace(rx), slow.trace(rx)
+        assert (a.surfaces == "ground").sum() > 10
+        assert_tables_equal(a, b)

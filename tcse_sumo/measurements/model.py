@@ -236,34 +236,38 @@ class MeasurementModel:
         return rx
 
     def _clock_biases(self, chunk: Sequence[VehicleStates]) -> tuple[np.ndarray, np.ndarray]:
-        """(R,) clock bias and (R,) is-new flag of every vehicle row of the chunk (draw 1.)."""
-        known: dict[str, float | None] = dict(self._bias_m)  # None: drawn below, new in chunk
-        new_slot: dict[str, int] = {}
-        row_new_slot, row_old_bias, is_new = [], [], []
+        """(R,) clock bias and (R,) is-new flag of every vehicle row of the chunk (draw 1.).
+
+        A vehicle keeps its bias while it stays in the network; one absent from the step
+        before (new, or back after leaving) draws a new one, in the order of the rows.
+        """
+        old = np.fromiter(self._bias_m.values(), dtype=np.float64, count=len(self._bias_m))
+        n_old = old.size
+        current = {v: i for i, v in enumerate(self._bias_m)}  # vehicle -> index into values
+        rows: list[int] = []
+        first_rows: list[int] = []
         n_new = 0
         for states in chunk:
-            present = set(states.ids)
-            for vid in [v for v in known if v not in present]:
-                del known[vid]
-                new_slot.pop(vid, None)
-            for vid in states.ids:
-                if vid not in known:
-                    known[vid] = None
-                    new_slot[vid] = n_new
-                    n_new += 1
-                    is_new.append(True)
-                else:
-                    is_new.append(False)
-                slot = new_slot.get(vid, -1)
-                row_new_slot.append(slot)
-                row_old_bias.append(known[vid] if slot < 0 else 0.0)
+            ids = states.ids
+            get = current.get
+            idx = [get(v, -1) for v in ids]
+            if -1 in idx:
+                base = len(rows)
+                for j, i in enumerate(idx):
+                    if i < 0:
+                        idx[j] = n_old + n_new
+                        n_new += 1
+                        first_rows.append(base + j)
+            current = dict(zip(ids, idx))
+            rows.extend(idx)
         new_bias = self.rng.standard_normal(n_new) * self.noise.sigma_clock_m
-        slots = np.asarray(row_new_slot, dtype=np.int64)
-        bias = np.where(slots >= 0, new_bias[np.maximum(slots, 0)] if n_new else 0.0,
-                        np.asarray(row_old_bias, dtype=np.float64))
-        self._bias_m = {v: (b if b is not None else float(new_bias[new_slot[v]]))
-                        for v, b in known.items()}
-        return bias.astype(np.float64).reshape(-1), np.asarray(is_new, dtype=bool)
+        values = np.concatenate([old, new_bias])
+        index = np.asarray(rows, dtype=np.int64)
+        bias = values[index] if index.size else np.zeros(0)
+        is_new = np.zeros(index.size, dtype=bool)
+        is_new[first_rows] = True
+        self._bias_m = {v: float(values[i]) for v, i in current.items()}
+        return bias.astype(np.float64).reshape(-1), is_new
 
     # -- the chunk ---------------------------------------------------------------------------
     def measure(self, chunk: Sequence[VehicleStates], paths: PathTable) -> "ChunkRecords":

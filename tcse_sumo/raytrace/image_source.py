@@ -275,6 +275,10 @@ class ImageSourceTracer:
             _ROW_BYTES[2],
         )
         self._cells1, self._cells2 = prepared["cells1"], prepared["cells2"]
+        #: only the ground paths of receivers with a clear LoS are candidates (exact when
+        #: every building is a prism standing at or below the ground, :attr:`Scene.prism_base_z`)
+        self._ground_below_los = (scene.prism_base_z is not None
+                                  and scene.prism_base_z <= cfg.ground_z_m)
         log.debug(
             "tracer: %d surfaces, %d order-1 candidates, %d order-2 pairs",
             n_surf, self.order1.size, len(self.order2),
@@ -583,7 +587,17 @@ class ImageSourceTracer:
         batch.start(self, rx, near, tx_index)
         step = self._budget * _PAIR_SHARE // _LEG_BYTES
         for lo, hi in _ranges(rx.shape[0], step):
-            batch.add(self._los(rx, np.arange(lo, hi)))
+            los = self._los(rx, np.arange(lo, hi))
+            if self.config.ground and self._ground_below_los:
+                # prisms standing on the ground: the ground path runs below its LoS in the
+                # same vertical plane, so a building that blocks the LoS blocks it too
+                # (its LoS is validated first, with the same query the batch would make)
+                los = _subset(los, ~self.scene.occluded(los["chain"][0], los["chain"][1]),
+                              validated=True)
+                batch.add(los)
+                batch.add(self._ground(rx, los["rx_index"]))
+                continue
+            batch.add(los)
             if self.config.ground:
                 batch.add(self._ground(rx, np.arange(lo, hi)))
         if self.config.max_order >= 1 and self._cells1 is not None:
@@ -664,7 +678,11 @@ class ImageSourceTracer:
 
     def _candidate(self, kind, rx_index, surfaces, vt, points, rx, loss_db) -> dict:
         """C candidates of one kind; ``chain`` holds the C points of each vertex of their
-        polylines (transmitter, bounces, receiver): leg k runs from chain[k] to chain[k + 1]."""
+        polylines (transmitter, bounces, receiver): leg k runs from chain[k] to chain[k + 1].
+
+        ``surfaces`` labels the candidates: one str for all, (C,) object str, or (C,) int
+        indices of this tracer's surfaces (labels are only made for the paths that survive,
+        :func:`_surface_labels`)."""
         tx = np.broadcast_to(self.tx, (rx_index.size, 3))
         chain = [tx] + [points[:, i] for i in range(points.shape[1])] + [rx[rx_index]]
         return {
@@ -681,8 +699,7 @@ class ImageSourceTracer:
     def _los(self, rx: np.ndarray, idx: np.ndarray) -> dict:
         idx = idx[self._within(self.tx[None, :], rx[idx], self._limit["los"])]
         vt = np.broadcast_to(self.tx, (idx.size, 3)).copy()
-        surfaces = np.full(idx.size, "", dtype=object)
-        return self._candidate(KIND_CODES["los"], idx, surfaces, vt, np.zeros((idx.size, 0, 3)),
+        return self._candidate(KIND_CODES["los"], idx, "", vt, np.zeros((idx.size, 0, 3)),
                                rx, 0.0)
 
     def _ground(self, rx: np.ndarray, idx: np.ndarray) -> dict:
@@ -691,10 +708,14 @@ class ImageSourceTracer:
         idx = idx[(rx[idx, 2] > g + _SIDE_EPS_M)
                   & self._within(image[None, :], rx[idx], self._limit["ground"])]
         vt = np.broadcast_to(image, (idx.size, 3)).copy()
-        normal = np.array([0.0, 0.0, 1.0])
-        p, _ = segment_plane_intersection(vt, rx[idx], normal, -g)
-        surfaces = np.full(idx.size, "ground", dtype=object)
-        return self._candidate(KIND_CODES["ground"], idx, surfaces, vt, p[:, None, :], rx,
+        # segment_plane_intersection with the plane z = g, term by term (the products with
+        # the normal's zeros are exact): the same bits, without its general temporaries
+        s0 = vt[:, 2] + -g
+        den = s0 - (rx[idx, 2] + -g)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = np.where(np.abs(den) > 1e-12, s0 / den, np.nan)
+        p = vt + t[:, None] * (rx[idx] - vt)
+        return self._candidate(KIND_CODES["ground"], idx, "ground", vt, p[:, None, :], rx,
                                self.config.ground_loss_db)
 
     def _order1(self, rx: np.ndarray, ri: np.ndarray, ci: np.ndarray) -> dict:
@@ -740,7 +761,7 @@ class ImageSourceTracer:
         """The candidate dict of first-order reflections of receivers ``ri`` off candidates
         ``ci`` at reflection ``points`` ((K, 3) float [m])."""
         return self._candidate(
-            KIND_CODES["reflection"], ri, self._ids[self.order1[ci]], self.images1[ci],
+            KIND_CODES["reflection"], ri, self.order1[ci], self.images1[ci],
             points[:, None, :], rx, self.config.reflection_loss_db,
         )
 
@@ -773,6 +794,32 @@ class ImageSourceTracer:
         return self._candidate(
             KIND_CODES["reflection2"], ri, surfaces, vt, np.stack([p1, p2], axis=1), rx, loss
         )
+
+def _subset(c: dict, keep: np.ndarray, validated: bool = False) -> dict:
+    """The candidates ``keep`` ((C,) bool) of candidate dict ``c``; ``validated``: their legs
+    are known to be clear (no leg left to query)."""
+    out = dict(c)
+    for key in ("rx_index", "vt", "points"):
+        out[key] = c[key][keep]
+    if not isinstance(c["surfaces"], str):
+        out["surfaces"] = np.asarray(c["surfaces"])[keep]
+    if np.ndim(c["loss_db"]):
+        out["loss_db"] = np.asarray(c["loss_db"])[keep]
+    out["chain"] = [c["chain"][-1][keep]] if validated else [p[keep] for p in c["chain"]]
+    out["n"] = int(np.count_nonzero(keep))
+    return out
+
+
+def _surface_labels(tracer: ImageSourceTracer, surfaces, idx: np.ndarray) -> np.ndarray:
+    """(k,) object str: the labels of candidates ``idx`` (``surfaces`` as in
+    :meth:`ImageSourceTracer._candidate`)."""
+    if isinstance(surfaces, str):
+        return np.full(idx.size, surfaces, dtype=object)
+    surfaces = np.asarray(surfaces)
+    if surfaces.dtype == object:
+        return surfaces[idx]
+    return tracer._ids[surfaces[idx]]
+
 
 def trace_transmitters(tracers, rx: np.ndarray) -> PathTable:
     """Every valid path from every transmitter to every receiver, in one pass.
@@ -847,10 +894,11 @@ class _Validation:
                     if len(c["chain"]) > j + 1 and alive[i].size]
             if not live:
                 break
-            chains = [self.pending[i][1]["chain"] for i in live]
+            chains = [(self.pending[i][1]["chain"], alive[i],
+                       alive[i].size == self.pending[i][1]["n"]) for i in live]
             blocked = self.scene.occluded(
-                np.concatenate([ch[-2 - j][alive[i]] for i, ch in zip(live, chains)]),
-                np.concatenate([ch[-1 - j][alive[i]] for i, ch in zip(live, chains)]))
+                np.concatenate([ch[-2 - j] if full else ch[-2 - j][a] for ch, a, full in chains]),
+                np.concatenate([ch[-1 - j] if full else ch[-1 - j][a] for ch, a, full in chains]))
             pos = 0
             for i in live:
                 n = alive[i].size
@@ -879,7 +927,7 @@ class _Validation:
                 "rx_index": ri if near is None else near[ri], "rx": rx[ri],
                 "tx_index": np.full(idx.size, tx_index, dtype=np.int64),
                 "kind": np.full(idx.size, c["kind"], dtype=np.int64),
-                "surfaces": np.asarray(c["surfaces"], dtype=object)[idx],
+                "surfaces": _surface_labels(tracer, c["surfaces"], idx),
                 "vt": c["vt"][idx], "points": padded,
                 "first": pts[:, 0] if pts.shape[1] else rx[ri],
                 "tx": np.broadcast_to(tracer.tx, (idx.size, 3)),

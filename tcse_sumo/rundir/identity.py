@@ -38,7 +38,12 @@ def array_digest(arrays: Mapping[str, np.ndarray]) -> str:
         a = np.asarray(arrays[name])
         h.update(name.encode())
         if a.dtype == object:
-            h.update("\x00".join(map(str, a.tolist())).encode())
+            values = a.tolist()
+            try:
+                text = "\x00".join(values)  # all str (every column the contract has)
+            except TypeError:
+                text = "\x00".join(map(str, values))
+            h.update(text.encode())
         else:
             h.update(np.ascontiguousarray(a).tobytes())
     return h.hexdigest()

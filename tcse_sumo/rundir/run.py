@@ -445,7 +445,10 @@ def write_surfaces_json(run_dir: str | Path, surfaces: Sequence[Mapping[str, Any
         poly = points(s.get("polygon"), f"surfaces[{i}].polygon", path, 3)
         out.append({"id": ident, "polygon": poly.tolist()})
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(out, indent=1), encoding="utf-8")
+    # one surface per line (json's C encoder: indent= would take the pure-Python one, ~10x
+    # slower on a city's thousands of surfaces)
+    body = ",\n".join(json.dumps(entry) for entry in out)
+    path.write_text(f"[\n{body}\n]\n" if out else "[]\n", encoding="utf-8")
     return path
 
 

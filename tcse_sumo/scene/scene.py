@@ -107,6 +107,9 @@ class Scene:
         self._watertight = np.array([bool(b.mesh.is_watertight) for b in self.buildings],
                                     dtype=bool)
         self._surface_index: SurfaceIndex | None = None
+        #: the highest base of the buildings when every one is a vertical prism (a footprint
+        #: extruded between two heights, as every footprint loader makes them), else None
+        self.prism_base_z: float | None = _prism_base_z(self.buildings)
         #: the scene cache's key of the inputs this scene was loaded from (None: not loaded
         #: through :func:`~tcse_sumo.scene.cache.load_scene_cached`); tracers key their own
         #: cached pre-computation on it
@@ -252,6 +255,31 @@ class Scene:
                 f"transmitter at ({p[0]:.3f}, {p[1]:.3f}, {p[2]:.3f}) m is inside building "
                 f"{self.buildings[where[bad[0]]].id!r}"
             )
+
+
+def _prism_base_z(buildings: Sequence[Building], tol: float = 1e-9) -> float | None:
+    """max over buildings of their lowest z if each is a vertical prism, else None.
+
+    A watertight mesh whose faces are all vertical or horizontal, with every vertex at its
+    lowest or highest z, is a footprint extruded between those heights (its cross-section is
+    the same at every height in between). None for an empty scene too.
+    """
+    base = None
+    for b in buildings:
+        mesh = b.mesh
+        if not len(mesh.faces):
+            continue
+        if not mesh.is_watertight:
+            return None
+        z = np.asarray(mesh.vertices)[:, 2]
+        lo, hi = float(z.min()), float(z.max())
+        if not np.all((np.abs(z - lo) <= tol) | (np.abs(z - hi) <= tol)):
+            return None
+        nz = np.abs(np.asarray(mesh.face_normals)[:, 2])
+        if not np.all((nz <= tol) | (np.abs(nz - 1.0) <= tol)):
+            return None
+        base = lo if base is None else max(base, lo)
+    return base
 
 
 def load_scene(config: BuildingsConfig) -> Scene:
