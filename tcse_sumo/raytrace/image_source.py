@@ -850,7 +850,7 @@ def trace_transmitters(tracers, rx: np.ndarray) -> PathTable:
     batch = _Validation(first.scene, first.config, max(int(first._budget * _LEG_SHARE // _LEG_BYTES), 1))
     for b, tracer in enumerate(tracers):
         tracer._collect(rx, b, batch)
-    return PathTable.concatenate(batch.finish())
+    return batch.finish()
 
 
 class _Validation:
@@ -860,7 +860,7 @@ class _Validation:
     call), leg by leg from the receiver back to the transmitter: a leg is only queried when
     the legs after it are clear (a candidate is valid iff every leg is, so this only saves
     queries; the receiver-side legs are the more often blocked). The unobstructed candidates
-    of a batch are finished together (:meth:`_finish`).
+    of all batches are finished together (:meth:`finish`).
     """
 
     def __init__(self, scene: Scene, config: RadioConfig, max_legs: int) -> None:
@@ -868,7 +868,7 @@ class _Validation:
         self.context: tuple = ()
         self.pending: list[tuple[tuple, dict]] = []
         self.n_legs = 0
-        self.tables: list[PathTable] = []
+        self.parts: list[dict] = []  # the unobstructed candidates of the flushed batches
 
     def start(self, tracer: ImageSourceTracer, rx: np.ndarray, near: np.ndarray | None,
               tx_index: int) -> None:
@@ -904,40 +904,35 @@ class _Validation:
                 n = alive[i].size
                 alive[i] = alive[i][~blocked[pos:pos + n]]
                 pos += n
-        done = [(ctx, c, idx) for (ctx, c), idx in zip(self.pending, alive) if idx.size]
-        if done:
-            self.tables.append(self._finish(done))
+        for (tracer, rx, near, tx_index), c, idx in zip(
+                (ctx for ctx, _ in self.pending), (c for _, c in self.pending), alive):
+            if idx.size:
+                self.parts.append(_survivors(tracer, rx, near, tx_index, c, idx))
         self.pending, self.n_legs = [], 0
 
-    def _finish(self, done: list) -> PathTable:
-        """Angles, lengths and gains of the unobstructed candidates, in the order given.
-
-        done : list of (context of :meth:`start`, candidate dict, (k,) int rows of the
-        candidate that are unobstructed); the paths are not sorted yet
-        """
+    def finish(self) -> PathTable:
+        """Angles, lengths and gains of every unobstructed candidate, sorted by receiver,
+        transmitter, kind and length (stable: ties keep the order of the candidates)."""
+        self.flush()
+        if not self.parts:
+            return PathTable.empty()
         cfg = self.config
-        parts = []
-        for (tracer, rx, near, tx_index), c, idx in done:
-            ri = c["rx_index"][idx]
-            pts = c["points"][idx]
-            padded = np.full((idx.size, 2, 3), np.nan)
-            padded[:, :pts.shape[1]] = pts
-            loss = c["loss_db"]
-            parts.append({
-                "rx_index": ri if near is None else near[ri], "rx": rx[ri],
-                "tx_index": np.full(idx.size, tx_index, dtype=np.int64),
-                "kind": np.full(idx.size, c["kind"], dtype=np.int64),
-                "surfaces": _surface_labels(tracer, c["surfaces"], idx),
-                "vt": c["vt"][idx], "points": padded,
-                "first": pts[:, 0] if pts.shape[1] else rx[ri],
-                "tx": np.broadcast_to(tracer.tx, (idx.size, 3)),
-                "loss": loss[idx] if np.ndim(loss) else np.full(idx.size, float(loss)),
-            })
-        m = {key: np.concatenate([q[key] for q in parts]) for key in parts[0]}
+        m = {key: np.concatenate([q[key] for q in self.parts]) for key in self.parts[0]}
+        length = np.linalg.norm(m["vt"] - m["rx"], axis=-1)
+        keep = np.ones(length.size, dtype=bool)
+        if cfg.min_gain_db is not None:
+            keep &= free_space_gain_db(length, cfg.carrier_hz) - m["loss"] >= cfg.min_gain_db
+        if cfg.max_length_m is not None:
+            keep &= length <= cfg.max_length_m
+        # one sort: by (receiver, transmitter, kind) as one integer key, then length
+        n_tx = int(m["tx_index"].max()) + 1
+        key = (m["rx_index"].astype(np.int64) * n_tx + m["tx_index"]) * len(KIND_CODES) + m["kind"]
+        sel = np.flatnonzero(keep)
+        order = sel[np.lexsort((length[sel], key[sel]))]
+        m = {name: value[order] for name, value in m.items()}
         arr_az, arr_pol, length = direction_angles(m["vt"] - m["rx"])
         dep_az, dep_pol, _ = direction_angles(m["first"] - m["tx"])
-        gain = free_space_gain_db(length, cfg.carrier_hz) - m["loss"]
-        table = PathTable(
+        return PathTable(
             rx_index=m["rx_index"].astype(np.int64),
             kind=m["kind"],
             surfaces=m["surfaces"],
@@ -948,16 +943,27 @@ class _Validation:
             arrival_polar_rad=arr_pol,
             departure_azimuth_rad=dep_az,
             departure_polar_rad=dep_pol,
-            gain_db=gain,
+            gain_db=free_space_gain_db(length, cfg.carrier_hz) - m["loss"],
             tx_index=m["tx_index"],
         )
-        keep = np.ones(len(table), dtype=bool)
-        if cfg.min_gain_db is not None:
-            keep &= gain >= cfg.min_gain_db
-        if cfg.max_length_m is not None:
-            keep &= length <= cfg.max_length_m
-        return table if keep.all() else table.select(keep)
 
-    def finish(self) -> list[PathTable]:
-        self.flush()
-        return self.tables
+
+def _survivors(tracer: ImageSourceTracer, rx: np.ndarray, near: np.ndarray | None,
+               tx_index: int, c: dict, idx: np.ndarray) -> dict:
+    """What :meth:`_Validation.finish` needs of the unobstructed rows ``idx`` of candidate
+    ``c`` (receivers ``rx``, rows ``near`` of the call's receivers; None: all)."""
+    ri = c["rx_index"][idx]
+    pts = c["points"][idx]
+    padded = np.full((idx.size, 2, 3), np.nan)
+    padded[:, :pts.shape[1]] = pts
+    loss = c["loss_db"]
+    return {
+        "rx_index": ri if near is None else near[ri], "rx": rx[ri],
+        "tx_index": np.full(idx.size, tx_index, dtype=np.int64),
+        "kind": np.full(idx.size, c["kind"], dtype=np.int64),
+        "surfaces": _surface_labels(tracer, c["surfaces"], idx),
+        "vt": c["vt"][idx], "points": padded,
+        "first": pts[:, 0] if pts.shape[1] else rx[ri],
+        "tx": np.broadcast_to(tracer.tx, (idx.size, 3)),
+        "loss": loss[idx] if np.ndim(loss) else np.full(idx.size, float(loss)),
+    }

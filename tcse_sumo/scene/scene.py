@@ -9,6 +9,7 @@ import numpy as np
 import trimesh
 
 from ..errors import DependencyError, GeometryError
+from .kernels import segment_rays
 from .loaders import Building, BuildingsConfig, load_buildings_all
 from .surfaces import SurfaceIndex, SurfaceSet, extract_surfaces
 
@@ -173,29 +174,20 @@ class Scene:
         """
         start = np.asarray(start, dtype=float)
         end = np.asarray(end, dtype=float)
-        delta = end - start
-        if delta.ndim == 1:
-            delta = delta[None, :]
-        start = np.broadcast_to(start, delta.shape)
-        n = delta.shape[0]
+        shape = np.broadcast_shapes(start.shape, end.shape)
+        if len(shape) == 1:
+            shape = (1, 3)
+        start = np.ascontiguousarray(np.broadcast_to(start, shape))
+        end = np.ascontiguousarray(np.broadcast_to(end, shape))
+        n = shape[0]
         if not self._has_faces or n == 0:
             return np.zeros(n, dtype=bool)
         eps = max(float(eps_m), self._min_eps)
-        length = np.sqrt(np.einsum("ij,ij->i", delta, delta))
-        live = length > 2.0 * eps
+        live, origins, units, dists = segment_rays(start, end, self.origin, eps)
         out = np.zeros(n, dtype=bool)
-        if not live.any():
+        if not origins.shape[0]:
             return out
-        if not live.all():
-            delta, length, start = delta[live], length[live], start[live]
-        unit = delta / length[:, None]
-        origins = (start - self.origin + eps * unit).astype(np.float32)
-        hit = self._embree.run(
-            origins,
-            unit.astype(np.float32),
-            dists=(length - 2.0 * eps).astype(np.float32),
-            query="OCCLUDED",
-        )
+        hit = self._embree.run(origins, units, dists=dists, query="OCCLUDED")
         out[live] = np.asarray(hit) >= 0
         return out
 

@@ -598,6 +598,11 @@ class TrafficSimulation:
         args += extra
         self._describe = ", ".join(f"{role} {path}" for role, path in files)
 
+        # libsumo reads the state with direct getters (subscriptions cost SUMO ~0.4 ms per step
+        # for 200 vehicles, more than the getters themselves); over TraCI's socket one
+        # subscription result per step is far cheaper than three calls per vehicle
+        self._subscribe = backend != "libsumo"
+        self._length_m: dict[str, float] = {}  # vehicle lengths, read once (getter path)
         try:
             if backend == "libsumo":
                 self._start_libsumo(args)
@@ -781,9 +786,13 @@ class TrafficSimulation:
         conn.simulationStep()
         self._k_next += 1
         departed = conn.simulation.getDepartedIDList()
-        for vid in departed:
-            conn.vehicle.subscribe(vid, _VARS)
-        return departed, conn.simulation.getArrivedIDList()
+        if self._subscribe:
+            for vid in departed:
+                conn.vehicle.subscribe(vid, _VARS)
+        arrived = conn.simulation.getArrivedIDList()
+        for vid in arrived:
+            self._length_m.pop(vid, None)
+        return departed, arrived
 
     def _warm_up(self) -> None:
         """Step SUMO from its begin to ``record_begin_s`` (nothing returned); once."""
@@ -828,33 +837,49 @@ class TrafficSimulation:
         try:
             departed, arrived = self._advance()
             ids = veh.getIDList()
-            results = veh.getAllSubscriptionResults()
-            try:
-                rows = [results[v] for v in ids]
-            except KeyError:  # a vehicle we missed (e.g. added by another client): subscribe
-                rows = []
-                for v in ids:
-                    if v not in results:
-                        veh.subscribe(v, _VARS)
-                        results[v] = veh.getSubscriptionResults(v)
-                    rows.append(results[v])
+            data = self._read_subscribed(ids) if self._subscribe else self._read_direct(ids)
         except self._errors as exc:
             raise self._fail(f"SUMO step at {t:g} s", exc) from None
         self._messages.poll()
         if not self._returned:  # the first recorded state: everything present enters
             departed, arrived = ids, ()
         self._returned += 1
-        return self._convert(ids, rows, departed, arrived)
+        return self._convert(ids, data, departed, arrived)
 
-    def _convert(self, ids, rows, departed, arrived) -> VehicleStates:
-        """SUMO front bumper / compass angle to centre position / math heading (vectorised)."""
+    def _read_subscribed(self, ids) -> np.ndarray:
+        """(N, 5) float: x, y [m] (front bumper), angle [deg], speed [m/s], length [m] of
+        ``ids``, from the subscription results (subscribing any vehicle not yet subscribed,
+        e.g. one added by another client)."""
+        veh = self._conn.vehicle
+        results = veh.getAllSubscriptionResults()
+        rows = []
+        for v in ids:
+            r = results.get(v)
+            if r is None:
+                veh.subscribe(v, _VARS)
+                r = veh.getSubscriptionResults(v)
+            rows.append((*r[_VAR_POSITION][:2], r[_VAR_ANGLE], r[_VAR_SPEED], r[_VAR_LENGTH]))
+        return np.array(rows, dtype=float).reshape(-1, 5)
+
+    def _read_direct(self, ids) -> np.ndarray:
+        """:meth:`_read_subscribed` with direct getters (libsumo); lengths read once per
+        vehicle."""
+        veh = self._conn.vehicle
+        lengths = self._length_m
+        for v in ids:
+            if v not in lengths:
+                lengths[v] = veh.getLength(v)
+        pos, angle, speed = veh.getPosition, veh.getAngle, veh.getSpeed
+        return np.array([(*pos(v), angle(v), speed(v), lengths[v]) for v in ids],
+                        dtype=float).reshape(-1, 5)
+
+    def _convert(self, ids, data, departed, arrived) -> VehicleStates:
+        """SUMO front bumper / compass angle to centre position / math heading (vectorised).
+
+        data : (N, 5) float, x, y [m], angle [deg], speed [m/s], length [m] of ``ids``
+        """
         n = len(ids)
         if n:
-            data = np.array(
-                [(*r[_VAR_POSITION][:2], r[_VAR_ANGLE], r[_VAR_SPEED], r[_VAR_LENGTH])
-                 for r in rows],
-                dtype=float,
-            )
             angle = np.radians(data[:, 2])
             half = 0.5 * data[:, 4]
             positions = np.empty((n, 3))
