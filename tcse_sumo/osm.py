@@ -407,6 +407,10 @@ toa_max_m = {config.max_length_m:g}
 
 [gnss]
 mode = "entry"
+
+[cosim]
+# a city traces hundreds of vehicles from many stations: larger batches cost less per step
+chunk_steps = 100
 """
 
 

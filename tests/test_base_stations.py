@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import textwrap
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -302,3 +303,24 @@ def test_tcse_shares_a_mapped_facade_across_stations(multi_config, tmp_path):
     assert stats_off["cvts_shared"] == 0 and stats_on["cvts_shared"] > 0
     assert not np.array_equal(xy_off, xy_on, equal_nan=True)
     assert {c["base_station"] for c in final.cvts} == {"west", "east"}
+
+
+def test_identity_from_arrow_equals_the_numpy_digest(multi_run, paper_run, hand_run, tmp_path):
+    """run_identity digests Arrow columns (strings joined in Arrow): the same digest as the
+    numpy columns read_contract gives, for Parquet and CSV, one and several stations."""
+    from tcse_sumo.rundir import run_identity
+    from tcse_sumo.rundir.identity import array_digest, tables_identity
+    from tcse_sumo.rundir.run import read_contract
+
+    csv_multi = _write_csv_run(tmp_path / "csv", "step,time_s,vehicle,toa_m,azimuth_rad,"
+                               "polar_rad,base_station\n0,0.0,car1,40.0,0.1,1.4,gnb1\n"
+                               "1,0.1,car1,41.0,0.1,1.4,gnb2\n", TWO)
+    for run_dir in (multi_run[0], paper_run.run_dir, hand_run, csv_multi):
+        info, meas, odo, _, _ = read_contract(Path(run_dir))
+        assert run_identity(run_dir) == tables_identity(info, meas, odo)
+    # the text of strings: empty ones, non-ASCII, one row, none
+    import pyarrow as pa
+
+    for values in (["a", "", "é", "x y"], ["only"], []):
+        assert (array_digest({"c": pa.array(values, type=pa.string())})
+                == array_digest({"c": np.array(values, dtype=object)}))

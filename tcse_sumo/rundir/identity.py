@@ -14,6 +14,8 @@ from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
+import pyarrow as pa
+import pyarrow.compute as pc
 
 from ..configtools import load_json
 from ..contract import RunInfo
@@ -30,28 +32,47 @@ ESTIMATOR_FILE = "estimator.json"
 SIMULATION_FILE = "simulation.json"
 
 
-def array_digest(arrays: Mapping[str, np.ndarray]) -> str:
+def array_digest(arrays: Mapping[str, np.ndarray | pa.Array | pa.ChunkedArray]) -> str:
     """SHA-256 hex digest of named arrays (order of the names irrelevant; object arrays hashed
-    as their strings joined by NUL, others as their bytes)."""
+    as their strings joined by NUL, others as their bytes).
+
+    Arrow arrays (as :func:`~tcse_sumo.rundir.check_column` returns them) give the digest of
+    their numpy values: strings are joined in Arrow (UTF-8, no Python objects), numbers hashed
+    as their int64 / float64 bytes.
+    """
     h = hashlib.sha256()
     for name in sorted(arrays):
-        a = np.asarray(arrays[name])
         h.update(name.encode())
+        a = arrays[name]
+        if isinstance(a, (pa.Array, pa.ChunkedArray)):
+            if pa.types.is_string(a.type) or pa.types.is_large_string(a.type):
+                h.update(_joined_utf8(a))
+            else:
+                h.update(np.ascontiguousarray(a.to_numpy()).tobytes())
+            continue
+        a = np.asarray(a)
         if a.dtype == object:
-            values = a.tolist()
-            try:
-                text = "\x00".join(values)  # all str (every column the contract has)
-            except TypeError:
-                text = "\x00".join(map(str, values))
-            h.update(text.encode())
+            h.update("\x00".join(map(str, a.tolist())).encode())
         else:
             h.update(np.ascontiguousarray(a).tobytes())
     return h.hexdigest()
 
 
-def tables_identity(info: RunInfo, measurements: Mapping[str, np.ndarray],
-                    odometry: Mapping[str, np.ndarray]) -> str:
-    """The run identity of the contract keys and tables (columns in file row order)."""
+def _joined_utf8(strings: pa.Array | pa.ChunkedArray) -> bytes:
+    """The UTF-8 bytes of ``"\\x00".join(strings)`` (no missing values), joined by Arrow."""
+    if isinstance(strings, pa.ChunkedArray):
+        strings = strings.combine_chunks()
+    if len(strings) == 0:
+        return b""
+    offsets = pa.array([0, len(strings)], type=pa.int32())
+    joined = pc.binary_join(pa.ListArray.from_arrays(offsets, strings), "\x00")
+    return joined[0].as_buffer().to_pybytes()
+
+
+def tables_identity(info: RunInfo, measurements: Mapping[str, np.ndarray | pa.Array],
+                    odometry: Mapping[str, np.ndarray | pa.Array]) -> str:
+    """The run identity of the contract keys and tables (columns in file row order; numpy or
+    validated Arrow columns, the same digest either way)."""
     arrays = {f"measurements.{k}": v for k, v in measurements.items()}
     arrays.update({f"odometry.{k}": v for k, v in odometry.items()})
     arrays["scenario.toml"] = np.array([json.dumps(info.to_toml_dict(), sort_keys=True)],
@@ -63,7 +84,7 @@ def run_identity(run_dir: str | Path) -> str:
     """The identity of a run directory (reads its contract tables; see :func:`tables_identity`)."""
     from .run import read_contract
 
-    info, meas, odo, _, _ = read_contract(Path(run_dir))
+    info, meas, odo, _, _ = read_contract(Path(run_dir), as_arrow=True)
     return tables_identity(info, meas, odo)
 
 

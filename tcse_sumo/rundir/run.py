@@ -267,12 +267,13 @@ def _check_steps(table: Mapping[str, np.ndarray], path: Path, slot_s: float) -> 
                 f"time_s {float(table['time_s'][i])!r} != step * slot_s = {int(step[i])} * {slot_s}", i))
 
 
-def read_contract(run_dir: Path) -> tuple[RunInfo, dict[str, np.ndarray],
-                                          dict[str, np.ndarray], Path, Path]:
+def read_contract(run_dir: Path, as_arrow: bool = False
+                  ) -> tuple[RunInfo, dict[str, np.ndarray], dict[str, np.ndarray], Path, Path]:
     """``scenario.toml``, ``measurements.*`` (with ``base_station`` when the file has it)
     and ``odometry.*`` as read, in file row order: (info, measurements, odometry,
     measurements path, odometry path). What :func:`load_run` validates further and what the
-    run identity (:func:`~tcse_sumo.rundir.identity.run_identity`) digests."""
+    run identity (:func:`~tcse_sumo.rundir.identity.run_identity`) digests; ``as_arrow``:
+    the validated columns as Arrow arrays (:func:`read_table`)."""
     info = read_run_info(run_dir)
     meas_path = resolve_table(run_dir / MEASUREMENTS_STEM)
     odo_path = resolve_table(run_dir / ODOMETRY_STEM)
@@ -282,8 +283,9 @@ def read_contract(run_dir: Path) -> tuple[RunInfo, dict[str, np.ndarray],
             f"{meas_path}: missing column {BASE_STATION_COLUMN!r}, required because "
             f"{run_dir / SCENARIO_FILE} lists {len(info.base_stations)} base stations "
             f"{list(info.station_ids)}")
-    meas = read_table(meas_path, MEASUREMENTS, (BASE_STATION_COLUMN,) if has_station else ())
-    odo = read_table(odo_path, ODOMETRY)
+    meas = read_table(meas_path, MEASUREMENTS, (BASE_STATION_COLUMN,) if has_station else (),
+                      as_arrow=as_arrow)
+    odo = read_table(odo_path, ODOMETRY, as_arrow=as_arrow)
     return info, meas, odo, meas_path, odo_path
 
 

@@ -300,7 +300,8 @@ def _locate_csv_error(path: Path, names: list[str], kinds: Mapping[str, str],
 
 
 def read_table(
-    path_stem: str | Path, schema: Mapping[str, str], extra: Sequence[str] = ()
+    path_stem: str | Path, schema: Mapping[str, str], extra: Sequence[str] = (),
+    as_arrow: bool = False,
 ) -> dict[str, np.ndarray]:
     """Read and validate one contract table.
 
@@ -312,6 +313,8 @@ def read_table(
     extra : extra (non-contract) columns to return as well; they must exist. Known extras
         (:data:`~tcse_sumo.rundir.EXTRA_COLUMN_KINDS`, e.g. ``path_id``) are validated,
         others are returned with their stored type (ints int64, floats float64, strings object)
+    as_arrow : the validated columns as the Arrow arrays :func:`check_column` returns (the
+        same values, without making Python strings); unknown extras as stored
 
     Returns
     -------
@@ -363,7 +366,10 @@ def read_table(
     for name, kind in kinds.items():
         col = table.column(name)
         if kind:
-            out[name] = column_values(check_column(col, kind, name, path), kind)
+            checked = check_column(col, kind, name, path)
+            out[name] = checked if as_arrow else column_values(checked, kind)
+        elif as_arrow:
+            out[name] = col
         else:
             typ = col.type
             if pa.types.is_string(typ) or pa.types.is_large_string(typ):
