@@ -41,6 +41,7 @@ from .measurements import MeasurementModel
 from .raytrace import KIND_NAMES, StationTracers, coverage_shares, receiver_counts
 from .rundir import (
     ESTIMATOR_FILE,
+    IdentityStream,
     INCOMPLETE_FILE,
     SIMULATION_FILE,
     MAP_HISTORY_FILE,
@@ -413,8 +414,10 @@ class _SimulationRun:
         write_surfaces_json(work, self.scene.surfaces.to_json())
 
         rows = config.output.flush_rows
+        # Parquet keeps the values exactly: the identity can be taken as they are written
+        stream = IdentityStream() if self.fmt == "parquet" else None
         tables = RunTablesWriter(work, self.fmt, flush_rows=rows,
-                                 several_stations=len(info.base_stations) > 1)
+                                 several_stations=len(info.base_stations) > 1, identity=stream)
         sink = None
         if self.method is not None:
             estimator = make_estimator(self.method, info, self.est_rng,
@@ -480,11 +483,18 @@ class _SimulationRun:
             t = time.perf_counter()
             tables.close()
             timer.add("io", t)
+            if not complete and stream is not None:
+                stream.close()
             if sink is not None:
                 t = time.perf_counter()
                 sink.close(complete)
                 timer.add("estimator", t)
-        identity = run_identity(work)
+        try:
+            identity = (run_identity(work) if stream is None
+                        else stream.digest(read_run_info(work)))
+        finally:
+            if stream is not None:
+                stream.close()
         if sink is not None:
             sink.record_identity(identity)
         result = SimulationResult(

@@ -318,9 +318,42 @@ def test_identity_from_arrow_equals_the_numpy_digest(multi_run, paper_run, hand_
     for run_dir in (multi_run[0], paper_run.run_dir, hand_run, csv_multi):
         info, meas, odo, _, _ = read_contract(Path(run_dir))
         assert run_identity(run_dir) == tables_identity(info, meas, odo)
+    # simulate takes the identity while writing (IdentityStream): the same digest
+    for run_dir in (multi_run[0], paper_run.run_dir):
+        recorded = json.loads((Path(run_dir) / "simulation.json").read_text())["run_identity"]
+        assert recorded == run_identity(run_dir)
     # the text of strings: empty ones, non-ASCII, one row, none
     import pyarrow as pa
 
     for values in (["a", "", "é", "x y"], ["only"], []):
         assert (array_digest({"c": pa.array(values, type=pa.string())})
                 == array_digest({"c": np.array(values, dtype=object)}))
+
+
+def test_identity_stream_batches_and_cleanup():
+    """Batches of any size (empty ones too) give the digest of the whole columns; close()
+    removes the spill files."""
+    import pyarrow as pa
+
+    from tcse_sumo.rundir import IdentityStream
+    from tcse_sumo.rundir.identity import tables_identity
+
+    info = RunInfo.from_toml_dict({"base_station": {"position": [0.0, 0.0, 10.0]},
+                                   "time": {"slot_s": 0.1}, "vehicles": {"antenna_height_m": 1.5}},
+                                  "test")
+    rng = np.random.default_rng(1)
+    steps = np.arange(7)
+    vehicles = np.array(["a", "bé", "", "c", "d", "e", "f"], dtype=object)
+    toa = rng.normal(size=7)
+    stream = IdentityStream()
+    for lo, hi in ((0, 3), (3, 3), (3, 7)):
+        stream.add("measurements", {"step": pa.array(steps[lo:hi]), "vehicle":
+                                    pa.array(vehicles[lo:hi].tolist(), type=pa.string()),
+                                    "toa_m": pa.array(toa[lo:hi])})
+        stream.add("odometry", {"vehicle": pa.array(vehicles[lo:hi].tolist(), type=pa.string())})
+    folder = stream._dir
+    expected = tables_identity(info, {"step": steps, "vehicle": vehicles, "toa_m": toa},
+                               {"vehicle": vehicles})
+    assert stream.digest(info) == expected
+    stream.close()
+    assert not folder.exists()

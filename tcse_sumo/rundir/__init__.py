@@ -35,6 +35,7 @@ from .outputs import (
 from .identity import (
     ESTIMATOR_FILE,
     SIMULATION_FILE,
+    IdentityStream,
     check_estimate_of,
     check_run_outputs,
     run_identity,
@@ -118,6 +119,7 @@ __all__ = [
     "ESTIMATOR_FILE",
     "SIMULATION_FILE",
     "run_identity",
+    "IdentityStream",
     "check_estimate_of",
     "check_run_outputs",
     "INCOMPLETE_FILE",

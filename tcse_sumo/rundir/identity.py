@@ -12,6 +12,7 @@ import json
 import logging
 from collections.abc import Mapping
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pyarrow as pa
@@ -21,7 +22,8 @@ from ..configtools import load_json
 from ..contract import RunInfo
 from ..errors import RunFormatError
 
-__all__ = ["array_digest", "tables_identity", "run_identity", "recorded_identity",
+__all__ = ["array_digest", "array_bytes", "IdentityStream", "tables_identity", "run_identity",
+           "recorded_identity",
            "check_estimate_of", "check_run_outputs", "ESTIMATOR_FILE", "SIMULATION_FILE"]
 
 log = logging.getLogger(__name__)
@@ -43,19 +45,21 @@ def array_digest(arrays: Mapping[str, np.ndarray | pa.Array | pa.ChunkedArray]) 
     h = hashlib.sha256()
     for name in sorted(arrays):
         h.update(name.encode())
-        a = arrays[name]
-        if isinstance(a, (pa.Array, pa.ChunkedArray)):
-            if pa.types.is_string(a.type) or pa.types.is_large_string(a.type):
-                h.update(_joined_utf8(a))
-            else:
-                h.update(np.ascontiguousarray(a.to_numpy()).tobytes())
-            continue
-        a = np.asarray(a)
-        if a.dtype == object:
-            h.update("\x00".join(map(str, a.tolist())).encode())
-        else:
-            h.update(np.ascontiguousarray(a).tobytes())
+        h.update(array_bytes(arrays[name]))
     return h.hexdigest()
+
+
+def array_bytes(a: np.ndarray | pa.Array | pa.ChunkedArray) -> bytes:
+    """What :func:`array_digest` hashes of one array: strings joined by NUL (UTF-8), numbers
+    as their bytes."""
+    if isinstance(a, (pa.Array, pa.ChunkedArray)):
+        if pa.types.is_string(a.type) or pa.types.is_large_string(a.type):
+            return _joined_utf8(a)
+        return np.ascontiguousarray(a.to_numpy()).tobytes()
+    a = np.asarray(a)
+    if a.dtype == object:
+        return "\x00".join(map(str, a.tolist())).encode()
+    return np.ascontiguousarray(a).tobytes()
 
 
 def _joined_utf8(strings: pa.Array | pa.ChunkedArray) -> bytes:
@@ -67,6 +71,68 @@ def _joined_utf8(strings: pa.Array | pa.ChunkedArray) -> bytes:
     offsets = pa.array([0, len(strings)], type=pa.int32())
     joined = pc.binary_join(pa.ListArray.from_arrays(offsets, strings), "\x00")
     return joined[0].as_buffer().to_pybytes()
+
+
+class IdentityStream:
+    """The run identity of contract tables while they are written, without reading them back.
+
+    :func:`array_digest` hashes each column whole, columns in name order, so the bytes of
+    every column are spilled to a temporary file as batches arrive and hashed in that order at
+    the end (:meth:`digest`): the same digest as :func:`run_identity` of the written files,
+    when they hold exactly the values given (Parquet does; CSV rounds floats to text).
+    """
+
+    def __init__(self) -> None:
+        import tempfile
+
+        self._dir = Path(tempfile.mkdtemp(prefix="tcse-identity-"))
+        self._files: dict[str, Any] = {}
+        self._text_started: dict[str, bool] = {}
+
+    def add(self, table: str, columns: Mapping[str, pa.Array | np.ndarray]) -> None:
+        """Append a batch of table ``table`` ("measurements" or "odometry"): column -> (R,)
+        values as written (validated)."""
+        for name, values in columns.items():
+            key = f"{table}.{name}"
+            fh = self._files.get(key)
+            if fh is None:
+                fh = self._files[key] = open(self._dir / f"{len(self._files)}.bin", "wb")
+            data = array_bytes(values)
+            text = (isinstance(values, (pa.Array, pa.ChunkedArray))
+                    and (pa.types.is_string(values.type) or pa.types.is_large_string(values.type))
+                    ) or (isinstance(values, np.ndarray) and values.dtype == object)
+            if text:
+                if not len(values):
+                    continue
+                if self._text_started.get(key):
+                    fh.write(b"\x00")  # the separator between the batches' strings
+                self._text_started[key] = True
+            fh.write(data)
+
+    def digest(self, info: RunInfo) -> str:
+        """The run identity of the batches added and the contract keys of ``info``."""
+        h = hashlib.sha256()
+        toml = json.dumps(info.to_toml_dict(), sort_keys=True).encode()
+        for fh in self._files.values():
+            fh.flush()
+        for name in sorted([*self._files, "scenario.toml"]):
+            h.update(name.encode())
+            if name == "scenario.toml":
+                h.update(toml)
+                continue
+            with open(self._files[name].name, "rb") as src:
+                while block := src.read(1 << 20):
+                    h.update(block)
+        return h.hexdigest()
+
+    def close(self) -> None:
+        """Remove the spill files."""
+        import shutil
+
+        for fh in self._files.values():
+            fh.close()
+        self._files = {}
+        shutil.rmtree(self._dir, ignore_errors=True)
 
 
 def tables_identity(info: RunInfo, measurements: Mapping[str, np.ndarray | pa.Array],

@@ -22,7 +22,7 @@ import tomli_w
 from ..configtools import load_json, load_toml, to_mapping
 from ..contract import PATH_KINDS, RunInfo, StepInput, build_step_input, readonly_array
 from ..errors import ConfigError, RunFormatError
-from .identity import tables_identity
+from .identity import IdentityStream, tables_identity
 from .jsonfields import entry_id, points
 from .outdir import check_complete
 from .schema import (
@@ -158,6 +158,8 @@ class RunTablesWriter:
     fmt : ``"parquet"`` or ``"csv"``
     several_stations : the run has more than one base station (every ``measurements`` and
         ``truth/paths`` batch must then carry a ``base_station`` column)
+    identity : given, it receives the contract columns of every ``measurements`` and
+        ``odometry`` batch (the run identity without reading the tables back; Parquet only)
 
     Examples
     --------
@@ -167,7 +169,8 @@ class RunTablesWriter:
     """
 
     def __init__(self, run_dir: str | Path, fmt: str = "parquet",
-                 flush_rows: int = 100_000, several_stations: bool = False) -> None:
+                 flush_rows: int = 100_000, several_stations: bool = False,
+                 identity: IdentityStream | None = None) -> None:
         run_dir = Path(run_dir)
         pid = {**({BASE_STATION_COLUMN: "str"} if several_stations else {}), "path_id": "int"}
         self.measurements = TableWriter(run_dir / MEASUREMENTS_STEM, MEASUREMENTS, fmt,
@@ -178,6 +181,12 @@ class RunTablesWriter:
                                           flush_rows=flush_rows)
         self.truth_paths = TableWriter(run_dir / TRUTH_PATHS_STEM, TRUTH_PATHS, fmt,
                                        extra_schema=pid, flush_rows=flush_rows)
+        if identity is not None:  # the contract columns of what read_contract will read
+            meas_cols = (*MEASUREMENTS, *((BASE_STATION_COLUMN,) if several_stations else ()))
+            self.measurements.on_batch = lambda cols: identity.add(
+                "measurements", {c: cols[c] for c in meas_cols})
+            self.odometry.on_batch = lambda cols: identity.add(
+                "odometry", {c: cols[c] for c in ODOMETRY})
 
     def append(self, records: Any) -> None:
         """Append one step; ``records`` has dict attributes ``measurements``, ``odometry``,

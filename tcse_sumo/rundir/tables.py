@@ -7,7 +7,7 @@ reading a column enforce the same rules with the same messages.
 from __future__ import annotations
 
 import csv
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -117,6 +117,8 @@ class TableWriter:
         self._flush_rows = int(flush_rows)
         self._closed = False
         self.n_rows = 0
+        #: called with every non-empty batch as written (column -> validated Arrow array)
+        self.on_batch: Callable[[dict[str, pa.Array]], None] | None = None
 
     # -- context manager ---------------------------------------------------------------------
     def __enter__(self) -> "TableWriter":
@@ -179,6 +181,8 @@ class TableWriter:
         n = len(arrays[0]) if arrays else 0
         if n == 0:
             return
+        if self.on_batch is not None:
+            self.on_batch(dict(zip(self._kinds, arrays)))
         self._buffer.append(pa.RecordBatch.from_arrays(arrays, schema=self.arrow_schema))
         self._buffered_rows += n
         self.n_rows += n
