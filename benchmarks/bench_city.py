@@ -19,7 +19,12 @@ vehicle-steps with 0, 1, 2, 3 and 4+ paths (all base stations) and per base stat
 On ``city`` also the tracer alone: construction of one order-2 tracer per base station and
 the time of one order-1 trace of 100 receivers (vehicle positions of the run).
 
-Targets (``targets``): city >= 20x real time on one core with peak RSS <= 2 GB; rooftop
+Every case runs twice in fresh processes with empty caches of their own: ``cold`` (the scene
+loaded, the tracers' pre-computation made, numba compiling the kernels: a first run) and then
+warm (everything from the on-disk caches, as every later run); the warm run's figures are the
+case's, the cold one's wall time and real-time factor are under ``cold``.
+
+Targets (``targets``, warm runs): city >= 20x real time on one core with peak RSS <= 2 GB; rooftop
 urban_grid >= 20x; one order-2 city tracer built in <= 3 s; 100 receivers at order 1 in <= 2 ms;
 city coverage >= 80% of vehicle-steps with >= 1 path and >= 50% with >= 3.
 """
@@ -34,7 +39,9 @@ import _common  # noqa: E402  (sets the thread variables before numpy is importe
 
 import argparse  # noqa: E402
 import json  # noqa: E402
+import os  # noqa: E402
 import resource  # noqa: E402
+import shutil  # noqa: E402
 import subprocess  # noqa: E402
 import tempfile  # noqa: E402
 import time  # noqa: E402
@@ -122,6 +129,12 @@ def child(name: str, seconds: float, pin: bool, with_tracer: bool) -> dict:
             "pinned_cpu": cpu, "seconds": seconds, "wall_s": wall, "cpu_s": cpu_s,
             "real_time_factor": seconds / wall, "real_time_factor_cpu": seconds / cpu_s,
             "ms_per_step": d["ms_per_step"],
+            # the wall time outside the stepping loop: start-up (scene, tracers, SUMO), the
+            # run identity, closing the files
+            "setup_s": wall - sum(d["stage_s"].values()),
+            # the loop alone (the real-time factor of a long run)
+            "steady_real_time_factor": 1e3 * d["simulated_s"] / max(d["steps"], 1)
+            / max(sum(d["ms_per_step"].values()), 1e-9),
             "sumo_share_of_wall": d["stage_s"]["sumo"] / wall,
             "vehicles": d["vehicles"], "vehicles_per_step": d["vehicle_steps"] / max(d["steps"], 1),
             "coverage": d["coverage"],
@@ -143,23 +156,43 @@ def main(argv=None) -> int:
     p.add_argument("--cases", nargs="+", default=list(CASES), choices=CASES)
     p.add_argument("--no-pin", action="store_true")
     p.add_argument("--child", help=argparse.SUPPRESS)
+    p.add_argument("--no-tracer", action="store_true", help=argparse.SUPPRESS)
     args = p.parse_args(argv)
     seconds = 20.0 if args.quick else args.seconds
     if args.child:
-        print(json.dumps(child(args.child, seconds, not args.no_pin, args.child == "city")))
+        print(json.dumps(child(args.child, seconds, not args.no_pin,
+                               args.child == "city" and not args.no_tracer)))
         return 0
     _common.setup_logging()
     results = {}
-    for name in args.cases:
-        log.info("case %s, %g s", name, seconds)
-        cmd = [sys.executable, __file__, "--child", name, "--seconds", str(seconds)]
-        if args.no_pin:
-            cmd.append("--no-pin")
-        done = subprocess.run(cmd, capture_output=True, text=True)
-        if done.returncode:
-            results[name] = {"error": done.stderr.strip().splitlines()[-1:]}
-            continue
-        results[name] = json.loads(done.stdout.strip().splitlines()[-1])
+    with tempfile.TemporaryDirectory(prefix="tcse-city-cache-") as cache:
+        # every case twice with its own empty caches: cold (the scene built, the tracers'
+        # pre-computation made, numba compiling the kernels) then warm (all from the caches,
+        # as every later run of the same scenario)
+        env = {**os.environ, "TCSE_SUMO_CACHE_DIR": str(Path(cache) / "tcse"),
+               "NUMBA_CACHE_DIR": str(Path(cache) / "numba")}
+        for name in args.cases:
+            runs = []
+            for phase in ("cold", "warm"):
+                log.info("case %s, %g s, %s caches", name, seconds, phase)
+                cmd = [sys.executable, __file__, "--child", name, "--seconds", str(seconds)]
+                if args.no_pin:
+                    cmd.append("--no-pin")
+                if phase == "cold":
+                    cmd.append("--no-tracer")
+                done = subprocess.run(cmd, capture_output=True, text=True, env=env)
+                if done.returncode:
+                    runs.append({"error": done.stderr.strip().splitlines()[-1:]})
+                    break
+                runs.append(json.loads(done.stdout.strip().splitlines()[-1]))
+            if "error" in runs[-1]:
+                results[name] = runs[-1]
+                continue
+            cold, warm = runs
+            results[name] = {**warm, "cold": {k: cold[k] for k in (
+                "wall_s", "cpu_s", "real_time_factor", "real_time_factor_cpu", "setup_s")}}
+            shutil.rmtree(Path(cache) / "tcse", ignore_errors=True)
+            shutil.rmtree(Path(cache) / "numba", ignore_errors=True)
     city = results.get("city", {})
     roof = results.get("urban_grid_rooftop", {})
     tracer = city.get("tracer", {})

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 
 __all__ = ["affinity_propagation"]
@@ -36,39 +37,71 @@ def affinity_propagation(
     np.fill_diagonal(s, preference)
     # a tiny deterministic tie-breaker keeps degenerate (equal-distance) cases from oscillating
     s = s + 1e-12 * np.abs(s).max() * np.arange(k)[None, :] / k
-    r = np.zeros((k, k))
-    a = np.zeros((k, k))
-    rows = np.arange(k)
-    last = None
-    stable = 0
-    for _ in range(max_iter):
-        # responsibilities: r(i,k) = s(i,k) - max_{k' != k} (a(i,k') + s(i,k'))
-        as_ = a + s
-        first = np.argmax(as_, axis=1)
-        max1 = as_[rows, first]
-        as_[rows, first] = -np.inf
-        max2 = np.max(as_, axis=1)
-        r_new = s - max1[:, None]
-        r_new[rows, first] = s[rows, first] - max2
-        r = damping * r + (1 - damping) * r_new
-        # availabilities: a(i,k) = min(0, r(k,k) + sum_{i' not in {i,k}} max(0, r(i',k)))
-        rp = np.maximum(r, 0)
-        rp[rows, rows] = r[rows, rows]
-        col = rp.sum(axis=0)
-        a_new = col[None, :] - rp
-        diag = a_new[rows, rows].copy()
-        a_new = np.minimum(a_new, 0)
-        a_new[rows, rows] = diag
-        a = damping * a + (1 - damping) * a_new
-        exemplars = np.flatnonzero(np.diag(a + r) > 0)
-        key = tuple(exemplars.tolist())
-        stable = stable + 1 if key == last else 0
-        last = key
-        if stable >= convergence_iter and exemplars.size:
-            break
+    a, r = _iterate(s, float(damping), int(max_iter), int(convergence_iter))
     exemplars = np.flatnonzero(np.diag(a + r) > 0)
     if exemplars.size == 0:
         return np.full(k, int(np.argmax(np.diag(a + r))), dtype=np.int64)
     labels = exemplars[np.argmax(s[:, exemplars], axis=1)]
     labels[exemplars] = exemplars
     return labels.astype(np.int64)
+
+
+@numba.njit(cache=True, nogil=True)
+def _iterate(s: np.ndarray, damping: float, max_iter: int, convergence_iter: int):
+    """The message passing of :func:`affinity_propagation` on similarities ``s`` (K, K):
+    availabilities and responsibilities (K, K) at the end.
+
+    One compiled pass per message instead of numpy's dozen (K, K) temporaries per iteration;
+    the same operations in the same order (column sums accumulated row by row), so the same
+    messages bit for bit as the array form
+    (``tests/test_affinity.py`` checks the labels against it).
+    """
+    k = s.shape[0]
+    r = np.zeros((k, k))
+    a = np.zeros((k, k))
+    keep = 1.0 - damping
+    last = np.full(k, False)
+    stable = 0
+    col = np.empty(k)
+    for it in range(max_iter):
+        # responsibilities: r(i,k) = s(i,k) - max_{k' != k} (a(i,k') + s(i,k'))
+        for i in range(k):
+            # the largest (its first index) and the largest of the others, in one pass
+            first = 0
+            max1 = a[i, 0] + s[i, 0]
+            max2 = -np.inf
+            for j in range(1, k):
+                v = a[i, j] + s[i, j]
+                if v > max1:
+                    max2 = max1
+                    max1 = v
+                    first = j
+                elif v > max2:
+                    max2 = v
+            for j in range(k):
+                r_new = s[i, j] - (max2 if j == first else max1)
+                r[i, j] = damping * r[i, j] + keep * r_new
+        # availabilities: a(i,k) = min(0, r(k,k) + sum_{i' not in {i,k}} max(0, r(i',k)))
+        for j in range(k):
+            col[j] = 0.0
+        for i in range(k):
+            for j in range(k):
+                rp = r[i, j] if i == j else max(r[i, j], 0.0)
+                col[j] = col[j] + rp if i else rp
+        for i in range(k):
+            for j in range(k):
+                rp = r[i, j] if i == j else max(r[i, j], 0.0)
+                a_new = col[j] - rp
+                if i != j:
+                    a_new = min(a_new, 0.0)
+                a[i, j] = damping * a[i, j] + keep * a_new
+        exemplars = np.empty(k, dtype=np.bool_)
+        any_ex = False
+        for i in range(k):
+            exemplars[i] = a[i, i] + r[i, i] > 0
+            any_ex = any_ex or exemplars[i]
+        stable = stable + 1 if (it > 0 and np.array_equal(exemplars, last)) else 0
+        last = exemplars
+        if stable >= convergence_iter and any_ex:
+            break
+    return a, r

@@ -75,14 +75,26 @@ class RadioGeometry:
         Returns
         -------
         lin : x (B, L, 3) -> h (B, L, K, 3), H (B, L, K, 3, 3) wrt the state, and the innovation
-            covariance S = R + J_other P_other J_other^T (B, L, K, 3, 3)
+            covariance S = R + J_other P_other J_other^T (B, L, K, 3, 3); with
+            ``entries = (bi, ki)`` ((P,) int each), x (P, L, 3) holds the states of P (state,
+            measurement) pairs and only h (P, L, 3) is returned, element for element the same
+            as the full form's h[bi, :, ki] (no work on padded measurements)
         """
         h_ant = self.antenna_height_m
 
         def antenna(xyb):
             return np.concatenate([xyb[..., :2], np.full(xyb.shape[:-1] + (1,), h_ant)], axis=-1)
 
-        def lin(x, jacobian=True):
+        def lin(x, jacobian=True, entries=None):
+            if entries is not None:  # x (P, L, 3): the states of P (state, measurement) pairs
+                other = other_mean[entries]  # (P, 3)
+                if state == "vehicle":
+                    d, bias = other[:, None] - antenna(x), x[..., 2]
+                else:
+                    d, bias = x - antenna(other)[:, None], other[:, None, 2]
+                h, _ = predict_measurement(d, False)
+                h[..., 0] += bias
+                return h
             if state == "vehicle":
                 d, bias = other_mean[:, None] - antenna(x)[:, :, None, :], x[:, :, None, 2]
             else:
@@ -186,10 +198,14 @@ def proposal_update(mean: np.ndarray, cov: np.ndarray, z: np.ndarray, mask: np.n
     # likelihood of every particle; the innovation covariance of the linearisation point
     # serves all particles of a state
     if particle_loglik is None:
-        h, _, _ = lin(x, jacobian=False)  # (B, N, K, 3)
-        zz = z[:, None]
-        ll = -0.5 * quad_form_sym(zz[..., 0] - h[..., 0], wrap_small(zz[..., 1] - h[..., 1]),
-                                  zz[..., 2] - h[..., 2], s_inv[:, None])
+        # only the real (state, measurement) pairs, not the padding: the same values
+        bi, ki = np.nonzero(mask)
+        h = lin(x[bi], jacobian=False, entries=(bi, ki))  # (P, N, 3)
+        zz = z[bi, ki][:, None]  # (P, 1, 3)
+        ll = np.zeros(x.shape[:2] + (mask.shape[1],))
+        ll[bi, :, ki] = -0.5 * quad_form_sym(zz[..., 0] - h[..., 0],
+                                             wrap_small(zz[..., 1] - h[..., 1]),
+                                             zz[..., 2] - h[..., 2], s_inv[bi, ki][:, None])
     else:
         ll = evidence_weight * particle_loglik(x)
     ll = np.sum(np.where(mask[:, None, :], ll, 0.0), axis=-1)
