@@ -352,6 +352,11 @@ def test_identity_stream_batches_and_cleanup():
                                     "toa_m": pa.array(toa[lo:hi])})
         stream.add("odometry", {"vehicle": pa.array(vehicles[lo:hi].tolist(), type=pa.string())})
     folder = stream._dir
+    empty = IdentityStream()  # declared columns, no rows: the digest of empty columns
+    empty.declare("measurements", ["step", "vehicle"])
+    assert empty.digest(info) == tables_identity(
+        info, {"step": np.zeros(0, np.int64), "vehicle": np.zeros(0, object)}, {})
+    empty.close()
     expected = tables_identity(info, {"step": steps, "vehicle": vehicles, "toa_m": toa},
                                {"vehicle": vehicles})
     assert stream.digest(info) == expected

@@ -89,14 +89,24 @@ class IdentityStream:
         self._files: dict[str, Any] = {}
         self._text_started: dict[str, bool] = {}
 
+    def declare(self, table: str, names) -> None:
+        """The columns ``names`` of ``table`` are in the identity even if no row comes (an
+        empty table is read back with its columns)."""
+        for name in names:
+            self._file(f"{table}.{name}")
+
+    def _file(self, key: str):
+        fh = self._files.get(key)
+        if fh is None:
+            fh = self._files[key] = open(self._dir / f"{len(self._files)}.bin", "wb")
+        return fh
+
     def add(self, table: str, columns: Mapping[str, pa.Array | np.ndarray]) -> None:
         """Append a batch of table ``table`` ("measurements" or "odometry"): column -> (R,)
         values as written (validated)."""
         for name, values in columns.items():
             key = f"{table}.{name}"
-            fh = self._files.get(key)
-            if fh is None:
-                fh = self._files[key] = open(self._dir / f"{len(self._files)}.bin", "wb")
+            fh = self._file(key)
             data = array_bytes(values)
             text = (isinstance(values, (pa.Array, pa.ChunkedArray))
                     and (pa.types.is_string(values.type) or pa.types.is_large_string(values.type))

@@ -183,6 +183,8 @@ class RunTablesWriter:
                                        extra_schema=pid, flush_rows=flush_rows)
         if identity is not None:  # the contract columns of what read_contract will read
             meas_cols = (*MEASUREMENTS, *((BASE_STATION_COLUMN,) if several_stations else ()))
+            identity.declare("measurements", meas_cols)
+            identity.declare("odometry", ODOMETRY)
             self.measurements.on_batch = lambda cols: identity.add(
                 "measurements", {c: cols[c] for c in meas_cols})
             self.odometry.on_batch = lambda cols: identity.add(
