@@ -91,6 +91,7 @@ NON_DEFAULT = {
     "feedback.edge_softness_m": 1.0,
     "feedback.reflective_floor": 0.9,
     "feedback.sampling_strategy": False,
+    "feedback.sampling_method": "importance",
     "feedback.crossover_alpha": 0.5,
     "feedback.mutation_probability": 0.5,
     "feedback.image_points": False,

@@ -31,7 +31,18 @@ class FeedbackConfig:
     edge_softness_m : soft edges for p_R (0: the 0/1 ray-crossing test of eq. 33) [m]
     reflective_floor : lower bound on p_R
     sampling_strategy : steer mapped CVTs' particles by their reflectors (eqs. 23-24)
-    crossover_alpha, mutation_probability : alpha_C and p_M of eq. (24) (Table I)
+    sampling_method : ``"paper"`` eqs. (23)-(24) as written, with the reflector spread
+        ``mapping.reflector_sigma_m``: the low-weighted particles take the high-weighted ones'
+        mean weight and move by ``1 - crossover_alpha`` towards a partner;
+        ``"importance"`` a consistent importance step: the reflector's image point R_l is a
+        message N(R_l, v_l I) on the CVT with v_l R_l's own variance (as in the adaptive
+        fusion: max(image_point_std_m^2, the ``image_point_variance`` evidence)), held in the
+        particles' weights exactly once (each step divides out the message applied before,
+        decayed by the CVT's random walk, and multiplies in the current one), followed by
+        resampling where the effective sample size falls below
+        ``resampling.ess_threshold`` (the crossover onto high-weighted partners and the
+        kernel jitter as the mutation)
+    crossover_alpha, mutation_probability : alpha_C and p_M of eq. (24) (Table I; ``"paper"``)
     image_points : vehicles use a reliable reflector's image point R_l (eq. 4) for its CVT
     image_point_fusion : ``"adaptive"`` fuses R_l with the CVT's particle moments as two
         independent estimates (product of Gaussians), R_l with the per-axis variance
@@ -56,6 +67,7 @@ class FeedbackConfig:
     edge_softness_m: float = 0.0
     reflective_floor: float = 0.0
     sampling_strategy: bool = True
+    sampling_method: Literal["paper", "importance"] = "paper"
     crossover_alpha: float = 0.95
     mutation_probability: float = 0.05
     image_points: bool = True
@@ -69,6 +81,7 @@ class FeedbackConfig:
         check_probability(self, "reflective_floor", "crossover_alpha", "mutation_probability")
         check_choice(self, "image_point_fusion", ("adaptive", "replace"))
         check_choice(self, "image_point_variance", ("misfit", "innovation"))
+        check_choice(self, "sampling_method", ("paper", "importance"))
         check_positive(self, "image_point_std_m")
         if not 0.0 < self.image_point_misfit_rate <= 1.0:
             raise ConfigError("image_point_misfit_rate must be in (0, 1], got "

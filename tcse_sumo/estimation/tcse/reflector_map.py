@@ -21,7 +21,7 @@ from ..gaussian import fuse_isotropic
 from ..particles import weighted_mean
 from .config import TcseConfig
 from .reflectors import Reflector, image_points, learn_many, reflecting_elements, reflective_probabilities
-from .sampling import steer_particles
+from .sampling import image_message_increment, reweight_resample, steer_particles
 
 __all__ = ["MapView", "ReflectorMap", "toa_innovation_excess"]
 
@@ -94,6 +94,9 @@ class ReflectorMap:
         self._version = 0  # bumped whenever reflectors, their planes, edges or rho change
         self._view: tuple | None = None  # ((version, CVT ids as bytes), MapView)
         self._moments: tuple | None = None  # (key, the VT view's means and covariances)
+        # sampling_method = "importance": the image-point message each CVT's particles hold,
+        # CVT id -> (reflector, R_l (3,), precision, step applied)
+        self.messages: dict[int, tuple[int, np.ndarray, float, int]] = {}
 
     # -- views -------------------------------------------------------------------------------
 
@@ -212,7 +215,10 @@ class ReflectorMap:
                 r.estimate_edge()  # eqs. (31)-(32)
             self._changed()
         if cfg.feedback.sampling_strategy:
-            self._steer(cvts, np.unique(target[cv]))
+            if cfg.feedback.sampling_method == "importance":
+                self._importance(filt, np.unique(target[cv]), prediction.step)
+            else:
+                self._steer(cvts, np.unique(target[cv]))
 
     def _track_misfit(self, cvts: CvtMap, rows: np.ndarray) -> None:
         """m_l <- (1 - a) m_l + a |R_l - mean of CVT row|^2 for the CVT rows (K,) associated
@@ -416,6 +422,64 @@ class ReflectorMap:
             cvts.x[rows], cvts.logw[rows], view.images[rows], self.config.mapping.reflector_sigma_m,
             fb.crossover_alpha, fb.mutation_probability, self.rng)
         cvts.refresh(rows)
+
+    def image_variance(self, refl: np.ndarray) -> np.ndarray:
+        """(K,) R_l's per-axis variance [m^2] for reflectors ``refl`` (K,): max(image_point_std_m^2,
+        the ``image_point_variance`` evidence); inf while there is no evidence yet."""
+        fb = self.config.feedback
+        if fb.image_point_variance == "innovation":
+            q = np.array([self.reflectors[l].innovation_m2 for l in refl.tolist()])
+        else:
+            q = np.array([self.reflectors[l].misfit_m2 for l in refl.tolist()]) / 3
+        return np.maximum(fb.image_point_std_m**2, np.nan_to_num(q, nan=np.inf))
+
+    def _importance(self, filt, cvt_rows: np.ndarray, step: int) -> None:
+        """The sampling strategy as a consistent importance step (``sampling_method =
+        "importance"``): on the CVT rows observed at this step, replace the image-point message
+        their particles hold (decayed by the random walk since it was applied) by the current
+        one, N(R_l, v_l I) with v_l R_l's own variance (eq. 23), and resample the degenerate
+        ones (eq. 24). A CVT whose reflector is no longer reliable, or another, has its old
+        message divided out."""
+        cvts, cfg = filt.cvts, self.config
+        alive = set(cvts.ids.tolist())
+        self.messages = {c: m for c, m in self.messages.items() if c in alive}
+        if cvt_rows.size == 0:
+            return
+        view = self.view(cvts)
+        ids = cvts.ids[cvt_rows]
+        held = np.array([c in self.messages for c in ids.tolist()], dtype=bool)
+        rel = view.reliable[cvt_rows]
+        rows = cvt_rows[rel | held]
+        if rows.size == 0:
+            return
+        k = rows.size
+        images, prec = np.zeros((k, 3)), np.zeros(k)
+        old_images, old_prec = np.zeros((k, 3)), np.zeros(k)
+        q2 = cfg.update.cvt_process_std_m**2
+        j = np.flatnonzero(view.reliable[rows])
+        if j.size:
+            images[j] = view.images[rows[j]]
+            prec[j] = 1.0 / self.image_variance(view.reflector[rows[j]])
+        for i, c in enumerate(cvts.ids[rows].tolist()):
+            m = self.messages.get(c)
+            if m is not None:  # the random walk forgets the message as it forgets the rest
+                old_images[i] = m[1]
+                old_prec[i] = 1.0 / (1.0 / m[2] + q2 * max(step - m[3], 0))
+        # a message can only be divided out of a belief that holds it: keep the cavity proper
+        cvt_prec = 3.0 / np.trace(cvts.cov[rows], axis1=1, axis2=2)
+        old_prec = np.minimum(old_prec, 0.9 * (cvt_prec + prec))
+        inc = image_message_increment(cvts.x[rows], images, prec, old_images, old_prec)
+        rs = cfg.resampling
+        cvts.x[rows], cvts.logw[rows] = reweight_resample(
+            cvts.x[rows], cvts.logw[rows], inc, rs.ess_threshold, rs.cvt_bandwidth,
+            rs.cvt_jitter_m, self.rng)
+        cvts.refresh(rows)
+        for i, c in enumerate(cvts.ids[rows].tolist()):
+            if prec[i] > 0:
+                self.messages[c] = (int(view.reflector[rows[i]]), images[i].copy(),
+                                    float(prec[i]), step)
+            else:
+                self.messages.pop(c, None)
 
     # -- output ------------------------------------------------------------------------------
 
