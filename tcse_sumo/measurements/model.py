@@ -375,7 +375,7 @@ class MeasurementModel:
         m_pid = np.concatenate([pid_of[det_idx], pid_of[p:]])
         m_bs = np.concatenate([path_bs[det_idx], fa_bs]).astype(np.int64)
         keys = rng.random(len(m_rx))
-        perm = np.lexsort((keys, row_step[m_rx]))
+        perm = _shuffle_within_steps(row_step[m_rx], keys)
         m_rx, m_toa, m_az, m_pol, m_pid, m_bs = (
             a[perm] for a in (m_rx, m_toa, m_az, m_pol, m_pid, m_bs))
         m_step = row_step[m_rx]
@@ -516,6 +516,23 @@ class ChunkRecords:
             truth_vehicles=cut(self.truth_vehicles, a, b),
             truth_paths=cut(self.truth_paths, e, g),
         )
+
+
+def _shuffle_within_steps(step: np.ndarray, keys: np.ndarray) -> np.ndarray:
+    """``np.lexsort((keys, step))``: rows by step, each step's rows by their random keys (ties
+    in input order), sorting each step's keys on their own (small sorts, ~3x faster).
+
+    step : (M,) int; keys : (M,) float. Returns the (M,) permutation.
+    """
+    by_step = np.argsort(step, kind="stable")
+    s = step[by_step]
+    starts = np.flatnonzero(np.r_[True, s[1:] != s[:-1]]) if len(s) else np.zeros(0, int)
+    ends = np.r_[starts[1:], len(s)]
+    out = np.empty(len(step), dtype=np.int64)
+    for a, b in zip(starts.tolist(), ends.tolist()):
+        rows = by_step[a:b]
+        out[a:b] = rows[np.argsort(keys[rows], kind="stable")]
+    return out
 
 
 def _reflect_polar(polar_rad: np.ndarray) -> np.ndarray:

@@ -918,10 +918,13 @@ class _Validation:
             return PathTable.empty()
         cfg = self.config
         m = {key: np.concatenate([q[key] for q in self.parts]) for key in self.parts[0]}
-        length = np.linalg.norm(m["vt"] - m["rx"], axis=-1)
+        # element-wise, so computed before the sort (only the table's columns are reordered)
+        arr_az, arr_pol, length = direction_angles(m["vt"] - m["rx"])
+        dep_az, dep_pol, _ = direction_angles(m["first"] - m["tx"])
+        gain = free_space_gain_db(length, cfg.carrier_hz) - m["loss"]
         keep = np.ones(length.size, dtype=bool)
         if cfg.min_gain_db is not None:
-            keep &= free_space_gain_db(length, cfg.carrier_hz) - m["loss"] >= cfg.min_gain_db
+            keep &= gain >= cfg.min_gain_db
         if cfg.max_length_m is not None:
             keep &= length <= cfg.max_length_m
         # one sort: by (receiver, transmitter, kind) as one integer key, then length
@@ -929,22 +932,19 @@ class _Validation:
         key = (m["rx_index"].astype(np.int64) * n_tx + m["tx_index"]) * len(KIND_CODES) + m["kind"]
         sel = np.flatnonzero(keep)
         order = sel[np.lexsort((length[sel], key[sel]))]
-        m = {name: value[order] for name, value in m.items()}
-        arr_az, arr_pol, length = direction_angles(m["vt"] - m["rx"])
-        dep_az, dep_pol, _ = direction_angles(m["first"] - m["tx"])
         return PathTable(
-            rx_index=m["rx_index"].astype(np.int64),
-            kind=m["kind"],
-            surfaces=m["surfaces"],
-            length_m=length,
-            vt=m["vt"],
-            points=m["points"],
-            arrival_azimuth_rad=arr_az,
-            arrival_polar_rad=arr_pol,
-            departure_azimuth_rad=dep_az,
-            departure_polar_rad=dep_pol,
-            gain_db=free_space_gain_db(length, cfg.carrier_hz) - m["loss"],
-            tx_index=m["tx_index"],
+            rx_index=m["rx_index"][order].astype(np.int64),
+            kind=m["kind"][order],
+            surfaces=m["surfaces"][order],
+            length_m=length[order],
+            vt=m["vt"][order],
+            points=m["points"][order],
+            arrival_azimuth_rad=arr_az[order],
+            arrival_polar_rad=arr_pol[order],
+            departure_azimuth_rad=dep_az[order],
+            departure_polar_rad=dep_pol[order],
+            gain_db=gain[order],
+            tx_index=m["tx_index"][order],
         )
 
 
