@@ -591,3 +591,22 @@ def test_surface_index_inside_matches_the_polygon_and_its_blocking():
         assert np.all(np.linalg.norm(tri - index.sphere_centre[s], axis=1)
                       <= index.sphere_radius[s] + 1e-9)
     assert len(index.inside(np.zeros((0, 3)), np.zeros(0, dtype=int))) == 0
+
+
+def test_mesh_facts_match_trimesh():
+    """The vectorised per-building facts of Scene: watertight as trimesh says, for closed,
+    open and box meshes side by side."""
+    import trimesh
+
+    from tcse_sumo.scene import Building, Scene
+
+    box = trimesh.creation.box(extents=(4.0, 3.0, 10.0))
+    open_box = trimesh.Trimesh(box.vertices, box.faces[:-2], process=False)  # a hole
+    cyl = trimesh.creation.cylinder(radius=2.0, height=5.0, sections=12)
+    meshes = [box, open_box, cyl]
+    for i, m in enumerate(meshes):
+        m.apply_translation([20.0 * i, 0.0, 5.0])
+    scene = Scene([Building(id=f"b{i}", mesh=m, source="t") for i, m in enumerate(meshes)])
+    np.testing.assert_array_equal(scene._watertight, [m.is_watertight for m in meshes])
+    assert scene._watertight.tolist() == [True, False, True]
+    assert scene.prism_base_z is None  # an open mesh is no prism

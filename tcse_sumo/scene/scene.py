@@ -105,12 +105,16 @@ class Scene:
             np.array([b.mesh.bounds for b in self.buildings]) if self.buildings
             else np.zeros((0, 2, 3))
         )
-        self._watertight = np.array([bool(b.mesh.is_watertight) for b in self.buildings],
-                                    dtype=bool)
+        watertight, prism, base = _mesh_facts(vertices, faces, [len(m.vertices) for m in meshes],
+                                              [len(m.faces) for m in meshes])
+        self._watertight = np.zeros(len(self.buildings), dtype=bool)
+        if meshes:
+            self._watertight[nonempty] = watertight
         self._surface_index: SurfaceIndex | None = None
         #: the highest base of the buildings when every one is a vertical prism (a footprint
         #: extruded between two heights, as every footprint loader makes them), else None
-        self.prism_base_z: float | None = _prism_base_z(self.buildings)
+        self.prism_base_z: float | None = (float(base.max()) if meshes and prism.all()
+                                           and watertight.all() else None)
         #: the scene cache's key of the inputs this scene was loaded from (None: not loaded
         #: through :func:`~tcse_sumo.scene.cache.load_scene_cached`); tracers key their own
         #: cached pre-computation on it
@@ -249,29 +253,53 @@ class Scene:
             )
 
 
-def _prism_base_z(buildings: Sequence[Building], tol: float = 1e-9) -> float | None:
-    """max over buildings of their lowest z if each is a vertical prism, else None.
+def _mesh_facts(vertices: np.ndarray, faces: np.ndarray, n_vertices: Sequence[int],
+                n_faces: Sequence[int], tol: float = 1e-9
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per mesh of a concatenation (vectorised over all of them): watertight, vertical prism,
+    lowest z.
 
-    A watertight mesh whose faces are all vertical or horizontal, with every vertex at its
-    lowest or highest z, is a footprint extruded between those heights (its cross-section is
-    the same at every height in between). None for an empty scene too.
+    Parameters
+    ----------
+    vertices : (V, 3) float [m]; faces : (F, 3) int, indices into ``vertices``, the meshes'
+        vertices and faces consecutive; n_vertices, n_faces : M ints, each mesh's counts
+
+    Returns
+    -------
+    watertight : (M,) bool, every edge shared by exactly two faces (trimesh's
+        ``is_watertight``); prism : (M,) bool, faces all vertical or horizontal and every
+        vertex at the mesh's lowest or highest z (a footprint extruded between two heights,
+        when watertight); base : (M,) float [m], the lowest z
     """
-    base = None
-    for b in buildings:
-        mesh = b.mesh
-        if not len(mesh.faces):
-            continue
-        if not mesh.is_watertight:
-            return None
-        z = np.asarray(mesh.vertices)[:, 2]
-        lo, hi = float(z.min()), float(z.max())
-        if not np.all((np.abs(z - lo) <= tol) | (np.abs(z - hi) <= tol)):
-            return None
-        nz = np.abs(np.asarray(mesh.face_normals)[:, 2])
-        if not np.all((nz <= tol) | (np.abs(nz - 1.0) <= tol)):
-            return None
-        base = lo if base is None else max(base, lo)
-    return base
+    m = len(n_faces)
+    if m == 0:
+        return np.zeros(0, bool), np.zeros(0, bool), np.zeros(0)
+    n_faces = np.asarray(n_faces, dtype=np.int64)
+    n_vertices = np.asarray(n_vertices, dtype=np.int64)
+    face_mesh = np.repeat(np.arange(m), n_faces)
+    # watertight: every (sorted) edge appears twice
+    edges = np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
+    key = edges[:, 0] * max(len(vertices), 1) + edges[:, 1]
+    _, inverse, counts = np.unique(key, return_inverse=True, return_counts=True)
+    face_ok = (counts[inverse] == 2).reshape(-1, 3).all(axis=1)
+    watertight = np.ones(m, dtype=bool)
+    np.logical_and.at(watertight, face_mesh, face_ok)
+    # prisms: vertical or horizontal faces, vertices at two heights
+    tri = vertices[faces]
+    normal = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    length = np.linalg.norm(normal, axis=1)
+    nz = np.abs(np.divide(normal[:, 2], length, out=np.zeros(len(length)), where=length > 0))
+    face_prism = (nz <= tol) | (np.abs(nz - 1.0) <= tol)
+    v_start = np.cumsum(n_vertices) - n_vertices
+    z = vertices[:, 2]
+    lo = np.minimum.reduceat(z, v_start)
+    hi = np.maximum.reduceat(z, v_start)
+    vertex_mesh = np.repeat(np.arange(m), n_vertices)
+    vertex_ok = ((np.abs(z - lo[vertex_mesh]) <= tol) | (np.abs(z - hi[vertex_mesh]) <= tol))
+    prism = np.ones(m, dtype=bool)
+    np.logical_and.at(prism, face_mesh, face_prism)
+    np.logical_and.at(prism, vertex_mesh, vertex_ok)
+    return watertight, prism, lo
 
 
 def load_scene(config: BuildingsConfig) -> Scene:
