@@ -99,6 +99,19 @@ class WakeupConfig:
         solution over the snapshots (with the mapped points' covariances) that may wake a
         vehicle up; a vaguer one waits (far from every point the range / clock-bias trade-off
         leaves the position along the road loose). inf: no limit
+    points : where the wake-up (and the relock check) believes each mapped CVT is:
+        ``"cvt"`` the CVT particles' moments; ``"view"`` the filter's VT view, the moments the
+        vehicles are updated with (tcse's image-point feedback: on generated streets the
+        steered CVT means are 0.3-2 m off their true VT while the view is within 0.05-0.17 m)
+    decoding : ``"first"``: the first snapshot with ``min_paths`` paths is decoded (Viterbi and
+        CWLS) and the later ones follow it; ``"window"``: every step's paths are kept (the
+        last ``window`` steps), ``min_paths`` counts the paths over them, and the hypotheses
+        of the snapshot with the most paths (Viterbi for three or more; every assignment for
+        one or two, started from the paths recast at the known antenna height) are each
+        followed through the whole window by the odometry and scored on all its paths; the
+        vehicle wakes up under ``margin``, ``max_rms`` and ``max_std_m`` as above (the std
+        is the inverse Fisher information of all the associated paths)
+    window : steps kept by the window decoding
     """
 
     min_paths: int = 4
@@ -111,8 +124,14 @@ class WakeupConfig:
     snapshots: int = 5
     margin: float = 0.0
     max_std_m: float = math.inf
+    points: Literal["cvt", "view"] = "cvt"
+    decoding: Literal["first", "window"] = "first"
+    window: int = 20
 
     def __post_init__(self) -> None:
+        check_choice(self, "points", ("cvt", "view"))
+        check_choice(self, "decoding", ("first", "window"))
+        check_min_int(self, 1, "window")
         check_min_int(self, 3, "min_paths", "min_points")
         check_min_int(self, 0, "min_observations")
         check_min_int(self, 1, "snapshots")

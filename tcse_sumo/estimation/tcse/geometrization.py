@@ -24,7 +24,8 @@ import numpy as np
 from ...errors import GeometryError
 from ..likelihood import NoiseModel
 
-__all__ = ["ViterbiResult", "WakeupResult", "viterbi_decode", "cwls_position", "ordered_triples"]
+__all__ = ["ViterbiResult", "WakeupResult", "viterbi_decode", "cwls_position", "ordered_triples",
+           "recast_states", "reflection_side", "horizontal_std"]
 
 
 @dataclass(frozen=True)
@@ -336,3 +337,73 @@ def cwls_position(
     ])
     r = a @ theta - q
     return WakeupResult(position, bias, float(r @ w @ r), it, float(np.sqrt(np.mean(res**2))))
+
+
+def recast_states(z: np.ndarray, points: np.ndarray, antenna_height_m: float,
+                  min_cos: float = 0.02) -> np.ndarray:
+    """(x, y, b) of the vehicle from each path alone, given the point it decoded to.
+
+    A path recast from its point R (eq. 2 inverted, r = R - kappa(d - b, theta, phi)) leaves
+    the range delta = d - b unknown; the known antenna height fixes it along the arrival
+    direction: delta = (R_z - h) / cos(phi). Then r = R - delta u(theta, phi) and b = d - delta.
+
+    Parameters
+    ----------
+    z : (..., 3) float, [toa_m, azimuth_world_rad, polar_rad]
+    points : (..., 3) float [m], the decoded point of each path (broadcast with z)
+    antenna_height_m : float [m]
+    min_cos : paths closer to horizontal than this (|cos phi| < min_cos) give no range
+
+    Returns
+    -------
+    (..., 3) float, [x, y, b]; NaN where the path gives no range or a negative one (a point
+    above the antenna seen from below, or the reverse: the path cannot come from it)
+    """
+    z = np.asarray(z, dtype=float)
+    points = np.asarray(points, dtype=float)
+    cos_phi = np.cos(z[..., 2])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        delta = (points[..., 2] - antenna_height_m) / cos_phi
+    bad = (np.abs(cos_phi) < min_cos) | ~(delta > 0)
+    u = _unit(z[..., 1], z[..., 2])
+    out = np.empty(np.broadcast_shapes(z.shape, points.shape))
+    out[..., :2] = points[..., :2] - delta[..., None] * u[..., :2]
+    out[..., 2] = z[..., 0] - delta
+    out[bad] = np.nan
+    return out
+
+
+def reflection_side(points: np.ndarray, station_xyz: np.ndarray, antenna: np.ndarray,
+                    tol_m: float = 0.0) -> np.ndarray:
+    """Whether an antenna can receive the path of a point at all (the image geometry of eq. 4).
+
+    A CVT of station s that is the image R of s in a reflecting plane (eq. 4) lies behind that
+    plane, the perpendicular bisector of s and R; its path reaches only antennas on s's side:
+    (a - (s + R) / 2) . (s - R) / |s - R| > -tol_m. The station itself (R = s) passes, and so
+    does the ground image for any antenna above ground.
+
+    Parameters
+    ----------
+    points : (..., 3) float [m], the points (images) R
+    station_xyz : (..., 3) float [m], the station s of each point (broadcast)
+    antenna : (..., 3) float [m], antenna positions (broadcast)
+    tol_m : slack [m] (the point's and the antenna's own uncertainty)
+
+    Returns
+    -------
+    (...,) bool
+    """
+    n = np.asarray(station_xyz, dtype=float) - np.asarray(points, dtype=float)
+    norm = np.linalg.norm(n, axis=-1)
+    mid = 0.5 * (np.asarray(station_xyz, dtype=float) + np.asarray(points, dtype=float))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        side = np.sum((np.asarray(antenna, dtype=float) - mid) * n, axis=-1) / norm
+    return (norm < 1e-6) | (side > -tol_m)
+
+
+def horizontal_std(cov: np.ndarray) -> np.ndarray:
+    """(...,) the largest horizontal std [m] of (..., 3, 3) covariances of (x, y, b): the
+    square root of the largest eigenvalue of the (x, y) block (closed form of a 2 x 2)."""
+    a, b, c = cov[..., 0, 0], cov[..., 0, 1], cov[..., 1, 1]
+    lam = 0.5 * (a + c) + np.sqrt(0.25 * (a - c) ** 2 + b * b)
+    return np.sqrt(np.maximum(lam, 0.0))

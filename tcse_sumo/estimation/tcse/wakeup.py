@@ -21,6 +21,7 @@ are combined by maximum likelihood (Gauss-Newton on eq. 8).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from itertools import permutations
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
@@ -28,10 +29,12 @@ from scipy.optimize import linear_sum_assignment
 from ...contract import OdometryStep, StepInput
 from ...errors import GeometryError
 from ..filter.kernels import gauss_newton
-from ..gaussian import predict_measurement, wrap_residual
+from ..gaussian import inv3, predict_measurement, vehicle_jacobian, wrap_residual
 from ..particles import weighted_mean_cov
 from .config import RelockConfig, WakeupConfig
-from .geometrization import WakeupResult, cwls_position, viterbi_decode
+from .geometrization import (
+    WakeupResult, cwls_position, horizontal_std, recast_states, reflection_side, viterbi_decode,
+)
 
 __all__ = ["Snapshot", "RadioFix", "MappedPoints", "Hypothesis", "RadioPositioner", "WakeupInitiator", "RelockCheck"]
 
@@ -46,6 +49,19 @@ OUTLIER_CHI2 = 25.0
 #: a newcomer whose wake-up is refused (``margin``, ``max_std_m``) keeps collecting snapshots,
 #: up to this many times ``snapshots`` (then the oldest is dropped)
 WINDOW_FACTOR = 4
+#: window decoding: chi^2 (3 degrees of freedom, 99.9%) within which a path of a later or
+#: earlier snapshot is associated with a point (innovation covariance with the hypothesis'
+#: own position covariance)
+GATE_CHI2 = 16.3
+#: window decoding: association / Gauss-Newton rounds per hypothesis
+ROUNDS = 2
+#: window decoding: hypotheses of a reference snapshot of one or two paths kept after
+#: their own fit (the best by chi^2)
+MAX_HYPOTHESES = 12
+#: window decoding: most steps a vague newcomer waits before its next attempt
+SKIP_MAX_STEPS = 10
+#: slack of the reflection-side test [m] (the point's and the position's uncertainty)
+SIDE_TOL_M = 1.0
 
 
 @dataclass
@@ -69,6 +85,15 @@ class Snapshot:
     point_cov: np.ndarray
     start: np.ndarray
     offset_m: np.ndarray
+    #: window decoding: (points key, [(assignment, start at the snapshot's time)]) of its
+    #: hypotheses as a reference, kept while the mapped points are the same
+    hypotheses: tuple | None = None
+
+    @classmethod
+    def raw(cls, z: np.ndarray, station: np.ndarray) -> "Snapshot":
+        """An undecoded snapshot (window decoding: the points are chosen per hypothesis)."""
+        p = len(z)
+        return cls(z, station, np.zeros((p, 3)), np.zeros((p, 3, 3)), np.zeros(3), np.zeros(2))
 
     def guess_now(self) -> np.ndarray:
         """(3,) the snapshot's solution carried to now by the odometry."""
@@ -110,14 +135,20 @@ class MappedPoints:
     points : (L, 3) float [m], the base stations first, then the CVTs
     cov : (L, 3, 3) float [m^2], their covariances (0 for the base stations)
     station : (L,) int, the base station of each point (a CVT is the image of one)
+    key : the stations and CVT ids of the points (equal keys: the same points, in order)
     """
 
     points: np.ndarray
     cov: np.ndarray
     station: np.ndarray
+    key: tuple = ()
 
     def __len__(self) -> int:
         return len(self.points)
+
+    def station_point(self, idx: np.ndarray) -> np.ndarray:
+        """(...,) bool, whether points ``idx`` are base stations (they come first)."""
+        return np.asarray(idx) < (len(self.key[0]) if self.key else 0)
 
     def allowed(self, station: np.ndarray) -> np.ndarray | None:
         """(P, L) bool, the points each path of base stations ``station`` (P,) may decode to
@@ -155,9 +186,13 @@ class Hypothesis:
     loglik : float, the truncated log-likelihood of all the snapshots' paths at ``est``
     est : (3,) float, the (x, y, b) now
     key : the points of every path of every snapshot (hypotheses with equal keys are one)
-    cwls_rms : float, the first snapshot's CWLS residual RMS (in measurement stds)
+    cwls_rms : float, the first snapshot's CWLS residual RMS (in measurement stds); with
+        the window decoding the residual RMS of all the associated paths at ``est``
     std_m : float [m], the largest position std of the maximum-likelihood solution and of
-        the solutions without each of its mapped points (with ``max_std_m`` set)
+        the solutions without each of its mapped points (with ``max_std_m`` set); with the
+        window decoding that of the solution alone (the rest: :meth:`RadioPositioner._loo_std`)
+    fit : window decoding: the associated paths, their shifted points, covariances and
+        point indices (for the leave-one-point-out std)
     """
 
     loglik: float
@@ -165,6 +200,7 @@ class Hypothesis:
     key: tuple
     cwls_rms: float
     std_m: float
+    fit: tuple = ()
 
 
 #: cost of an impossible (path, point) pair in the optimal one-to-one assignments (a path
@@ -185,6 +221,7 @@ class RadioPositioner:
         self.config = config
         self.bias_grid = np.arange(-4 * sigma_clock_m, 4 * sigma_clock_m + 1e-9,
                                    config.bias_step_m)
+        self.last_std = np.inf  # the best hypothesis' std of the last window decision [m]
 
     def _mapped(self, filt) -> np.ndarray:
         return np.flatnonzero(filt.cvts.n_obs >= self.config.min_observations)
@@ -198,10 +235,13 @@ class RadioPositioner:
         rows = self._mapped(filt)
         if len(heard) < len(geo.stations):
             rows = rows[np.isin(filt.cvts.station[rows], heard)]
+        mean, cvt_cov = ((filt.cvts.mean, filt.cvts.cov) if self.config.points == "cvt"
+                         else filt.vt_view(filt.cvts))
         cov = np.zeros((len(heard) + len(rows), 3, 3))
-        cov[len(heard):] = filt.cvts.cov[rows]
-        return MappedPoints(np.concatenate([geo.stations[heard], filt.cvts.mean[rows]]), cov,
-                            np.concatenate([heard, filt.cvts.station[rows]]))
+        cov[len(heard):] = cvt_cov[rows]
+        return MappedPoints(np.concatenate([geo.stations[heard], mean[rows]]), cov,
+                            np.concatenate([heard, filt.cvts.station[rows]]),
+                            (tuple(heard.tolist()), tuple(filt.cvts.ids[rows].tolist())))
 
     def mapped_points(self, filt) -> np.ndarray:
         """(L, 3): the base stations and the CVTs mature enough to decode against."""
@@ -379,6 +419,212 @@ class RadioPositioner:
             return None
         return best.est
 
+    # -- window decoding (``decoding = "window"``) -------------------------------------------
+
+    def _window(self, snaps: list[Snapshot]):
+        """The window's paths stacked: z (K, 3), station (K,), offset (K, 2) (odometry from
+        each path's time to now), snapshot index (K,)."""
+        z = np.concatenate([s.z for s in snaps])
+        station = np.concatenate([s.station for s in snaps])
+        offset = np.concatenate([np.broadcast_to(s.offset_m, (len(s.z), 2)) for s in snaps])
+        sid = np.concatenate([np.full(len(s.z), i) for i, s in enumerate(snaps)])
+        return z, station, offset, sid
+
+    def _fit(self, geo, est: np.ndarray, z: np.ndarray, pts: np.ndarray, cov: np.ndarray,
+             iterations: int) -> tuple[np.ndarray, np.ndarray]:
+        """Gauss-Newton on eq. (8) of (x, y, b) now over paths ``z`` (K, 3) to the points
+        ``pts`` (K, 3) (shifted to now), from ``est`` with a vague prior: mean and the
+        covariance (the inverse Fisher information of the paths)."""
+        lin = geo.vehicle_lin(pts[None], cov[None])
+        mean, post, _, _ = gauss_newton(est[None], np.eye(3)[None] * 1e4, z[None],
+                                        np.ones((1, len(z)), dtype=bool), lin, iterations)
+        return mean[0], post[0]
+
+    def _chi2(self, geo, mp: MappedPoints, z, station, offset, est, P):
+        """(K, L) chi^2 of every window path against every mapped point from (x, y, b)
+        ``est`` now with covariance ``P``: innovation covariance R + J_p C_p J_p^T + H P H^T
+        (eq. 8 with the point's and the state's uncertainty); :data:`IMPOSSIBLE` for a point
+        of another station or one whose reflection cannot reach the antenna
+        (:func:`~.geometrization.reflection_side`)."""
+        pts = mp.points[None] + np.concatenate([offset, np.zeros((len(z), 1))], axis=1)[:, None]
+        ant = np.array([est[0], est[1], geo.antenna_height_m])
+        hz, jac = predict_measurement(pts - ant)
+        hz[..., 0] += est[2]
+        hv = vehicle_jacobian(jac)
+        S = (geo.R + jac @ mp.cov[None] @ np.swapaxes(jac, -1, -2)
+             + hv @ P @ np.swapaxes(hv, -1, -2))
+        s_inv, _ = inv3(S)
+        r = wrap_residual(z[:, None, :] - hz)
+        chi2 = np.einsum("kli,klij,klj->kl", r, s_inv, r)
+        stn = geo.stations[mp.station]  # (L, 3) the station of each point
+        shift = pts - mp.points[None]
+        ok = (station[:, None] == mp.station[None]) & reflection_side(
+            pts, stn[None] + shift, ant, SIDE_TOL_M)
+        return np.where(ok, chi2, IMPOSSIBLE)
+
+    @staticmethod
+    def _assign(chi2: np.ndarray, sid: np.ndarray) -> np.ndarray:
+        """(K,) the point of each path (-1: none within :data:`GATE_CHI2`), one to one within
+        each snapshot (the nearest point, an optimal assignment where two paths want one)."""
+        idx = np.argmin(chi2, axis=1)
+        for i in np.unique(sid):
+            rows = np.flatnonzero(sid == i)
+            if len(rows) > 1 and len(np.unique(idx[rows])) < len(rows):
+                r, c = linear_sum_assignment(chi2[rows])
+                idx[rows] = -1
+                idx[rows[r]] = c
+        best = chi2[np.arange(len(idx)), np.maximum(idx, 0)]
+        return np.where((idx >= 0) & (best < GATE_CHI2), idx, -1)
+
+    def _reference_hypotheses(self, filt, mp: MappedPoints, z: np.ndarray, station: np.ndarray,
+                              offset: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
+        """(assignment (P,), start (x, y, b) now) hypotheses of the reference snapshot: the
+        Viterbi candidates with their CWLS (eqs. 35-51) for three paths or more; for one or
+        two, every one-to-one assignment to points of the paths' stations, started from the
+        paths recast with the known antenna height (:func:`~.geometrization.recast_states`),
+        fitted alone, the :data:`MAX_HYPOTHESES` best by chi^2 that the reflection geometry
+        allows."""
+        geo = filt.geometry
+        shift = np.r_[offset, 0.0]
+        out = []
+        if len(z) >= 3:
+            order = np.argsort(z[:, 0], kind="stable")
+            for a in self.candidates(filt, z, station, mp):
+                try:
+                    sol = cwls_position(z[order], mp.points[a[order]], geo.noise,
+                                        antenna_height_m=geo.antenna_height_m)
+                except GeometryError:
+                    continue
+                if np.isfinite(sol.residual_rms):
+                    out.append((a, np.array([sol.position[0], sol.position[1], sol.bias_m])
+                                + shift))
+            return out
+        allowed = mp.allowed(station)
+        allowed = np.ones((len(z), len(mp)), dtype=bool) if allowed is None else allowed
+        hyps = np.array([a for a in permutations(range(len(mp)), len(z))
+                         if allowed[np.arange(len(z)), list(a)].all()], dtype=np.int64)
+        if hyps.size == 0:
+            return out
+        rec = recast_states(z[None], mp.points[hyps], geo.antenna_height_m)  # (H, P, 3)
+        good = np.isfinite(rec[..., 0])
+        starts = np.where(good.all(axis=1)[:, None],
+                          np.sum(np.where(good[..., None], rec, 0.0), axis=1)
+                          / np.maximum(good.sum(axis=1), 1)[:, None], np.nan)  # (H, 3)
+        keep = np.all(np.isfinite(starts), axis=1)
+        hyps, starts = hyps[keep], starts[keep] + shift
+        if len(hyps) == 0:
+            return out
+        pts, cov = mp.points[hyps] + shift, mp.cov[hyps]
+        lin = geo.vehicle_lin(pts, cov)
+        n = len(hyps)
+        zz = np.broadcast_to(z, (n,) + z.shape)
+        mean, _, _, _ = gauss_newton(starts, np.eye(3)[None].repeat(n, 0) * 1e4, zz,
+                                     np.ones((n, len(z)), dtype=bool), lin, 5)
+        h, _, S = lin(mean[:, None])
+        r = wrap_residual(zz - h[:, 0])
+        s_inv, _ = inv3(S[:, 0])
+        chi2 = np.einsum("hki,hkij,hkj->h", r, s_inv, r)
+        ant = np.concatenate([mean[:, :2], np.full((n, 1), geo.antenna_height_m)], axis=1)
+        side = reflection_side(pts, geo.stations[mp.station[hyps]] + shift, ant[:, None],
+                               SIDE_TOL_M).all(axis=1)
+        chi2 = np.where(side & np.isfinite(chi2), chi2, np.inf)
+        for j in np.argsort(chi2, kind="stable")[:MAX_HYPOTHESES]:
+            if np.isfinite(chi2[j]):
+                out.append((hyps[j], mean[j]))
+        return out
+
+    def score_window(self, filt, snaps: list[Snapshot], mp: MappedPoints, ref: int,
+                     assignment: np.ndarray, start: np.ndarray) -> Hypothesis | None:
+        """One hypothesis of the window: the reference snapshot ``ref``'s paths on the points
+        ``assignment``, (x, y, b) now fitted to them from ``start``, then :data:`ROUNDS` times
+        every other path of the window associated from that solution (its covariance in the
+        gate) and the fit repeated over all associated paths; scored like :meth:`score` (the
+        truncated log-likelihood of every path of the window at the solution)."""
+        geo = filt.geometry
+        z, station, offset, sid = self._window(snaps)
+        pts_all = mp.points[None] + np.concatenate([offset, np.zeros((len(z), 1))],
+                                                   axis=1)[:, None]  # (K, L, 3)
+        rows = np.flatnonzero(sid == ref)
+        idx = np.full(len(z), -1)
+        idx[rows] = assignment
+        est, P = self._fit(geo, start, z[rows], pts_all[rows, assignment], mp.cov[assignment], 5)
+        for _ in range(ROUNDS):
+            chi2 = self._chi2(geo, mp, z, station, offset, est, P)
+            if np.any(chi2[rows, assignment] >= IMPOSSIBLE):
+                return None  # the reference's own reflections cannot reach the solution
+            chi2[rows] = IMPOSSIBLE
+            chi2[rows, assignment] = 0.0
+            idx = self._assign(chi2, sid)
+            use = np.flatnonzero(idx >= 0)
+            est, P = self._fit(geo, est, z[use], pts_all[use, idx[use]], mp.cov[idx[use]], 3)
+        if not np.all(np.isfinite(est)):
+            return None
+        use = np.flatnonzero(idx >= 0)
+        lin = geo.vehicle_lin(pts_all[use, idx[use]][None], mp.cov[idx[use]][None])
+        h, _, S = lin(est[None, None])
+        r = wrap_residual(z[use] - h[0, 0])
+        s_inv, _ = inv3(S[0, 0])
+        chi2 = np.einsum("ki,kij,kj->k", r, s_inv, r)
+        rms = float(np.sqrt(np.mean((r / np.sqrt(np.diag(geo.R))) ** 2)))
+        loglik = -0.5 * float(np.sum(np.minimum(chi2, OUTLIER_CHI2))
+                              + OUTLIER_CHI2 * (len(z) - len(use)))
+        cvt = np.where(mp.station_point(idx[use]), -1, idx[use])  # -1: a station (exact)
+        return Hypothesis(loglik, est, tuple(idx.tolist()), rms, float(horizontal_std(P)),
+                          (z[use], pts_all[use, idx[use]], mp.cov[idx[use]], cvt))
+
+    def _loo_std(self, filt, hyp: Hypothesis) -> float:
+        """The largest horizontal std of ``hyp``'s solution and of its solutions without each
+        one of its mapped CVTs' paths (the solution must not hinge on one learned point; the
+        base stations are known exactly)."""
+        z, pts, cov, used = hyp.fit
+        std = hyp.std_m
+        cvts = np.unique(used[used >= 0])
+        if len(cvts) == 0 or len(np.unique(used)) < 2:
+            return std
+        lin = filt.geometry.vehicle_lin(pts[None], cov[None])
+        for point in cvts:
+            keep = (used != point)[None]
+            _, post, _, _ = gauss_newton(hyp.est[None], np.eye(3)[None] * 1e4, z[None], keep,
+                                         lin, iterations=1)
+            std = max(std, float(horizontal_std(post[0])))
+        return std
+
+    def decide_window(self, filt, snaps: list[Snapshot]) -> np.ndarray | None:
+        """The wake-up estimate (x, y, b) now from the window of undecoded snapshots, or None
+        (wait). The reference is the snapshot with the most paths (the latest of those); its
+        hypotheses (:meth:`_reference_hypotheses`) are each scored on the whole window
+        (:meth:`score_window`); the best wakes the vehicle up only if it beats the best
+        *different* one by ``margin``, explains its associated paths within ``max_rms``
+        (normalised residual RMS) and its position std, also without any one mapped point,
+        is at most ``max_std_m``."""
+        cfg = self.config
+        mp = self.mapped(filt, np.concatenate([s.station for s in snaps]))
+        sizes = np.array([len(s.z) for s in snaps])
+        ref = int(len(snaps) - 1 - np.argmax(sizes[::-1]))
+        snap = snaps[ref]
+        shift = np.r_[snap.offset_m, 0.0]
+        if snap.hypotheses is None or snap.hypotheses[0] != mp.key:
+            hyps = self._reference_hypotheses(filt, mp, snap.z, snap.station, snap.offset_m)
+            snap.hypotheses = (mp.key, [(a, start - shift) for a, start in hyps])
+        scored: dict[tuple, Hypothesis] = {}
+        self.last_std = np.inf
+        for a, start in snap.hypotheses[1]:
+            hyp = self.score_window(filt, snaps, mp, ref, a, start + shift)
+            if hyp is not None and (hyp.key not in scored or hyp.loglik > scored[hyp.key].loglik):
+                scored[hyp.key] = hyp
+        if not scored:
+            return None
+        ranked = sorted(scored.values(), key=lambda h: -h.loglik)
+        best = ranked[0]
+        self.last_std = best.std_m
+        if len(ranked) > 1 and best.loglik - ranked[1].loglik < cfg.margin:
+            return None
+        if best.cwls_rms > cfg.max_rms or best.std_m > cfg.max_std_m:
+            return None
+        if np.isfinite(cfg.max_std_m) and self._loo_std(filt, best) > cfg.max_std_m:
+            return None
+        return best.est
+
     def explain(self, filt, snaps: list[Snapshot], est: np.ndarray) -> float:
         """The truncated log-likelihood (as :meth:`score`) of all the stored snapshots' paths
         at (x, y, b) ``est`` now, with no decoding and no refinement: each snapshot's paths
@@ -475,6 +721,7 @@ class WakeupInitiator:
     def __init__(self, positioner: RadioPositioner) -> None:
         self.positioner = positioner
         self.pending: dict[str, list[Snapshot]] = {}  # snapshots of vehicles waiting to wake
+        self.skip: dict[str, int] = {}  # window decoding: steps before the next attempt
 
     def initialise(self, inp: StepInput, filt) -> set[str]:
         pos, cfg = self.positioner, self.positioner.config
@@ -483,10 +730,13 @@ class WakeupInitiator:
         waiting = [i for i, v in enumerate(odo.vehicles.tolist()) if v not in known]
         # forget vehicles that left while waiting; carry the stored snapshots with the odometry
         self.pending = carry_snapshots(self.pending, odo, filt.info.slot_s)
+        self.skip = {v: k for v, k in self.skip.items() if v in self.pending}
         woken: set[str] = set()
         if not waiting or len(meas) == 0 or not pos.map_ready(filt):
             return woken
         world = inp.world_measurements()
+        if cfg.decoding == "window":
+            return self._initialise_window(inp, filt, waiting, world)
         for i in waiting:
             z, station = world.of_vehicle(i), world.stations_of(i)
             if len(z) < cfg.min_paths:
@@ -507,6 +757,46 @@ class WakeupInitiator:
             else:
                 start = snaps[0].guess_now()
                 est = pos.refine(filt, start, snaps) if cfg.refine else start
+            del self.pending[vid]
+            filt.bank.add([vid], pos.particles_around(est, filt.bank.n_particles, filt.rng)[None])
+            woken.add(vid)
+            filt.stats["wakeups"] += 1
+        return woken
+
+
+    def _initialise_window(self, inp: StepInput, filt, waiting: list[int], world) -> set[str]:
+        """Window decoding: every step's paths are kept (the last ``window`` steps with any),
+        and from ``snapshots`` of them and ``min_paths`` paths in all the vehicle wakes up
+        when :meth:`RadioPositioner.decide_window` finds a solution that is right (else it
+        waits)."""
+        pos, cfg = self.positioner, self.positioner.config
+        odo = inp.odometry
+        woken: set[str] = set()
+        for i in waiting:
+            z, station = world.of_vehicle(i), world.stations_of(i)
+            if len(z) == 0:
+                continue
+            vid = odo.vehicles[i]
+            snaps = self.pending.setdefault(vid, [])
+            snaps.append(Snapshot.raw(z, _stations(z, station)))
+            if len(snaps) > cfg.window:
+                snaps.pop(0)
+            if len(snaps) < cfg.snapshots or sum(len(s.z) for s in snaps) < cfg.min_paths:
+                continue
+            if self.skip.get(vid, 0) > 0:
+                self.skip[vid] -= 1
+                continue
+            filt.stats["wakeup_attempts"] += 1
+            est = pos.decide_window(filt, snaps)
+            if est is None:
+                filt.stats["wakeup_refusals"] += 1
+                # too vague: the information grows about linearly with the steps, so the std
+                # needs ~n ((std / max_std)^2 - 1) more; try again after half of them (<= 1 s)
+                ratio = pos.last_std / cfg.max_std_m
+                if np.isfinite(ratio) and ratio > 1:
+                    self.skip[vid] = int(min(len(snaps) * (ratio**2 - 1) / 2, SKIP_MAX_STEPS))
+                continue
+            self.skip.pop(vid, None)
             del self.pending[vid]
             filt.bank.add([vid], pos.particles_around(est, filt.bank.n_particles, filt.rng)[None])
             woken.add(vid)

@@ -1,0 +1,172 @@
+"""The window decoding of the wake-up (``[wakeup] decoding = "window"``): few paths per step,
+the geometry over the window decides, right or wait."""
+
+from __future__ import annotations
+
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+
+from tcse_sumo.contract import NoiseConfig, RunInfo
+from tcse_sumo.errors import ConfigError
+from tcse_sumo.estimation.filter.kernels import RadioGeometry
+from tcse_sumo.estimation.tcse.config import WakeupConfig
+from tcse_sumo.estimation.tcse.geometrization import (
+    horizontal_std, recast_states, reflection_side,
+)
+from tcse_sumo.estimation.tcse.wakeup import RadioPositioner, Snapshot
+
+HEIGHT = 1.5
+BS = np.array([0.0, 0.0, 8.0])
+
+
+def fake_filter(cvts: np.ndarray, view_shift: np.ndarray | None = None):
+    """What the positioner reads of a filter: the geometry, the mapped CVTs and the VT view
+    (the CVT means moved by ``view_shift``, to tell the two apart)."""
+    info = RunInfo(tuple(BS), 0.1, HEIGHT)
+    cvts = np.asarray(cvts, float)
+    cov = np.tile(np.eye(3) * 1e-4, (len(cvts), 1, 1))
+    view = cvts + (0.0 if view_shift is None else view_shift)
+    return SimpleNamespace(
+        geometry=RadioGeometry(info),
+        cvts=SimpleNamespace(mean=cvts, cov=cov, n_obs=np.full(len(cvts), 1000),
+                             station=np.zeros(len(cvts), dtype=np.int64),
+                             ids=np.array([f"cvt{i}" for i in range(len(cvts))], dtype=object)),
+        vt_view=lambda c: (view, cov))
+
+
+def measure(points: np.ndarray, rx: np.ndarray, bias: float) -> np.ndarray:
+    d = points - rx
+    rho = np.linalg.norm(d, axis=1)
+    return np.c_[rho + bias, np.arctan2(d[:, 1], d[:, 0]), np.arccos(d[:, 2] / rho)]
+
+
+def positioner(**kw) -> RadioPositioner:
+    kw = {"decoding": "window", "snapshots": 1, "min_paths": 3, "margin": 3.0, **kw}
+    return RadioPositioner(WakeupConfig(**kw), NoiseConfig().sigma_clock_m)
+
+
+def window(points_seen, rx0, move, bias, steps, rng=None, noise=None):
+    """Snapshots of a vehicle driving from ``rx0`` by ``move`` (2,) per step, measuring the
+    paths of ``points_seen`` (steps, P, 3) (noiseless without ``rng``); offsets to now."""
+    snaps = []
+    for k in range(steps):
+        here = rx0 + np.r_[move * k, 0.0]
+        z = measure(points_seen[k], here, bias)
+        if rng is not None:
+            z += rng.normal(0, 1, z.shape) * [noise.sigma_toa_m, noise.sigma_azimuth_rad,
+                                               noise.sigma_polar_rad]
+        snaps.append(Snapshot.raw(z, np.zeros(len(z), dtype=np.int64)))
+    for k, s in enumerate(snaps):
+        s.offset_m = move * (steps - 1 - k)
+    now = rx0 + np.r_[move * (steps - 1), 0.0]
+    return snaps, now
+
+
+def test_recast_states_inverts_eq2():
+    rx, bias = np.array([30.0, -2.0, HEIGHT]), 1.7
+    pts = np.array([BS, [0.0, 14.0, 8.0], [5.0, 0.0, -8.0]])
+    z = measure(pts, rx, bias)
+    out = recast_states(z, pts, HEIGHT)
+    np.testing.assert_allclose(out, np.tile([30.0, -2.0, bias], (3, 1)), atol=1e-9)
+    # a path from above cannot come from the ground image (negative range): NaN
+    assert np.isnan(recast_states(z[:1], pts[2:], HEIGHT)).all()
+
+
+def test_reflection_side_and_std():
+    img = np.array([0.0, -12.0, 8.0])  # BS mirrored in the facade y = -6
+    assert reflection_side(img, BS, [20.0, 2.0, HEIGHT])
+    assert not reflection_side(img, BS, [20.0, -9.0, HEIGHT])  # behind the facade
+    assert reflection_side(BS, BS, [20.0, -9.0, HEIGHT])  # the station itself
+    assert reflection_side(BS * [1, 1, -1], BS, [20.0, -9.0, HEIGHT])  # the ground image
+    assert horizontal_std(np.diag([4.0, 1.0, 9.0])) == pytest.approx(2.0)
+
+
+def test_options_are_validated():
+    with pytest.raises(ConfigError, match="decoding"):
+        WakeupConfig(decoding="every")
+    with pytest.raises(ConfigError, match="points"):
+        WakeupConfig(points="image")
+    with pytest.raises(ConfigError, match="window"):
+        WakeupConfig(window=0)
+
+
+@pytest.mark.parametrize("rx", [[-6.0, 2.0], [12.0, -1.5]])
+def test_los_and_one_reflection_wake_up(rx):
+    # two paths per step (LoS and one mapped reflection, absolute AoA through the heading)
+    # determine (x, y, b) in one step; a noiseless window wakes the vehicle up exactly
+    cvts = np.array([[0.0, 14.0, 8.0], [0.0, -12.0, 8.0], [40.0, 16.0, 8.0]])
+    filt = fake_filter(cvts)
+    seen = np.tile(np.array([BS, cvts[0]]), (5, 1, 1))
+    snaps, now = window(seen, np.r_[rx, HEIGHT], np.array([1.0, 0.0]), -2.4, 5)
+    pos = positioner(max_std_m=0.5)
+    est = pos.decide_window(filt, snaps)
+    assert est is not None
+    np.testing.assert_allclose(est, [now[0], now[1], -2.4], atol=1e-3)
+
+
+def test_los_and_ground_wake_up_near_the_station():
+    # LoS and the ground reflection: its virtual transmitter is the base station mirrored in
+    # the ground (known exactly); near the station the polar angles fix the range
+    ground = BS * [1.0, 1.0, -1.0]
+    filt = fake_filter(np.array([ground, [0.0, 14.0, 8.0], [0.0, -12.0, 8.0]]))
+    seen = np.tile(np.array([BS, ground]), (10, 1, 1))
+    rng = np.random.default_rng(5)
+    snaps, now = window(seen, np.array([-14.0, 1.5, HEIGHT]), np.array([1.0, 0.0]), 0.8, 10,
+                        rng, filt.geometry.noise)
+    est = positioner(max_std_m=0.5).decide_window(filt, snaps)
+    assert est is not None
+    assert np.hypot(*(est[:2] - now[:2])) < 0.5
+
+
+def test_symmetric_layout_waits():
+    # the base station and two facade images, and the same three points 30 m along the road
+    # (all on the vehicle's side of their planes): the paths from rx to the first triple are
+    # exactly those from rx + 30 m to the second, so the window cannot tell them apart
+    first = np.array([BS, [0.0, 14.0, 8.0], [0.0, -12.0, 8.0]])
+    shift = np.array([30.0, 0.0, 0.0])
+    filt = fake_filter(np.concatenate([first[1:], first + shift]))
+    seen = np.tile(first, (4, 1, 1))
+    snaps, _ = window(seen, np.array([-20.0, 2.0, HEIGHT]), np.array([0.0, 0.0]), 1.3, 4)
+    assert positioner(max_std_m=0.5).decide_window(filt, snaps) is None
+    # without the margin it wakes up (on one of the two)
+    assert positioner(margin=0.0).decide_window(filt, snaps) is not None
+
+
+def test_far_los_only_waits():
+    # LoS only, 100 m from the station, driving towards it: the bearing and the ToA
+    # differences leave the range loose; a strict std makes the vehicle wait
+    filt = fake_filter(np.array([[0.0, 14.0, 8.0], [0.0, -12.0, 8.0], [40.0, 16.0, 8.0]]))
+    seen = np.tile(BS[None], (10, 1, 1))
+    rng = np.random.default_rng(2)
+    snaps, _ = window(seen, np.array([-100.0, 1.5, HEIGHT]), np.array([1.0, 0.0]), 0.4, 10,
+                      rng, filt.geometry.noise)
+    pos = positioner(max_std_m=0.5)
+    assert pos.decide_window(filt, snaps) is None
+    assert pos.last_std > 0.5
+
+
+def test_view_points_are_used():
+    # points = "view" decodes against the filter's VT view, "cvt" against the CVT means
+    cvts = np.array([[0.0, 14.0, 8.0], [0.0, -12.0, 8.0], [40.0, 16.0, 8.0]])
+    shift = np.array([0.0, 0.4, 0.0])
+    filt = fake_filter(cvts, view_shift=shift)
+    view = positioner(points="view").mapped(filt)
+    cvt = positioner(points="cvt").mapped(filt)
+    np.testing.assert_allclose(view.points[1:], cvts + shift)
+    np.testing.assert_allclose(cvt.points[1:], cvts)
+
+
+def test_window_decision_is_deterministic():
+    cvts = np.array([[0.0, 14.0, 8.0], [0.0, -12.0, 8.0], [40.0, 16.0, 8.0]])
+    filt = fake_filter(cvts)
+    seen = np.tile(np.array([BS, cvts[1]]), (6, 1, 1))
+    out = []
+    for _ in range(2):
+        snaps, _ = window(seen, np.array([5.0, 1.0, HEIGHT]), np.array([1.0, 0.1]), 2.0, 6,
+                          np.random.default_rng(9), filt.geometry.noise)
+        pos = positioner(max_std_m=0.5)
+        est = pos.decide_window(filt, snaps)
+        out.append(pos.particles_around(est, 50, np.random.default_rng(4)))
+    np.testing.assert_array_equal(out[0], out[1])
