@@ -239,9 +239,11 @@ class RadioPositioner:
                          else filt.vt_view(filt.cvts))
         cov = np.zeros((len(heard) + len(rows), 3, 3))
         cov[len(heard):] = cvt_cov[rows]
+        ids = getattr(filt.cvts, "ids", None)
         return MappedPoints(np.concatenate([geo.stations[heard], mean[rows]]), cov,
                             np.concatenate([heard, filt.cvts.station[rows]]),
-                            (tuple(heard.tolist()), tuple(filt.cvts.ids[rows].tolist())))
+                            (tuple(heard.tolist()), tuple(rows.tolist())
+                             if ids is None else tuple(ids[rows].tolist())))
 
     def mapped_points(self, filt) -> np.ndarray:
         """(L, 3): the base stations and the CVTs mature enough to decode against."""
