@@ -58,6 +58,10 @@ ROUNDS = 2
 #: window decoding: hypotheses of a reference snapshot of one or two paths kept after
 #: their own fit (the best by chi^2)
 MAX_HYPOTHESES = 12
+#: window decoding: a reference snapshot's paths decoded (Viterbi and CWLS) at most, the
+#: shortest ones (the rest are associated by gating like the other snapshots' paths): the
+#: decoding costs O(L^3) per layer and candidate
+REF_PATHS = 4
 #: window decoding: most steps a vague newcomer waits before its next attempt
 SKIP_MAX_STEPS = 10
 #: slack of the reflection-side test [m] (the point's and the position's uncertainty)
@@ -481,7 +485,8 @@ class RadioPositioner:
     def _reference_hypotheses(self, filt, mp: MappedPoints, z: np.ndarray, station: np.ndarray,
                               offset: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
         """(assignment (P,), start (x, y, b) now) hypotheses of the reference snapshot: the
-        Viterbi candidates with their CWLS (eqs. 35-51) for three paths or more; for one or
+        Viterbi candidates with their CWLS (eqs. 35-51) for three paths or more (of the
+        :data:`REF_PATHS` shortest; the others' assignment -1, to be gated); for one or
         two, every one-to-one assignment to points of the paths' stations, started from the
         paths recast with the known antenna height (:func:`~.geometrization.recast_states`),
         fitted alone, the :data:`MAX_HYPOTHESES` best by chi^2 that the reflection geometry
@@ -489,6 +494,14 @@ class RadioPositioner:
         geo = filt.geometry
         shift = np.r_[offset, 0.0]
         out = []
+        if len(z) > REF_PATHS:  # the shortest paths decode; the rest follow by gating
+            sub = np.sort(np.argsort(z[:, 0], kind="stable")[:REF_PATHS])
+            out = []
+            for a, start in self._reference_hypotheses(filt, mp, z[sub], station[sub], offset):
+                full = np.full(len(z), -1, dtype=np.int64)
+                full[sub] = a
+                out.append((full, start))
+            return out
         if len(z) >= 3:
             order = np.argsort(z[:, 0], kind="stable")
             for a in self.candidates(filt, z, station, mp):
@@ -547,6 +560,7 @@ class RadioPositioner:
         pts_all = mp.points[None] + np.concatenate([offset, np.zeros((len(z), 1))],
                                                    axis=1)[:, None]  # (K, L, 3)
         rows = np.flatnonzero(sid == ref)
+        rows, assignment = rows[assignment >= 0], assignment[assignment >= 0]  # the decoded ones
         idx = np.full(len(z), -1)
         idx[rows] = assignment
         est, P = self._fit(geo, start, z[rows], pts_all[rows, assignment], mp.cov[assignment], 5)
@@ -554,7 +568,7 @@ class RadioPositioner:
             chi2 = self._chi2(geo, mp, z, station, offset, est, P)
             if np.any(chi2[rows, assignment] >= IMPOSSIBLE):
                 return None  # the reference's own reflections cannot reach the solution
-            chi2[rows] = IMPOSSIBLE
+            chi2[rows] = IMPOSSIBLE  # the decoded paths keep their points
             chi2[rows, assignment] = 0.0
             idx = self._assign(chi2, sid)
             use = np.flatnonzero(idx >= 0)
@@ -593,16 +607,17 @@ class RadioPositioner:
 
     def decide_window(self, filt, snaps: list[Snapshot]) -> np.ndarray | None:
         """The wake-up estimate (x, y, b) now from the window of undecoded snapshots, or None
-        (wait). The reference is the snapshot with the most paths (the latest of those); its
+        (wait). The reference is the snapshot with the most paths (the earliest of those, whose
+        hypotheses are kept while the mapped points are the same); its
         hypotheses (:meth:`_reference_hypotheses`) are each scored on the whole window
         (:meth:`score_window`); the best wakes the vehicle up only if it beats the best
         *different* one by ``margin``, explains its associated paths within ``max_rms``
-        (normalised residual RMS) and its position std, also without any one mapped point,
+        (normalised residual RMS) and its position std, also without any one mapped CVT,
         is at most ``max_std_m``."""
         cfg = self.config
         mp = self.mapped(filt, np.concatenate([s.station for s in snaps]))
         sizes = np.array([len(s.z) for s in snaps])
-        ref = int(len(snaps) - 1 - np.argmax(sizes[::-1]))
+        ref = int(np.argmax(sizes))  # the earliest of the largest: stable while it is kept
         snap = snaps[ref]
         shift = np.r_[snap.offset_m, 0.0]
         if snap.hypotheses is None or snap.hypotheses[0] != mp.key:
