@@ -14,7 +14,9 @@ the first ``--window-s`` after entry, it reports: whether the map was reliable, 
 in one step, whether LoS / ground / a mapped reflection was measured, and the Cramer-Rao
 bound of (x, y) at the end of the window from the measured paths with their *true* VTs and
 the odometry taken as exact (what the geometry determines at best; paths with a mapped
-point only, and all paths). ``--record`` keeps the recording for offline study.
+point only, and all paths); and, over the whole wait, the share whose bound from the mapped
+paths since entry reaches 0.5 m (with a reliable map) within 2, 5 and 10 s of entry, against
+the share the run actually woke within those times. ``--record`` keeps the recording.
 """
 
 from __future__ import annotations
@@ -224,8 +226,26 @@ def newcomer_table(run_dir: str, rec: dict, window_s: float) -> list[dict]:
                 if mapped:
                     vts_map.append(vt - np.r_[now, 0.0])
                     ant_map.append(ant)
+        # how soon the geometry determines (x, y) to 0.5 m at all: the CRB of the mapped
+        # paths from entry on (true VTs), at the current position, once the map is reliable
+        # (every 0.5 s; until the vehicle was woken, when the recording stops)
+        crb_after = None
+        vts, ants = [], []
+        for k in steps:
+            i = tv_index[(k, vid)][0]
+            pos = np.array([tv["x"][i], tv["y"][i], h_ant])
+            for kind, vt, dist in labels[(k, vid)]:
+                if kind != "clutter" and (kind == "los" or dist <= MAPPED_WITHIN_M):
+                    vts.append(vt)
+                    ants.append(pos)
+            if ((k - t0) % 5 == 0 or k == steps[-1]) and vts and rec["steps"][k]["map_ready"]:
+                here = pos * [1.0, 1.0, 0.0]
+                if crb_xy(list(np.asarray(vts) - here), list(np.asarray(ants) - here), sig) <= 0.5:
+                    crb_after = (k - t0) * slot
+                    break
         woke = rec["woken"].get(vid)
         rows.append({
+            "crb_0.5m_after_s": crb_after,
             "vehicle": vid, "map_ready": bool(ready), "max_paths": int(max(counts)),
             "los": "los" in kinds, "ground": "ground" in kinds,
             "reflections": len(refl), "mapped_reflections": len(mapped_refl),
@@ -266,6 +286,12 @@ def summarise(rows: list[dict]) -> dict:
         "map_ready_and_crb_mapped_le_0.5m": float(np.mean(
             [r["map_ready"] and r["crb_mapped_m"] <= 0.5 for r in rows])),
         "ready_newcomers": len(ready),
+        **{f"crb_mapped_le_0.5m_within_{t}s": share(
+            lambda r, t=t: r["crb_0.5m_after_s"] is not None and r["crb_0.5m_after_s"] <= t)
+           for t in (2, 5, 10)},
+        **{f"woken_within_{t}s": share(
+            lambda r, t=t: r["woken_after_s"] is not None and r["woken_after_s"] <= t)
+           for t in (2, 5, 10)},
     }
 
 
