@@ -362,13 +362,13 @@ def recast_states(z: np.ndarray, points: np.ndarray, antenna_height_m: float,
     z = np.asarray(z, dtype=float)
     points = np.asarray(points, dtype=float)
     cos_phi = np.cos(z[..., 2])
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore"):  # cos(phi) = (R_z - h) / delta (eq. 46)
         delta = (points[..., 2] - antenna_height_m) / cos_phi
     bad = (np.abs(cos_phi) < min_cos) | ~(delta > 0)
     u = _unit(z[..., 1], z[..., 2])
     out = np.empty(np.broadcast_shapes(z.shape, points.shape))
-    out[..., :2] = points[..., :2] - delta[..., None] * u[..., :2]
-    out[..., 2] = z[..., 0] - delta
+    out[..., :2] = points[..., :2] - delta[..., None] * u[..., :2]  # eq. (2) inverted
+    out[..., 2] = z[..., 0] - delta  # d = delta + b (eq. 44)
     out[bad] = np.nan
     return out
 
@@ -393,6 +393,7 @@ def reflection_side(points: np.ndarray, station_xyz: np.ndarray, antenna: np.nda
     -------
     (...,) bool
     """
+    # R = (I - 2 n n^T) s - 2 d n (eq. 4): the plane's normal is along s - R, through the midpoint
     n = np.asarray(station_xyz, dtype=float) - np.asarray(points, dtype=float)
     norm = np.linalg.norm(n, axis=-1)
     mid = 0.5 * (np.asarray(station_xyz, dtype=float) + np.asarray(points, dtype=float))

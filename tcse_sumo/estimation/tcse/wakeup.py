@@ -461,7 +461,7 @@ class RadioPositioner:
              + hv @ P @ np.swapaxes(hv, -1, -2))
         s_inv, _ = inv3(S)
         r = wrap_residual(z[:, None, :] - hz)
-        chi2 = np.einsum("kli,klij,klj->kl", r, s_inv, r)
+        chi2 = np.einsum("kli,klij,klj->kl", r, s_inv, r)  # the Gaussians of eq. (8)
         stn = geo.stations[mp.station]  # (L, 3) the station of each point
         shift = pts - mp.points[None]
         ok = (station[:, None] == mp.station[None]) & reflection_side(
