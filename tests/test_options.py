@@ -108,6 +108,9 @@ NON_DEFAULT = {
     "wakeup.snapshots": 1,
     "wakeup.margin": 3.0,
     "wakeup.max_std_m": 0.3,
+    "wakeup.points": "view",
+    "wakeup.decoding": "window",
+    "wakeup.window": 5,
     "relock.enabled": False,
     "relock.gate_m": 100.0,  # suppresses the run's relock (0.2 m acted only at one step phase)
     "relock.window_steps": 0,
@@ -132,6 +135,7 @@ NEEDS = {
     "feedback.edge_softness_m": {"feedback.reflective_probability": True},
     "feedback.reflective_floor": {"feedback.reflective_probability": True},
     "wakeup.max_std_m": {"wakeup.margin": 3.0},  # the std test is part of the margin's decision
+    "wakeup.window": {"wakeup.decoding": "window"},  # only the window decoding keeps a window
 }
 
 #: options that coop-slam has too (the tcse-only tables are not)
