@@ -106,6 +106,8 @@ def map_metrics(map_doc: dict, surfaces: list[dict], true_vts: np.ndarray, bs: n
         n, d = plane_of_polygon(poly)
         truth.append((s["id"], poly, n, d))
     reflectors = []
+    true_n = np.array([t[2] for t in truth], dtype=float).reshape(-1, 3)
+    true_d = np.array([t[3] for t in truth], dtype=float)
     for s in map_doc.get("surfaces", []):
         n = np.asarray(s["normal"], dtype=float)
         d = float(s["offset"])
@@ -114,7 +116,9 @@ def map_metrics(map_doc: dict, surfaces: list[dict], true_vts: np.ndarray, bs: n
         img = reflect_points(ref, n, d)
         if not truth:
             break
-        dist = [np.linalg.norm(img - reflect_points(ref, t[2], t[3])) for t in truth]
+        # the image point of every true surface at once (the same to the last bit or two:
+        # the per-surface loop took 4 s per map snapshot on `city`)
+        dist = np.linalg.norm(img - reflect_points(ref, true_n, true_d), axis=-1)
         j = int(np.argmin(dist))
         tid, poly, tn, td = truth[j]
         if n @ tn < 0:  # same orientation before comparing offsets
