@@ -212,6 +212,21 @@ class Hypothesis:
 IMPOSSIBLE = 1e12
 
 
+def _clear_winner(scored: dict, config: WakeupConfig) -> Hypothesis | None:
+    """The best of the scored hypotheses if it is right or None (wait): it beats the best
+    *different* one by at least ``margin`` in log-likelihood, explains its paths within
+    ``max_rms`` and has a position std of at most ``max_std_m``."""
+    if not scored:
+        return None
+    ranked = sorted(scored.values(), key=lambda h: -h.loglik)
+    best = ranked[0]
+    if len(ranked) > 1 and best.loglik - ranked[1].loglik < config.margin:
+        return None
+    if best.cwls_rms > config.max_rms or best.std_m > config.max_std_m:
+        return None
+    return best
+
+
 class RadioPositioner:
     """Positions one vehicle against the mapped points of a filter (see the module doc).
 
@@ -415,15 +430,8 @@ class RadioPositioner:
             hyp = self.score(filt, snaps, a, mp)
             if hyp is not None and (hyp.key not in scored or hyp.loglik > scored[hyp.key].loglik):
                 scored[hyp.key] = hyp
-        if not scored:
-            return None
-        ranked = sorted(scored.values(), key=lambda h: -h.loglik)
-        best = ranked[0]
-        if len(ranked) > 1 and best.loglik - ranked[1].loglik < self.config.margin:
-            return None
-        if best.cwls_rms > self.config.max_rms or best.std_m > self.config.max_std_m:
-            return None
-        return best.est
+        best = _clear_winner(scored, self.config)
+        return None if best is None else best.est
 
     # -- window decoding (``decoding = "window"``) -------------------------------------------
 
@@ -629,14 +637,10 @@ class RadioPositioner:
             hyp = self.score_window(filt, snaps, mp, ref, a, start + shift)
             if hyp is not None and (hyp.key not in scored or hyp.loglik > scored[hyp.key].loglik):
                 scored[hyp.key] = hyp
-        if not scored:
-            return None
-        ranked = sorted(scored.values(), key=lambda h: -h.loglik)
-        best = ranked[0]
-        self.last_std = best.std_m
-        if len(ranked) > 1 and best.loglik - ranked[1].loglik < cfg.margin:
-            return None
-        if best.cwls_rms > cfg.max_rms or best.std_m > cfg.max_std_m:
+        if scored:
+            self.last_std = max(scored.values(), key=lambda h: h.loglik).std_m
+        best = _clear_winner(scored, cfg)
+        if best is None:
             return None
         if np.isfinite(cfg.max_std_m) and self._loo_std(filt, best) > cfg.max_std_m:
             return None
