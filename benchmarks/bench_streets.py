@@ -37,7 +37,7 @@ import _common  # noqa: E402,F401  (sets the BLAS / OpenMP thread variables befo
 import numpy as np  # noqa: E402
 
 from _wakeup import first_with_paths, pool_wakeups, wakeups  # noqa: E402
-from bench_paired import parse_variant, pooled_quantiles  # noqa: E402
+from bench_paired import parse_variant  # noqa: E402
 from tcse_sumo import pipeline  # noqa: E402
 from tcse_sumo.evaluation import common_rows, read_errors  # noqa: E402
 from tcse_sumo.layouts import StreetRanges, sample_street, write_street  # noqa: E402

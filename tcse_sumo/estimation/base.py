@@ -14,7 +14,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..contract import SOURCES, RunInfo, StepInput
-from ..errors import ConfigError
 
 __all__ = ["SOURCES", "StepEstimate", "MapEstimate", "Estimator"]
 

@@ -836,7 +836,7 @@ def trace_transmitters(tracers, rx: np.ndarray) -> PathTable:
 
     Returns
     -------
-    PathTable sorted by receiver, transmitter, kind and length (:meth:`PathTable.concatenate`)
+    PathTable sorted by receiver, transmitter, kind and length (one stable sort of all of them)
     """
     rx = np.asarray(rx, dtype=float).reshape(-1, 3)
     if not np.all(np.isfinite(rx)):
