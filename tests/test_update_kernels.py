@@ -1,4 +1,6 @@
-"""The compiled team update (filter/update_kernels.py) against the numpy version, its oracle.
+"""The compiled filter kernels against their numpy versions, the oracles: the team update
+(filter/update_kernels.py), the particles' moments and normalisation (particles.py) and the
+odometry prediction (filter/predictor.py).
 
 The numpy version is :func:`~tcse_sumo.estimation.filter.kernels.proposal_update` on padded
 groups with the Gaussian-marginal likelihood (``particle_loglik=None``), i.e. the team update
@@ -8,22 +10,24 @@ as it was before the kernel; the kernel must give the same particles and log-wei
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 import pytest
 
-from tcse_sumo.contract import RunInfo
+from tcse_sumo.contract import NoiseConfig, RunInfo
 from tcse_sumo.estimation.filter.associator import BASE_STATION, Association, cvt_moments
 from tcse_sumo.estimation.filter.config import UpdateConfig
 from tcse_sumo.estimation.filter.kernels import RadioGeometry, pad_groups, proposal_update
-from tcse_sumo.estimation.filter.predictor import Prediction
+from tcse_sumo.estimation.filter.predictor import Prediction, predict_odometry
 from tcse_sumo.estimation.filter.state import CvtMap, VehicleBank
 from tcse_sumo.estimation.filter.update_kernels import (
     atan2_fast, gaussian_proposal_update, group_rows,
 )
 from tcse_sumo.estimation.filter.updater import TeamUpdater
 from tcse_sumo.estimation.gaussian import predict_measurement
-
-import numba
+from tcse_sumo.estimation.particles import (
+    _mean_cov_numpy, normalize_log_weights, normalize_rows, weighted_mean, weighted_mean_cov,
+)
 
 H = 1.5
 BS = np.array([0.0, 0.0, 10.0])
@@ -189,3 +193,49 @@ def test_team_update_matches_the_numpy_reference():
     np.testing.assert_allclose(cx1, cx0, rtol=0, atol=1e-11)
     np.testing.assert_allclose(cw1, cw0, rtol=0, atol=1e-10)
     assert not np.allclose(cx1, cvts.x)  # the CVTs were updated
+
+
+# -- the compiled moments, normalisation and prediction against numpy ---------------------------
+
+
+def test_weighted_mean_cov_matches_numpy():
+    rng = np.random.default_rng(30)
+    x = rng.standard_normal((4, 5, 120, 3)) * [3.0, 1.0, 0.2] + [100.0, -50.0, 3.0]
+    logw = rng.standard_normal((4, 5, 120)) * 3.0
+    logw[0, 0, :60] = -np.inf  # half the particles without weight
+    mean, cov = weighted_mean_cov(x, logw)
+    ref_mean, ref_cov = _mean_cov_numpy(x, logw)
+    np.testing.assert_allclose(mean, ref_mean, rtol=1e-13, atol=1e-12)
+    np.testing.assert_allclose(cov, ref_cov, rtol=1e-12, atol=1e-13)
+    np.testing.assert_array_equal(weighted_mean(x, logw), mean)
+    m2, c2 = weighted_mean_cov(x[..., :2], logw)  # D != 3: numpy
+    np.testing.assert_allclose(c2, ref_cov[..., :2, :2], rtol=1e-12, atol=1e-13)
+
+
+def test_normalize_rows_matches_numpy_and_gives_the_ess():
+    rng = np.random.default_rng(31)
+    logw = rng.standard_normal((6, 120)) * 4.0 - 30.0
+    rows = np.array([4, 1, 2])
+    ref = normalize_log_weights(logw[rows])
+    out = logw.copy()
+    ess = normalize_rows(out, rows)
+    np.testing.assert_allclose(out[rows], ref, rtol=0, atol=1e-12)
+    np.testing.assert_array_equal(np.delete(out, rows, axis=0), np.delete(logw, rows, axis=0))
+    np.testing.assert_allclose(ess, 1.0 / np.sum(np.exp(2.0 * ref), axis=1), rtol=1e-12)
+
+
+def test_predict_odometry_matches_the_numpy_formula():
+    rng = np.random.default_rng(32)
+    x = rng.standard_normal((5, 50, 3)) * 10
+    speed, heading = rng.uniform(0, 15, 3), rng.uniform(-np.pi, np.pi, 3)
+    rows = np.array([3, 0, 4])
+    noise = NoiseConfig(sigma_speed_mps=0.3, sigma_heading_deg=2.0)
+    out = x.copy()
+    predict_odometry(out, speed, heading, 0.1, noise, np.random.default_rng(7), rows)
+    g = np.random.default_rng(7)
+    v = speed[:, None] + g.standard_normal((3, 50)) * noise.sigma_speed_mps
+    h = heading[:, None] + g.standard_normal((3, 50)) * np.deg2rad(noise.sigma_heading_deg)
+    ref = x.copy()
+    ref[rows, :, 0] += 0.1 * v * np.cos(h)
+    ref[rows, :, 1] += 0.1 * v * np.sin(h)
+    np.testing.assert_allclose(out, ref, rtol=0, atol=1e-12)

@@ -1,7 +1,17 @@
-"""Particle utilities: log-domain normalisation, weighted moments, regularised resampling."""
+"""Particle utilities: log-domain normalisation, weighted moments, regularised resampling.
+
+The weighted moments and the row-wise normalisation of the filters' particle sets are compiled
+(numba, ``cache=True``): for the (M <= 10, N = 120, 3) sets of a step, numpy's dozen small
+temporaries cost several times the arithmetic. They compute the same formulas; the rounding
+differs from numpy's (BLAS products, SIMD ``exp``) by about 1e-16 relative
+(``tests/test_update_kernels.py`` compares them).
+"""
 
 from __future__ import annotations
 
+import math
+
+import numba
 import numpy as np
 
 __all__ = [
@@ -11,6 +21,7 @@ __all__ = [
     "weighted_mean",
     "systematic_resample",
     "regularized_resample",
+    "normalize_rows",
 ]
 
 
@@ -38,13 +49,64 @@ def _weights(logw: np.ndarray) -> np.ndarray:
     return w / np.sum(w, axis=-1, keepdims=True)
 
 
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def _mean_cov3(x, logw):
+    """Weighted means (R, 3) and covariances (R, 3, 3) of particle sets x (R, N, 3) with
+    log-weights (R, N): the formulas of :func:`_mean_cov_numpy`, written out for D = 3."""
+    r, n = logw.shape
+    mean = np.empty((r, 3))
+    cov = np.empty((r, 3, 3))
+    w = np.empty(n)
+    for i in range(r):
+        top = -np.inf
+        for k in range(n):
+            top = max(top, logw[i, k])
+        top = top if np.isfinite(top) else 0.0
+        total = 0.0
+        for k in range(n):
+            w[k] = math.exp(logw[i, k] - top)
+            total += w[k]
+        m0 = m1 = m2 = 0.0
+        for k in range(n):
+            wk = w[k] / total
+            w[k] = wk
+            m0 += wk * x[i, k, 0]
+            m1 += wk * x[i, k, 1]
+            m2 += wk * x[i, k, 2]
+        c00 = c01 = c02 = c11 = c12 = c22 = 0.0
+        for k in range(n):
+            d0, d1, d2 = x[i, k, 0] - m0, x[i, k, 1] - m1, x[i, k, 2] - m2
+            w0, w1 = w[k] * d0, w[k] * d1
+            c00 += w0 * d0
+            c01 += w0 * d1
+            c02 += w0 * d2
+            c11 += w1 * d1
+            c12 += w1 * d2
+            c22 += w[k] * d2 * d2
+        mean[i, 0], mean[i, 1], mean[i, 2] = m0, m1, m2
+        cov[i, 0, 0], cov[i, 0, 1], cov[i, 0, 2] = c00, c01, c02
+        cov[i, 1, 0], cov[i, 1, 1], cov[i, 1, 2] = c01, c11, c12
+        cov[i, 2, 0], cov[i, 2, 1], cov[i, 2, 2] = c02, c12, c22
+    return mean, cov
+
+
+def _mean_cov_numpy(x: np.ndarray, logw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Weighted mean (..., D) and covariance (..., D, D) in numpy (any D; the oracle of the
+    compiled D = 3 version)."""
+    w = _weights(logw)
+    mean = (w[..., None, :] @ x)[..., 0, :]
+    dev = x - mean[..., None, :]
+    cov = np.swapaxes(dev * w[..., None], -1, -2) @ dev
+    return mean, cov
+
+
 def weighted_mean(x: np.ndarray, logw: np.ndarray) -> np.ndarray:
     """Weighted mean (..., D) of particles x (..., N, D) with log-weights (..., N)."""
-    return (_weights(logw)[..., None, :] @ x)[..., 0, :]
+    return weighted_mean_cov(x, logw)[0]
 
 
 def weighted_mean_cov(x: np.ndarray, logw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Weighted mean and covariance of particles.
+    """Weighted mean and covariance of particles (compiled for D = 3).
 
     Parameters
     ----------
@@ -55,11 +117,37 @@ def weighted_mean_cov(x: np.ndarray, logw: np.ndarray) -> tuple[np.ndarray, np.n
     -------
     mean : (..., D), cov : (..., D, D)
     """
-    w = _weights(logw)
-    mean = (w[..., None, :] @ x)[..., 0, :]
-    dev = x - mean[..., None, :]
-    cov = np.swapaxes(dev * w[..., None], -1, -2) @ dev
-    return mean, cov
+    n, d = x.shape[-2:]
+    if d != 3 or x.dtype != np.float64 or logw.dtype != np.float64:
+        return _mean_cov_numpy(x, logw)
+    lead = x.shape[:-2]
+    mean, cov = _mean_cov3(np.ascontiguousarray(x).reshape(-1, n, 3),
+                           np.ascontiguousarray(logw).reshape(-1, n))
+    return mean.reshape(lead + (3,)), cov.reshape(lead + (3, 3))
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def normalize_rows(logw: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """Normalise the log-weights of ``rows`` (R,) int of ``logw`` (M, N) in place (as
+    :func:`normalize_log_weights`) and return their effective sample sizes 1 / sum w^2 (R,)."""
+    n = logw.shape[1]
+    ess = np.empty(rows.shape[0])
+    for i in range(rows.shape[0]):
+        lw = logw[rows[i]]
+        top = -np.inf
+        for k in range(n):
+            top = max(top, lw[k])
+        top = top if np.isfinite(top) else 0.0
+        total = sq = 0.0
+        for k in range(n):
+            w = math.exp(lw[k] - top)
+            total += w
+            sq += w * w
+        norm = math.log(total) + top
+        for k in range(n):
+            lw[k] -= norm
+        ess[i] = total * total / sq  # 1 / sum (w / total)^2
+    return ess
 
 
 def systematic_resample(logw: np.ndarray, rng: np.random.Generator) -> np.ndarray:

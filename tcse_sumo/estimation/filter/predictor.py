@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 from ...contract import NoiseConfig
@@ -47,22 +49,37 @@ class Prediction:
 
 
 def predict_odometry(x: np.ndarray, speed_mps: np.ndarray, heading_rad: np.ndarray,
-                     slot_s: float, noise: NoiseConfig, rng: np.random.Generator) -> None:
+                     slot_s: float, noise: NoiseConfig, rng: np.random.Generator,
+                     rows: np.ndarray | None = None) -> None:
     """Eq. (26) in place: r_k = r_{k-1} + (v + n_v) t_slot (cos, sin)(alpha + n_alpha).
 
     Parameters
     ----------
     x : (M, N, 3) float, particles [x m, y m, b m] (x and y are moved)
-    speed_mps : (M,) float [m/s]; heading_rad : (M,) float [rad], world frame
+    speed_mps : (R,) float [m/s]; heading_rad : (R,) float [rad], world frame
     slot_s : float [s]; noise : the odometry noise stds
+    rows : (R,) int, the rows of x moved (default: all, R = M)
     """
-    m, nv = x.shape[:2]
-    if m == 0:
+    rows = np.arange(len(x)) if rows is None else np.asarray(rows, dtype=np.int64)
+    if len(rows) == 0:
         return
-    v = speed_mps[:, None] + rng.standard_normal((m, nv)) * noise.sigma_speed_mps
-    h = heading_rad[:, None] + rng.standard_normal((m, nv)) * np.deg2rad(noise.sigma_heading_deg)
-    x[:, :, 0] += slot_s * v * np.cos(h)
-    x[:, :, 1] += slot_s * v * np.sin(h)
+    shape = (len(rows), x.shape[1])
+    n_speed, n_heading = rng.standard_normal(shape), rng.standard_normal(shape)
+    _move(x, rows, speed_mps, heading_rad, n_speed, n_heading, slot_s, noise.sigma_speed_mps,
+          np.deg2rad(noise.sigma_heading_deg))
+
+
+@numba.njit(cache=True, nogil=True)
+def _move(x, rows, speed, heading, n_speed, n_heading, slot_s, sigma_speed, sigma_heading):
+    """x[rows] (R, N, 3) moved by the noisy odometry: speeds speed (R,) + n_speed (R, N) *
+    sigma_speed [m/s], headings heading (R,) + n_heading * sigma_heading [rad]."""
+    for i in range(rows.shape[0]):
+        r = rows[i]
+        for k in range(x.shape[1]):
+            v = speed[i] + n_speed[i, k] * sigma_speed
+            h = heading[i] + n_heading[i, k] * sigma_heading
+            x[r, k, 0] += slot_s * v * math.cos(h)
+            x[r, k, 1] += slot_s * v * math.sin(h)
 
 
 class OdometryPredictor:
@@ -76,7 +93,5 @@ class OdometryPredictor:
                 heading_rad: np.ndarray) -> None:
         """Predict bank ``rows`` (T,) with their odometry (T,) [m/s], [rad]."""
         old = bank.age[rows] > 0
-        rows = rows[old]
-        x = bank.x[rows]
-        predict_odometry(x, speed_mps[old], heading_rad[old], self.slot_s, self.noise, self.rng)
-        bank.x[rows] = x
+        predict_odometry(bank.x, speed_mps[old], heading_rad[old], self.slot_s, self.noise,
+                         self.rng, rows[old])

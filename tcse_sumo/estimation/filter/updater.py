@@ -23,11 +23,12 @@ __all__ = ["gnss_update", "TeamUpdater"]
 
 
 def gnss_update(bank: VehicleBank, rows: np.ndarray, gnss_xy: np.ndarray, sigma_m: float) -> None:
-    """log w += log N(fix; (x, y), sigma^2 I) for the particles of bank ``rows`` (K,) with
-    fixes ``gnss_xy`` (K, 2) [m]."""
-    for r, fix in zip(rows, gnss_xy):
-        d2 = np.sum((bank.x[r, :, :2] - fix) ** 2, axis=1)
-        bank.logw[r] += -0.5 * d2 / sigma_m**2
+    """log w += log N(fix; (x, y), sigma^2 I) for the particles of bank ``rows`` (K,) int
+    (distinct) with fixes ``gnss_xy`` (K, 2) [m]."""
+    if len(rows) == 0:
+        return
+    d2 = np.sum((bank.x[rows, :, :2] - gnss_xy[:, None, :]) ** 2, axis=2)
+    bank.logw[rows] += -0.5 * d2 / sigma_m**2
 
 
 class TeamUpdater:
