@@ -26,7 +26,8 @@ from tcse_sumo.estimation.filter.update_kernels import (
 from tcse_sumo.estimation.filter.updater import TeamUpdater
 from tcse_sumo.estimation.gaussian import predict_measurement
 from tcse_sumo.estimation.particles import (
-    _mean_cov_numpy, normalize_log_weights, normalize_rows, weighted_mean, weighted_mean_cov,
+    _mean_cov_numpy, exp_nonpositive, normalize_log_weights, normalize_rows, weighted_mean,
+    weighted_mean_cov,
 )
 
 H = 1.5
@@ -239,3 +240,20 @@ def test_predict_odometry_matches_the_numpy_formula():
     ref[rows, :, 0] += 0.1 * v * np.cos(h)
     ref[rows, :, 1] += 0.1 * v * np.sin(h)
     np.testing.assert_allclose(out, ref, rtol=0, atol=1e-12)
+
+
+@numba.njit
+def _exp_in_place(x):
+    exp_nonpositive(x)
+
+
+def test_exp_nonpositive_matches_numpy():
+    rng = np.random.default_rng(33)
+    x = np.concatenate([-rng.random(100_000) * 708.0, -rng.random(1000) * 1e-3,
+                        [0.0, -0.0, -1e-300, -707.99, -708.0]])
+    y = x.copy()
+    _exp_in_place(y)
+    np.testing.assert_allclose(y, np.exp(x), rtol=5e-16, atol=0)
+    y = np.array([-708.5, -745.0, -1e4, -np.inf])  # subnormal or zero: 0
+    _exp_in_place(y)
+    assert np.all(y == 0.0)

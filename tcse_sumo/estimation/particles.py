@@ -3,8 +3,8 @@
 The weighted moments and the row-wise normalisation of the filters' particle sets are compiled
 (numba, ``cache=True``): for the (M <= 10, N = 120, 3) sets of a step, numpy's dozen small
 temporaries cost several times the arithmetic. They compute the same formulas; the rounding
-differs from numpy's (BLAS products, SIMD ``exp``) by about 1e-16 relative
-(``tests/test_update_kernels.py`` compares them).
+differs from numpy's (BLAS products, SIMD ``exp``; here :func:`exp_nonpositive`) by about
+1e-16 relative (``tests/test_update_kernels.py`` compares them).
 """
 
 from __future__ import annotations
@@ -22,6 +22,7 @@ __all__ = [
     "systematic_resample",
     "regularized_resample",
     "normalize_rows",
+    "exp_nonpositive",
 ]
 
 
@@ -35,6 +36,38 @@ def logsumexp(a: np.ndarray, axis: int = -1, keepdims: bool = False) -> np.ndarr
     m = np.where(np.isfinite(m), m, 0.0)
     out = np.log(np.sum(np.exp(a - m), axis=axis, keepdims=True)) + m
     return out if keepdims else np.squeeze(out, axis=axis)
+
+
+# Cephes exp.c: exp(r) = 1 + 2 r P(r^2) / (Q(r^2) - r P(r^2)) on |r| <= ln(2) / 2
+_EXP_P = (1.26177193074810590878e-4, 3.02994407707441961300e-2, 9.99999999999999999910e-1)
+_EXP_Q = (3.00198505138664455042e-6, 2.52448340349684104192e-3, 2.27265548208155028766e-1,
+          2.00000000000000000009e0)
+_LN2_HI, _LN2_LO = 6.93145751953125e-1, 1.42860682030941723212e-6
+_LOG2_E = 1.4426950408889634073599
+
+
+@numba.njit(inline="always", cache=True, nogil=True, error_model="numpy")
+def exp_nonpositive(x: np.ndarray) -> None:
+    """x (N,) := exp(x) in place, for x <= 0 (or -inf), in a loop that LLVM vectorises.
+
+    Cephes' exp (range reduction x = n ln 2 + r, a rational approximation of exp(r), 2^n
+    added to the exponent bits), within 1 ulp of ``numpy.exp``; arguments below -708, whose
+    exponentials are (nearly) subnormal, give 0; NaN is not supported (log-weights minus their
+    finite maximum never are). The C library's ``exp`` costs ~4x more in the weight loops of
+    the filters, where numba has no SIMD ``exp``.
+    """
+    bits = x.view(np.int64)
+    p0, p1, p2 = _EXP_P
+    q0, q1, q2, q3 = _EXP_Q
+    for k in range(x.shape[0]):
+        v = max(x[k], -708.0)
+        n = np.rint(_LOG2_E * v)
+        r = v - n * _LN2_HI - n * _LN2_LO
+        rr = r * r
+        pr = r * ((p0 * rr + p1) * rr + p2)
+        e = 1.0 + 2.0 * pr / ((((q0 * rr + q1) * rr + q2) * rr + q3) - pr)
+        x[k] = e if x[k] >= -708.0 else 0.0
+        bits[k] += np.int64(n) << 52 if x[k] > 0.0 else 0
 
 
 def normalize_log_weights(logw: np.ndarray) -> np.ndarray:
@@ -62,9 +95,11 @@ def _mean_cov3(x, logw):
         for k in range(n):
             top = max(top, logw[i, k])
         top = top if np.isfinite(top) else 0.0
+        for k in range(n):
+            w[k] = logw[i, k] - top
+        exp_nonpositive(w)
         total = 0.0
         for k in range(n):
-            w[k] = math.exp(logw[i, k] - top)
             total += w[k]
         m0 = m1 = m2 = 0.0
         for k in range(n):
@@ -132,17 +167,20 @@ def normalize_rows(logw: np.ndarray, rows: np.ndarray) -> np.ndarray:
     :func:`normalize_log_weights`) and return their effective sample sizes 1 / sum w^2 (R,)."""
     n = logw.shape[1]
     ess = np.empty(rows.shape[0])
+    w = np.empty(n)
     for i in range(rows.shape[0]):
         lw = logw[rows[i]]
         top = -np.inf
         for k in range(n):
             top = max(top, lw[k])
         top = top if np.isfinite(top) else 0.0
+        for k in range(n):
+            w[k] = lw[k] - top
+        exp_nonpositive(w)
         total = sq = 0.0
         for k in range(n):
-            w = math.exp(lw[k] - top)
-            total += w
-            sq += w * w
+            total += w[k]
+            sq += w[k] * w[k]
         norm = math.log(total) + top
         for k in range(n):
             lw[k] -= norm

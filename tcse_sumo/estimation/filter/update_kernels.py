@@ -29,6 +29,8 @@ import math
 import numba
 import numpy as np
 
+from ..particles import exp_nonpositive
+
 __all__ = ["atan2_fast", "group_rows", "gaussian_proposal_update"]
 
 _TWO_PI = 2.0 * math.pi
@@ -262,7 +264,8 @@ def gaussian_proposal_update(x_out, logw_out, states, prior_mean, prior_cov, wal
                         hts[i, j] = hs[0, i] * si[0, j] + hs[1, i] * si[1, j] + hs[2, i] * si[2, j]
                 for i in range(3):  # information and gradient add up over the measurements
                     for j in range(3):
-                        info[i, j] += hts[i, 0] * hs[0, j] + hts[i, 1] * hs[1, j] + hts[i, 2] * hs[2, j]
+                        info[i, j] += (hts[i, 0] * hs[0, j] + hts[i, 1] * hs[1, j]
+                                       + hts[i, 2] * hs[2, j])
                     grad[i] += hts[i, 0] * r0 + hts[i, 1] * r1 + hts[i, 2] * r2
                 s_inv[p, 0], s_inv[p, 1], s_inv[p, 2] = si[0, 0], si[1, 1], si[2, 2]
                 s_inv[p, 3], s_inv[p, 4], s_inv[p, 5] = si[0, 1], si[0, 2], si[1, 2]
@@ -320,9 +323,12 @@ def gaussian_proposal_update(x_out, logw_out, states, prior_mean, prior_cov, wal
         for k in range(n):
             top = max(top, acc[k])
         top = top if np.isfinite(top) else 0.0
+        for k in range(n):
+            ll[k] = acc[k] - top
+        exp_nonpositive(ll)
         total = 0.0
         for k in range(n):
-            total += math.exp(acc[k] - top)
+            total += ll[k]
         norm = math.log(total) + top
         for k in range(n):
             logw_out[row, k] = acc[k] - norm
