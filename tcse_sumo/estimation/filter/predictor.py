@@ -63,8 +63,8 @@ def predict_odometry(x: np.ndarray, speed_mps: np.ndarray, heading_rad: np.ndarr
     rows = np.arange(len(x)) if rows is None else np.asarray(rows, dtype=np.int64)
     if len(rows) == 0:
         return
-    shape = (len(rows), x.shape[1])
-    n_speed, n_heading = rng.standard_normal(shape), rng.standard_normal(shape)
+    # one draw, the same stream as two: all speed noises, then all heading noises
+    n_speed, n_heading = rng.standard_normal((2, len(rows), x.shape[1]))
     _move(x, rows, speed_mps, heading_rad, n_speed, n_heading, slot_s, noise.sigma_speed_mps,
           np.deg2rad(noise.sigma_heading_deg))
 

@@ -29,10 +29,9 @@ class Resampler:
         """Vehicles at bank ``rows``, then CVTs at ``cvt_rows`` (whose moments are refreshed)."""
         cfg = self.config
         nv = bank.n_particles
-        jitter = np.array([cfg.vehicle_jitter_m] * 3)
         for r in self._degenerate(bank.logw, rows):
             bank.x[r] = regularized_resample(bank.x[r], bank.logw[r], self.rng,
-                                             cfg.vehicle_bandwidth, jitter)
+                                             cfg.vehicle_bandwidth, cfg.vehicle_jitter_m)
             bank.logw[r] = -np.log(nv)
         if len(cvt_rows) == 0:
             return
