@@ -4,7 +4,9 @@
   measurement covariance R of eq. (8), and the linearised measurement model of B states
   against K measurements each;
 - :func:`gauss_newton`: the iterated extended-Kalman update of B Gaussian states;
-- :func:`proposal_update`: the particle update with that posterior as the proposal;
+- :func:`proposal_update`: the particle update with that posterior as the proposal (the
+  ``"batch"`` integration's; the ``"gaussian"`` one runs compiled in :mod:`.update_kernels`,
+  which is tested against this function);
 - :func:`batch_loglik`: the stochastic-batch integral of eqs. (27)-(28);
 - :func:`pad_groups`: rows grouped by key into padded (B, K, ...) arrays.
 

@@ -6,6 +6,10 @@ likelihood over the associated CVT (eq. 28) and each CVT particle over the obser
 random batch of its particles (``"batch"``, the paper's stochastic batches). CVTs learn only
 from vehicles anchored by their LoS at this step. A GNSS fix after entry is a likelihood on the
 position (:func:`gnss_update`).
+
+The Gaussian integration runs as one compiled pass per side
+(:func:`~.update_kernels.gaussian_proposal_update`); the batch integration in numpy on padded
+groups (:func:`~.kernels.proposal_update`).
 """
 
 from __future__ import annotations
