@@ -99,6 +99,7 @@ NON_DEFAULT = {
     "feedback.image_point_std_m": 1.0,
     "feedback.image_point_misfit_rate": 1.0,
     "feedback.image_point_variance": "innovation",
+    "feedback.cvt_reference": "shadow",
     "wakeup.min_paths": 5,
     "wakeup.min_points": 15,
     "wakeup.min_observations": 400,

@@ -60,7 +60,15 @@ class FeedbackConfig:
         predicted mean, P its predicted covariance, g the gradient of the ToA in (x, y, b)): an
         estimate of R_l's own per-axis variance along the path, where m_l also holds the CVT
         mean's error (on generated streets the steered CVT's mean is 0.5-0.9 m off while R_l
-        is within 0.1 m per axis, and m_l / 3 reports 0.3-0.7 m)
+        is within 0.1 m per axis, and m_l / 3 reports 0.3-0.7 m); ``"consistency"`` (with
+        ``cvt_reference = "shadow"``) the running mean (rate ``image_point_misfit_rate``) of the
+        smallest per-axis variance that makes R_l consistent with its CVT's shadow,
+        d' (S + v I)^-1 d <= 3 (:func:`~.fusion.consistent_variance`): R_l's disagreement
+        counted in the directions the paths have pinned the VT down
+    cvt_reference : what a reliable R_l is fused with in the VT view: ``"particles"`` the
+        CVT's particle moments (steered by the sampling strategy); ``"shadow"`` the CVT's
+        Gaussian shadow, the same extended-Kalman CVT step (eq. 27) on the same paths but
+        never steered, i.e. the estimate coop-slam would have (:class:`~.fusion.ShadowCvts`)
     """
 
     reflective_probability: bool = False
@@ -74,13 +82,18 @@ class FeedbackConfig:
     image_point_fusion: Literal["adaptive", "replace"] = "adaptive"
     image_point_std_m: float = 0.1
     image_point_misfit_rate: float = 0.01
-    image_point_variance: Literal["misfit", "innovation"] = "misfit"
+    image_point_variance: Literal["misfit", "innovation", "consistency"] = "misfit"
+    cvt_reference: Literal["particles", "shadow"] = "particles"
 
     def __post_init__(self) -> None:
         check_nonnegative(self, "edge_softness_m")
         check_probability(self, "reflective_floor", "crossover_alpha", "mutation_probability")
         check_choice(self, "image_point_fusion", ("adaptive", "replace"))
-        check_choice(self, "image_point_variance", ("misfit", "innovation"))
+        check_choice(self, "image_point_variance", ("misfit", "innovation", "consistency"))
+        check_choice(self, "cvt_reference", ("particles", "shadow"))
+        if self.image_point_variance == "consistency" and self.cvt_reference != "shadow":
+            raise ConfigError('image_point_variance = "consistency" needs cvt_reference = '
+                              '"shadow" (the variance is measured against the shadow)')
         check_choice(self, "sampling_method", ("paper", "importance"))
         check_positive(self, "image_point_std_m")
         if not 0.0 < self.image_point_misfit_rate <= 1.0:

@@ -20,6 +20,7 @@ from ..filter.state import CvtMap
 from ..gaussian import fuse_isotropic
 from ..particles import weighted_mean
 from .config import TcseConfig
+from .fusion import ShadowCvts
 from .reflectors import Reflector, image_points, learn_many, reflecting_elements, reflective_probabilities
 from .sampling import image_message_increment, reweight_resample, steer_particles
 
@@ -97,6 +98,8 @@ class ReflectorMap:
         # sampling_method = "importance": the image-point message each CVT's particles hold,
         # CVT id -> (reflector, R_l (3,), precision, step applied)
         self.messages: dict[int, tuple[int, np.ndarray, float, int]] = {}
+        # feedback.cvt_reference = "shadow": every CVT's unsteered Gaussian estimate
+        self.shadow = ShadowCvts() if config.feedback.cvt_reference == "shadow" else None
 
     # -- views -------------------------------------------------------------------------------
 
@@ -143,7 +146,8 @@ class ReflectorMap:
         fb = self.config.feedback
         # cached until the map, the CVT moments, the misfits or the options change
         key = (self._version, cvts.version, fb,
-               np.array([(r.misfit_m2, r.innovation_m2) for r in self.reflectors]).tobytes())
+               np.array([(r.misfit_m2, r.innovation_m2) for r in self.reflectors]).tobytes(),
+               self.shadow.version if self.shadow is not None else None)
         if self._moments is not None and self._moments[0] == key:
             return self._moments[1]
         view = self.view(cvts)
@@ -154,7 +158,11 @@ class ReflectorMap:
             if fb.image_point_fusion == "replace":
                 mean[j], cov[j] = view.images[j], var[:, None, None] * np.eye(3)
             else:  # R_l and the CVT as two estimates of the VT, R_l discounted by its misfit
-                if fb.image_point_variance == "innovation":
+                if self.shadow is not None:  # the CVT's unsteered estimate (fusion.py)
+                    q = self._shadow_reference(cvts, j, mean, cov)
+                if fb.image_point_variance == "consistency":
+                    pass  # q: R_l's variance against the shadow
+                elif fb.image_point_variance == "innovation":
                     q = np.array([self.reflectors[l].innovation_m2 for l in view.reflector[j]])
                 else:
                     q = np.array([self.reflectors[l].misfit_m2 for l in view.reflector[j]]) / 3
@@ -162,6 +170,35 @@ class ReflectorMap:
                 mean[j], cov[j] = fuse_isotropic(mean[j], cov[j], view.images[j], var)
         self._moments = (key, (mean, cov))
         return mean, cov
+
+    def _shadow_reference(self, cvts: CvtMap, rows: np.ndarray, mean: np.ndarray,
+                          cov: np.ndarray) -> np.ndarray:
+        """Put the shadows of CVT ``rows`` (K,) in place of their particle moments in ``mean``
+        (C, 3), ``cov`` (C, 3, 3) (``cvt_reference = "shadow"``); returns (K,) the running
+        image-point variance against each shadow [m^2] (nan: none yet, or no shadow)."""
+        s = self.shadow.rows_of(cvts.ids[rows])
+        has = s >= 0
+        mean[rows[has]], cov[rows[has]] = self.shadow.mean[s[has]], self.shadow.cov[s[has]]
+        return np.where(has, self.shadow.var[np.maximum(s, 0)], np.nan)
+
+    def _update_shadow(self, filt, prediction: Prediction, assoc: Association) -> None:
+        """``cvt_reference = "shadow"``: the shadows follow the CVT map's rows, learn from this
+        step's CVT paths of vehicles anchored by their LoS (as the CVT update does), and
+        measure the reliable image points against themselves (``"consistency"``)."""
+        cvts, cfg = filt.cvts, self.config
+        started = self.shadow.sync(cvts.ids, cvts.mean, cvts.cov, prediction.step)
+        cv = assoc.to_cvt & np.isin(assoc.row, assoc.row[assoc.to_base_station])
+        cv[cv] = ~started[assoc.target[cv]]  # a shadow started now holds this step already
+        self.shadow.update(filt.geometry, prediction, assoc.target[cv], assoc.z[cv],
+                           assoc.row[cv], cfg.update.cvt_process_std_m,
+                           cfg.update.cvt_evidence_weight)
+        if cfg.feedback.image_point_variance == "consistency" and cv.any():
+            rows = np.unique(assoc.target[cv])
+            view = self.view(cvts)
+            rows = rows[view.reliable[rows]]
+            self.shadow.track_variance(rows, view.images[rows],
+                                       cfg.feedback.image_point_std_m**2,
+                                       cfg.feedback.image_point_misfit_rate)
 
     def reflective_probability(self, cvts: CvtMap, antenna: np.ndarray, p_vis: np.ndarray
                                ) -> None:
@@ -187,6 +224,8 @@ class ReflectorMap:
         if len(cvts) == 0:
             return
         target = assoc.target
+        if self.shadow is not None:
+            self._update_shadow(filt, prediction, assoc)
         if prediction.every(cfg.initiation.every_steps):
             self._associate_reflectors(filt, prediction, assoc)
             if cfg.mapping.share_across_stations and len(self.stations) > 1:
