@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 from ...errors import GeometryError
@@ -133,42 +134,108 @@ def viterbi_decode(
         for d in range(n_layers):
             keep = ok[d, triples[:, 0]] & ok[d + 1, triples[:, 1]] & ok[d + 2, triples[:, 2]]
             log_b[:, d, ~keep] = -np.inf
-    # Viterbi over layers on the dense (i, j, k) cube; -inf marks invalid (repeated) states
-    neg = -np.inf
-    cube = np.full((len(bias), n, n, n), neg)
-    cube[:, triples[:, 0], triples[:, 1], triples[:, 2]] = log_b[:, 0]  # eq. (40) uniform prior
-    back = []
-    gi = np.arange(len(bias))[:, None, None]
-    ji, ki = np.arange(n)[None, :, None], np.arange(n)[None, None, :]
-    l_idx = np.arange(n)[None, None, None, :]
-    for d in range(1, n_layers):
-        # delta^(d+1)(j, k, l) = max_{i != l} delta^(d)(i, j, k) + log b(V^(d+1)) (eqs. 39, 42):
-        # the transition only forbids i = l, so the best i is the best over all i unless that
-        # is l, in which case it is the second best (the same argmax as over the masked cube)
-        i1 = np.argmax(cube, axis=1)  # (G, j, k), first maximiser
-        v1 = cube[gi, i1, ji, ki]
-        masked = cube.copy()
-        masked[gi, i1, ji, ki] = neg
-        i2 = np.argmax(masked, axis=1)
-        v2 = masked[gi, i2, ji, ki]
-        clash = i1[..., None] == l_idx  # (G, j, k, l)
-        best_i = np.where(clash, i2[..., None], i1[..., None])  # eq. (43)
-        best = np.where(clash, v2[..., None], v1[..., None])
-        emis = np.full((len(bias), n, n, n), neg)
-        emis[:, triples[:, 0], triples[:, 1], triples[:, 2]] = log_b[:, d]
-        cube = best + emis
-        back.append(best_i)
-    flat = cube.reshape(len(bias), -1)
-    g = int(np.argmax(flat.max(axis=1)))
-    state = np.unravel_index(int(np.argmax(flat[g])), (n, n, n))  # q_D* (step 3)
-    path = list(state)  # measurements D-1 .. D+1 (0-based: n_layers-1 .. n_layers+1)
-    for d in range(n_layers - 2, -1, -1):  # step 4: backtracking
-        j, k, l_ = path[0], path[1], path[2]
-        i = int(back[d][g, j, k, l_])
-        path.insert(0, i)
+    # Viterbi over layers on the dense (i, j, k) cube, compiled (:func:`_viterbi_path`)
+    g, path, log_prob = _viterbi_path(log_b, triples, n)
     assignment = np.empty(p, dtype=np.int64)
-    assignment[order] = np.asarray(path, dtype=np.int64)
-    return ViterbiResult(assignment, float(bias[g]), float(flat[g].max()))
+    assignment[order] = path
+    return ViterbiResult(assignment, float(bias[g]), float(log_prob))
+
+
+@numba.njit(cache=True, nogil=True)
+def _viterbi_forward(log_b: np.ndarray, index: np.ndarray, back: np.ndarray, store: bool
+                     ) -> tuple[float, int]:
+    """The Viterbi recursion (eqs. 39-43) of one bias value: ``log_b`` (D, U) the log
+    emissions of the layers (-inf: a state the decoding may not use), ``index`` (L, L, L) the
+    state u of a triple (i, j, k) (-1: a repeated point); the back pointers (D-1, L, L, L) into
+    ``back`` when ``store``. Returns the best final log-probability and its flat (j, k, l)
+    state (C order; the first maximiser, as ``np.argmax``).
+
+    delta^(d+1)(j, k, l) = max_{i != l} delta^(d)(i, j, k) + log b(V^(d+1)): the transition
+    only forbids i = l, so the best i is the first maximiser over all i unless that is l, and
+    then the first maximiser over i != l -- the same values and pointers as the array form
+    (best + emission, one addition per state, in the same order)."""
+    n_layers, n = log_b.shape[0], index.shape[0]
+    neg = -np.inf
+    cube = np.full((n, n, n), neg)
+    new = np.empty((n, n, n))
+    for i in range(n):  # eq. (40): uniform prior over the valid states
+        for j in range(n):
+            for k in range(n):
+                u = index[i, j, k]
+                if u >= 0:
+                    cube[i, j, k] = log_b[0, u]
+    for d in range(1, n_layers):
+        for j in range(n):
+            for k in range(n):
+                i1, v1 = 0, cube[0, j, k]  # first maximiser over i
+                for i in range(1, n):
+                    if cube[i, j, k] > v1:
+                        i1, v1 = i, cube[i, j, k]
+                i2 = 0  # first maximiser over i != i1 (i1's value masked to -inf)
+                v2 = cube[0, j, k] if i1 != 0 else neg
+                for i in range(1, n):
+                    c = cube[i, j, k] if i != i1 else neg
+                    if c > v2:
+                        i2, v2 = i, c
+                for l_ in range(n):
+                    clash = l_ == i1
+                    u = index[j, k, l_]
+                    if u >= 0:
+                        new[j, k, l_] = (v2 if clash else v1) + log_b[d, u]
+                    else:
+                        new[j, k, l_] = neg
+                    if store:
+                        back[d - 1, j, k, l_] = i2 if clash else i1
+        cube, new = new, cube
+    best, state = neg, 0
+    flat = cube.ravel()
+    for s in range(flat.size):
+        if flat[s] > best:
+            best, state = flat[s], s
+    return best, state
+
+
+@numba.njit(cache=True, nogil=True)
+def _viterbi_path(log_b: np.ndarray, triples: np.ndarray, n: int
+                  ) -> tuple[int, np.ndarray, float]:
+    """The best decoding over the bias grid: ``log_b`` (G, D, U) log emissions per bias value,
+    layer and state, ``triples`` (U, 3) the states' points, ``n`` the points. Returns the bias
+    index, the point of every measurement (D + 2,) in layer order and the log-probability.
+
+    The first bias value with the best final log-probability wins (as ``np.argmax``). A value
+    whose bound, the sum of its layers' best emissions (added in the recursion's order, so
+    never below its decoding's log-probability), cannot beat the best so far is skipped
+    without its recursion; the values are tried in the order of their bounds."""
+    n_bias, n_layers, n_states = log_b.shape
+    index = np.full((n, n, n), -1, dtype=np.int64)
+    for u in range(n_states):
+        index[triples[u, 0], triples[u, 1], triples[u, 2]] = u
+    bound = np.empty(n_bias)
+    for g in range(n_bias):
+        total = 0.0
+        for d in range(n_layers):
+            m = -np.inf
+            for u in range(n_states):
+                if log_b[g, d, u] > m:
+                    m = log_b[g, d, u]
+            total += m
+        bound[g] = total
+    back = np.zeros((max(n_layers - 1, 0), n, n, n), dtype=np.int64)
+    best, best_g = -np.inf, 0
+    for g in np.argsort(-bound, kind="mergesort"):
+        if bound[g] < best or (bound[g] == best and g > best_g):
+            continue  # cannot beat the best (ties go to the first bias value)
+        value, _ = _viterbi_forward(log_b[g], index, back, False)
+        if value > best or (value == best and g < best_g):
+            best, best_g = value, g
+    best, state = _viterbi_forward(log_b[best_g], index, back, True)
+    path = np.empty(n_layers + 2, dtype=np.int64)  # step 3: q_D*, then step 4: backtracking
+    path[n_layers - 1] = state // (n * n)
+    path[n_layers] = (state // n) % n
+    path[n_layers + 1] = state % n
+    for d in range(n_layers - 2, -1, -1):
+        path[d] = back[d, path[d + 1], path[d + 2], path[d + 3]]
+    return best_g, path, best
 
 
 def _weights(z, vts, theta, noise: NoiseModel, height_sigma_m: float | None) -> np.ndarray:

@@ -269,12 +269,40 @@ class RadioPositioner:
         return self.mapped(filt).points
 
     def map_ready(self, filt) -> bool:
-        return len(self.mapped(filt)) >= self.config.min_points
+        return int(self.capacity(filt).sum()) >= self.config.min_points
 
-    def decode(self, filt, z: np.ndarray, cwls: bool = True, station: np.ndarray | None = None
-               ) -> RadioFix | None:
+    def capacity(self, filt) -> np.ndarray:
+        """(S,) int, the mapped points of each base station: the station itself and its CVTs
+        mature enough to decode against (:meth:`mapped` of all stations has their sum)."""
+        n_stations = len(filt.geometry.stations)
+        return 1 + np.bincount(filt.cvts.station[self._mapped(filt)], minlength=n_stations)
+
+    def decodable(self, world, rows: np.ndarray, capacity: np.ndarray) -> np.ndarray:
+        """(R,) bool, whether the paths of the vehicles at odometry rows ``rows`` (R,) can
+        decode (:meth:`decode`) or follow (:meth:`follow`) at all: at least ``min_paths``
+        paths, and no more paths of a base station than it has mapped points ``capacity``
+        (S,), since each path takes its own point of its own station (one to one), so
+        otherwise both return None whatever the paths (pigeonhole) -- without their cost."""
+        n_stations = len(capacity)
+        size = 1 + max(int(rows.max(initial=-1)), int(world.odometry_row.max(initial=-1)))
+        counts = np.bincount(world.odometry_row * n_stations + world.base_station,
+                             minlength=size * n_stations).reshape(size, n_stations)[rows]
+        return ((counts.sum(axis=1) >= self.config.min_paths)
+                & np.all(counts <= capacity[None], axis=1))
+
+    def mapped_cached(self, filt, station: np.ndarray, cache: dict) -> MappedPoints:
+        """:meth:`mapped` of the stations ``station`` (P,), kept in ``cache`` (one per step:
+        the map does not change while the wake-up or the relock check runs)."""
+        key = tuple(np.unique(station).tolist())
+        if key not in cache:
+            cache[key] = self.mapped(filt, station)
+        return cache[key]
+
+    def decode(self, filt, z: np.ndarray, cwls: bool = True, station: np.ndarray | None = None,
+               mp: MappedPoints | None = None) -> RadioFix | None:
         """Viterbi decoding and CWLS for one snapshot (P, 3) (world azimuth) of paths from
-        base stations ``station`` (P,) (None: all from the first).
+        base stations ``station`` (P,) (None: all from the first), against ``mp`` (by default
+        the points of those stations, :meth:`mapped`).
 
         With ``cwls=False`` the position is the mean of the paths recast (eq. 2) from their
         decoded points with the decoded grid bias, a start for :meth:`refine` only (no CWLS,
@@ -283,7 +311,7 @@ class RadioPositioner:
         """
         cfg, geo = self.config, filt.geometry
         station = _stations(z, station)
-        mp = self.mapped(filt, station)
+        mp = mp if mp is not None else self.mapped(filt, station)
         if len(mp) < 3:
             return None
         decoded = viterbi_decode(z, mp.points, VITERBI_SIGMA_M, self.bias_grid,
@@ -673,7 +701,8 @@ class RadioPositioner:
         return -0.5 * float(np.sum(np.minimum(chi2, OUTLIER_CHI2)))
 
     def follow(self, filt, z: np.ndarray, guess: np.ndarray,
-               station: np.ndarray | None = None) -> RadioFix | None:
+               station: np.ndarray | None = None, mp: MappedPoints | None = None
+               ) -> RadioFix | None:
         """Associate a later snapshot by gating against the first one's solution (no decoding).
 
         ``guess`` is (x, y, b) now (the first solution moved by the odometry); each path takes
@@ -683,7 +712,7 @@ class RadioPositioner:
         """
         geo = filt.geometry
         station = _stations(z, station)
-        mp = self.mapped(filt, station)
+        mp = mp if mp is not None else self.mapped(filt, station)
         cost = self._gate_cost(filt, mp, z, station, guess)  # (P, L)
         rows, cols = linear_sum_assignment(cost)
         if len(rows) < len(z) or np.any(cost[rows, cols] > 25.0 * 3):
@@ -695,11 +724,12 @@ class RadioPositioner:
         return RadioFix(sol, mp.points[idx], mp.cov[idx])
 
     def add_snapshot(self, filt, snaps: list[Snapshot], z: np.ndarray, cwls: bool,
-                     station: np.ndarray | None = None) -> bool:
+                     station: np.ndarray | None = None, mp: MappedPoints | None = None) -> bool:
         """Decode (the first) or follow (later ones) snapshot ``z`` of paths from base stations
-        ``station`` into ``snaps``; False when it does not decode."""
-        fix = (self.follow(filt, z, snaps[0].guess_now(), station) if snaps
-               else self.decode(filt, z, cwls=cwls, station=station))
+        ``station`` into ``snaps`` (against ``mp``, by default the points of those stations);
+        False when it does not decode."""
+        fix = (self.follow(filt, z, snaps[0].guess_now(), station, mp) if snaps
+               else self.decode(filt, z, cwls=cwls, station=station, mp=mp))
         if fix is None:
             return False
         snaps.append(fix.snapshot(z, station))
@@ -747,8 +777,10 @@ class WakeupInitiator:
     def initialise(self, inp: StepInput, filt) -> set[str]:
         pos, cfg = self.positioner, self.positioner.config
         odo, meas = inp.odometry, inp.measurements
-        known = set(filt.bank.ids)
-        waiting = [i for i, v in enumerate(odo.vehicles.tolist()) if v not in known]
+        # the bank holds only vehicles present: as many rows as vehicles, none is waiting
+        known = set(filt.bank.ids) if len(filt.bank) < len(odo) else None
+        waiting = ([] if known is None
+                   else [i for i, v in enumerate(odo.vehicles.tolist()) if v not in known])
         # forget vehicles that left while waiting; carry the stored snapshots with the odometry
         self.pending = carry_snapshots(self.pending, odo, filt.info.slot_s)
         self.skip = {v: k for v, k in self.skip.items() if v in self.pending}
@@ -758,14 +790,20 @@ class WakeupInitiator:
         world = inp.world_measurements()
         if cfg.decoding == "window":
             return self._initialise_window(inp, filt, waiting, world)
-        for i in waiting:
-            z, station = world.of_vehicle(i), world.stations_of(i)
-            if len(z) < cfg.min_paths:
-                continue  # too few usable paths: wait
+        rows = np.asarray(waiting, dtype=np.int64)
+        n_paths = np.bincount(world.odometry_row, minlength=len(odo))[rows]
+        rows = rows[n_paths >= cfg.min_paths]  # too few usable paths: wait
+        decodable = pos.decodable(world, rows, pos.capacity(filt))
+        cache: dict = {}  # the mapped points of each set of stations, this step
+        for i, ok in zip(rows.tolist(), decodable.tolist()):
             filt.stats["wakeup_attempts"] += 1
+            if not ok:
+                continue  # the paths cannot take points one to one: no decoding
             vid = odo.vehicles[i]
             snaps = self.pending.setdefault(vid, [])
-            if (not pos.add_snapshot(filt, snaps, z, cwls=True, station=station)
+            z, station = world.of_vehicle(i), world.stations_of(i)
+            mp = pos.mapped_cached(filt, station, cache)
+            if (not pos.add_snapshot(filt, snaps, z, cwls=True, station=station, mp=mp)
                     or len(snaps) < cfg.snapshots):
                 continue
             if cfg.margin > 0:
@@ -838,7 +876,12 @@ class RelockCheck:
         self.checked |= vehicles
 
     def check(self, inp: StepInput, filt) -> None:
-        """One step of the check for every tracked vehicle not checked yet (after the step)."""
+        """One step of the check for every tracked vehicle not checked yet (after the step).
+
+        Only the vehicles still in their first ``window_steps`` (an array test of the bank's
+        ages) whose paths can take mapped points one to one (:meth:`RadioPositioner.decodable`,
+        one array pass over the step's measurements) are decoded or followed; for the others
+        the decoding would fail whatever the paths."""
         pos, cfg = self.positioner, self.config
         odo, meas = inp.odometry, inp.measurements
         self.checks = carry_snapshots(self.checks, odo, filt.info.slot_s)
@@ -846,22 +889,25 @@ class RelockCheck:
         if len(meas) == 0 or not pos.map_ready(filt):
             return
         bank = filt.bank
-        todo = [(r, v) for r, v in enumerate(bank.ids) if v not in self.checked]
+        young = np.flatnonzero(bank.age <= cfg.window_steps)  # ages only grow: the rest is done
+        todo = [(int(r), bank.ids[r]) for r in young if bank.ids[r] not in self.checked]
+        for vid in set(self.checks) - {v for _, v in todo}:  # past their window (in the bank)
+            del self.checks[vid]
         if not todo:
             return
         world = inp.world_measurements()
         odo_row = {v: i for i, v in enumerate(odo.vehicles.tolist())}
-        for r, vid in todo:
-            if bank.age[r] > cfg.window_steps:
-                self.checked.add(vid)
-                self.checks.pop(vid, None)
+        rows = np.array([odo_row[v] for _, v in todo], dtype=np.int64)
+        decodable = pos.decodable(world, rows, pos.capacity(filt))
+        cache: dict = {}  # the mapped points of each set of stations, this step
+        for (r, vid), i, ok in zip(todo, rows.tolist(), decodable.tolist()):
+            if not ok:  # too few paths (wait), or paths that cannot take points one to one
                 continue
-            z, station = world.of_vehicle(odo_row[vid]), world.stations_of(odo_row[vid])
-            if len(z) < pos.config.min_paths:
-                continue
+            z, station = world.of_vehicle(i), world.stations_of(i)
             snaps = self.checks.setdefault(vid, [])
             # the first snapshot: Viterbi only; the ML refinement below replaces CWLS
-            if (not pos.add_snapshot(filt, snaps, z, cwls=False, station=station)
+            if (not pos.add_snapshot(filt, snaps, z, cwls=False, station=station,
+                                     mp=pos.mapped_cached(filt, station, cache))
                     or len(snaps) < pos.config.snapshots):
                 continue
             est = pos.refine(filt, snaps[0].guess_now(), snaps)
