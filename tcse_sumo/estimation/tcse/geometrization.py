@@ -107,63 +107,94 @@ def viterbi_decode(
         raise GeometryError(f"Viterbi decoding needs >= 3 paths and >= 3 mapped points, got {p}, {n}")
     order = np.argsort(z[:, 0], kind="stable")  # layers follow increasing ToA
     zs = z[order]
-    u = _unit(zs[:, 1], zs[:, 2])  # (P, 3) arrival directions
-    bias = np.asarray(bias_grid_m, dtype=float)
-    # recast offsets o_p(b) = kappa(d_p - b, theta_p, phi_p): (G, P, 3)
-    offsets = (zs[None, :, 0] - bias[:, None])[..., None] * u[None]
-    triples = ordered_triples(n)  # states: (U, 3)
-    diff = points[:, None, :] - points[None, :, :]  # (L, L, 3): R_i - R_j
-    # the relative geometry of state (i, j, k): R_i - R_j, R_j - R_k, R_k - R_i (eq. 37, Delta)
-    q_rel = np.stack([diff[triples[:, 0], triples[:, 1]], diff[triples[:, 1], triples[:, 2]],
-                      diff[triples[:, 2], triples[:, 0]]], axis=1)  # (U, 3, 3)
-    n_layers = p - 2
-    # log emissions b_u(V^(d)) per bias: (G, D, U)
-    log_b = np.empty((len(bias), n_layers, len(triples)))
-    q_flat = q_rel.reshape(len(triples), 9)
-    qq = np.sum(q_flat * q_flat, axis=1)  # (U,)
-    for d in range(n_layers):
-        o = offsets[:, d:d + 3]  # (G, 3, 3)
-        o_rel = np.stack([o[:, 0] - o[:, 1], o[:, 1] - o[:, 2], o[:, 2] - o[:, 0]], axis=1)
-        o_flat = o_rel.reshape(len(bias), 9)
-        # |Q - O|^2 = |Q|^2 - 2 Q.O + |O|^2 over the (G, U) pairs in one product
-        varpi2 = np.maximum(qq[None] - 2.0 * (o_flat @ q_flat.T)
-                            + np.sum(o_flat * o_flat, axis=1)[:, None], 0.0)  # (G, U)
-        log_b[:, d] = -0.5 * varpi2 / sigma_m**2  # eq. (37), Gaussian in varpi
-    if allowed is not None:
-        ok = np.asarray(allowed, dtype=bool)[order]  # (P, L) in the ToA order
-        for d in range(n_layers):
-            keep = ok[d, triples[:, 0]] & ok[d + 1, triples[:, 1]] & ok[d + 2, triples[:, 2]]
-            log_b[:, d, ~keep] = -np.inf
-    # Viterbi over layers on the dense (i, j, k) cube, compiled (:func:`_viterbi_path`)
-    g, path, log_prob = _viterbi_path(log_b, triples, n)
+    bias = np.ascontiguousarray(bias_grid_m, dtype=float)
+    ok = (np.ones((p, n), dtype=np.bool_) if allowed is None
+          else np.ascontiguousarray(np.asarray(allowed, dtype=np.bool_)[order]))
+    g, path, log_prob = _viterbi(np.ascontiguousarray(zs[:, 0]), _unit(zs[:, 1], zs[:, 2]),
+                                 np.ascontiguousarray(points), ok, bias, 0.5 / sigma_m**2)
     assignment = np.empty(p, dtype=np.int64)
     assignment[order] = path
     return ViterbiResult(assignment, float(bias[g]), float(log_prob))
 
 
 @numba.njit(cache=True, nogil=True)
-def _viterbi_forward(log_b: np.ndarray, index: np.ndarray, back: np.ndarray, store: bool
-                     ) -> tuple[float, int]:
-    """The Viterbi recursion (eqs. 39-43) of one bias value: ``log_b`` (D, U) the log
-    emissions of the layers (-inf: a state the decoding may not use), ``index`` (L, L, L) the
-    state u of a triple (i, j, k) (-1: a repeated point); the back pointers (D-1, L, L, L) into
-    ``back`` when ``store``. Returns the best final log-probability and its flat (j, k, l)
-    state (C order; the first maximiser, as ``np.argmax``).
+def _layer_terms(toa: np.ndarray, u: np.ndarray, points: np.ndarray, ok: np.ndarray):
+    """The emission of every layer and state as a quadratic in the clock bias b.
+
+    The recast offsets o_p(b) = kappa(d_p - b, theta_p, phi_p) = (d_p - b) u_p make the
+    layer's relative geometry O(b) = (o_a - o_b, o_b - o_c, o_c - o_a) = A - b B linear in b,
+    so the mismatch of state (i, j, k), varpi^2 = |Q_ijk - O(b)|^2 with Q_ijk =
+    (R_i - R_j, R_j - R_k, R_k - R_i) (eq. 37), is c0 + 2 b c1 + b^2 c2 with E = Q - A:
+    c0 = |E|^2, c1 = E . B, c2 = |B|^2.
+
+    Returns c0, c1 (D, L, L, L) (NaN: a repeated point or a pair ``ok`` (P, L) forbids) and
+    c2 (D,)."""
+    p, n = toa.shape[0], points.shape[0]
+    n_layers = p - 2
+    c0 = np.full((n_layers, n, n, n), np.nan)
+    c1 = np.full((n_layers, n, n, n), np.nan)
+    c2 = np.zeros(n_layers)
+    a = np.empty(9)
+    b = np.empty(9)
+    for d in range(n_layers):
+        for t in range(3):  # pairs (a, b), (b, c), (c, a) of the layer's three paths
+            m, m2 = d + t, d + (t + 1) % 3
+            for x in range(3):
+                a[3 * t + x] = toa[m] * u[m, x] - toa[m2] * u[m2, x]
+                b[3 * t + x] = u[m, x] - u[m2, x]
+        c2[d] = np.sum(b * b)
+        for i in range(n):
+            if not ok[d, i]:
+                continue
+            for j in range(n):
+                if j == i or not ok[d + 1, j]:
+                    continue
+                for k in range(n):
+                    if k == i or k == j or not ok[d + 2, k]:
+                        continue
+                    s0, s1 = 0.0, 0.0
+                    for x in range(3):
+                        e0 = points[i, x] - points[j, x] - a[x]
+                        e1 = points[j, x] - points[k, x] - a[3 + x]
+                        e2 = points[k, x] - points[i, x] - a[6 + x]
+                        s0 += e0 * e0 + e1 * e1 + e2 * e2
+                        s1 += e0 * b[x] + e1 * b[3 + x] + e2 * b[6 + x]
+                    c0[d, i, j, k] = s0
+                    c1[d, i, j, k] = s1
+    return c0, c1, c2
+
+
+@numba.njit(cache=True, nogil=True)
+def _emissions(c0: np.ndarray, c1: np.ndarray, c2: np.ndarray, bias: float, scale: float,
+               out: np.ndarray) -> None:
+    """Log emissions (D, L, L, L) into ``out`` at clock bias ``bias``: -varpi^2 / (2 sigma^2)
+    (eq. 37, Gaussian in varpi; ``scale`` = 1 / (2 sigma^2)), -inf for the states of NaN
+    terms (:func:`_layer_terms`)."""
+    flat0, flat1, res = c0.reshape(-1), c1.reshape(-1), out.reshape(-1)
+    per_layer = flat0.size // c2.shape[0]
+    for s in range(flat0.size):
+        if np.isnan(flat0[s]):
+            res[s] = -np.inf
+        else:
+            v = flat0[s] + 2.0 * bias * flat1[s] + bias * bias * c2[s // per_layer]
+            res[s] = -scale * max(v, 0.0)
+
+
+@numba.njit(cache=True, nogil=True)
+def _viterbi_forward(log_b: np.ndarray, back: np.ndarray, store: bool) -> tuple[float, int]:
+    """The Viterbi recursion (eqs. 39-43) of one bias value over the log emissions ``log_b``
+    (D, L, L, L) of the layers' states (i, j, k) (-inf: a state the decoding may not use);
+    the back pointers (D-1, L, L, L) into ``back`` when ``store``. Returns the best final
+    log-probability and its flat (j, k, l) state (C order; the first maximiser).
 
     delta^(d+1)(j, k, l) = max_{i != l} delta^(d)(i, j, k) + log b(V^(d+1)): the transition
     only forbids i = l, so the best i is the first maximiser over all i unless that is l, and
-    then the first maximiser over i != l -- the same values and pointers as the array form
-    (best + emission, one addition per state, in the same order)."""
-    n_layers, n = log_b.shape[0], index.shape[0]
+    then the first maximiser over i != l (eq. 43); states are initialised with the uniform
+    prior of eq. (40)."""
+    n_layers, n = log_b.shape[0], log_b.shape[1]
     neg = -np.inf
-    cube = np.full((n, n, n), neg)
+    cube = log_b[0].copy()
     new = np.empty((n, n, n))
-    for i in range(n):  # eq. (40): uniform prior over the valid states
-        for j in range(n):
-            for k in range(n):
-                u = index[i, j, k]
-                if u >= 0:
-                    cube[i, j, k] = log_b[0, u]
     for d in range(1, n_layers):
         for j in range(n):
             for k in range(n):
@@ -179,11 +210,7 @@ def _viterbi_forward(log_b: np.ndarray, index: np.ndarray, back: np.ndarray, sto
                         i2, v2 = i, c
                 for l_ in range(n):
                     clash = l_ == i1
-                    u = index[j, k, l_]
-                    if u >= 0:
-                        new[j, k, l_] = (v2 if clash else v1) + log_b[d, u]
-                    else:
-                        new[j, k, l_] = neg
+                    new[j, k, l_] = (v2 if clash else v1) + log_b[d, j, k, l_]
                     if store:
                         back[d - 1, j, k, l_] = i2 if clash else i1
         cube, new = new, cube
@@ -196,39 +223,40 @@ def _viterbi_forward(log_b: np.ndarray, index: np.ndarray, back: np.ndarray, sto
 
 
 @numba.njit(cache=True, nogil=True)
-def _viterbi_path(log_b: np.ndarray, triples: np.ndarray, n: int
-                  ) -> tuple[int, np.ndarray, float]:
-    """The best decoding over the bias grid: ``log_b`` (G, D, U) log emissions per bias value,
-    layer and state, ``triples`` (U, 3) the states' points, ``n`` the points. Returns the bias
-    index, the point of every measurement (D + 2,) in layer order and the log-probability.
+def _viterbi(toa: np.ndarray, u: np.ndarray, points: np.ndarray, ok: np.ndarray,
+             bias: np.ndarray, scale: float) -> tuple[int, np.ndarray, float]:
+    """The best decoding over the bias grid: paths in ToA order (``toa`` (P,), arrival
+    directions ``u`` (P, 3)), ``points`` (L, 3), allowed pairs ``ok`` (P, L), the bias grid
+    (G,) and ``scale`` = 1 / (2 sigma^2). Returns the bias index, the point of every path
+    (P,) in ToA order and the log-probability.
 
-    The first bias value with the best final log-probability wins (as ``np.argmax``). A value
-    whose bound, the sum of its layers' best emissions (added in the recursion's order, so
-    never below its decoding's log-probability), cannot beat the best so far is skipped
-    without its recursion; the values are tried in the order of their bounds."""
-    n_bias, n_layers, n_states = log_b.shape
-    index = np.full((n, n, n), -1, dtype=np.int64)
-    for u in range(n_states):
-        index[triples[u, 0], triples[u, 1], triples[u, 2]] = u
+    The first bias value with the best final log-probability wins. A value whose bound, the
+    sum of its layers' best emissions (added in the recursion's order, so never below its
+    decoding's log-probability), cannot beat the best so far is skipped without its
+    recursion; the values are tried in the order of their bounds."""
+    n = points.shape[0]
+    n_layers = toa.shape[0] - 2
+    c0, c1, c2 = _layer_terms(toa, u, points, ok)
+    log_b = np.empty((n_layers, n, n, n))
+    n_bias = bias.shape[0]
     bound = np.empty(n_bias)
     for g in range(n_bias):
+        _emissions(c0, c1, c2, bias[g], scale, log_b)
         total = 0.0
         for d in range(n_layers):
-            m = -np.inf
-            for u in range(n_states):
-                if log_b[g, d, u] > m:
-                    m = log_b[g, d, u]
-            total += m
+            total += log_b[d].max()
         bound[g] = total
     back = np.zeros((max(n_layers - 1, 0), n, n, n), dtype=np.int64)
     best, best_g = -np.inf, 0
     for g in np.argsort(-bound, kind="mergesort"):
         if bound[g] < best or (bound[g] == best and g > best_g):
             continue  # cannot beat the best (ties go to the first bias value)
-        value, _ = _viterbi_forward(log_b[g], index, back, False)
+        _emissions(c0, c1, c2, bias[g], scale, log_b)
+        value, _ = _viterbi_forward(log_b, back, False)
         if value > best or (value == best and g < best_g):
             best, best_g = value, g
-    best, state = _viterbi_forward(log_b[best_g], index, back, True)
+    _emissions(c0, c1, c2, bias[best_g], scale, log_b)
+    best, state = _viterbi_forward(log_b, back, True)
     path = np.empty(n_layers + 2, dtype=np.int64)  # step 3: q_D*, then step 4: backtracking
     path[n_layers - 1] = state // (n * n)
     path[n_layers] = (state // n) % n

@@ -165,6 +165,8 @@ def carry_snapshots(stored: dict[str, list[Snapshot]], odo: OdometryStep, slot_s
                     ) -> dict[str, list[Snapshot]]:
     """The stored snapshots of the vehicles still present, carried forward by one slot of each
     vehicle's odometry (those of vehicles that left are forgotten)."""
+    if not stored:
+        return stored
     index = {v: i for i, v in enumerate(odo.vehicles.tolist())}
     stored = {v: snaps for v, snaps in stored.items() if v in index}
     for v, snaps in stored.items():
@@ -269,6 +271,7 @@ class RadioPositioner:
         return self.mapped(filt).points
 
     def map_ready(self, filt) -> bool:
+        """Whether the map holds ``min_points`` mapped points (base stations included)."""
         return int(self.capacity(filt).sum()) >= self.config.min_points
 
     def capacity(self, filt) -> np.ndarray:
@@ -883,22 +886,24 @@ class RelockCheck:
         one array pass over the step's measurements) are decoded or followed; for the others
         the decoding would fail whatever the paths."""
         pos, cfg = self.positioner, self.config
-        odo, meas = inp.odometry, inp.measurements
+        odo, meas, bank = inp.odometry, inp.measurements, filt.bank
         self.checks = carry_snapshots(self.checks, odo, filt.info.slot_s)
-        self.checked &= set(odo.vehicles.tolist())
-        if len(meas) == 0 or not pos.map_ready(filt):
-            return
-        bank = filt.bank
-        young = np.flatnonzero(bank.age <= cfg.window_steps)  # ages only grow: the rest is done
-        todo = [(int(r), bank.ids[r]) for r in young if bank.ids[r] not in self.checked]
-        for vid in set(self.checks) - {v for _, v in todo}:  # past their window (in the bank)
+        # ages only grow: a vehicle past its first window_steps is done for good, so only the
+        # young ones are looked at (and kept in ``checked``: the others left or are done)
+        young = np.flatnonzero(bank.age <= cfg.window_steps).tolist()
+        self.checked &= {bank.ids[r] for r in young}
+        todo = [(r, bank.ids[r]) for r in young if bank.ids[r] not in self.checked]
+        for vid in set(self.checks) - {v for _, v in todo}:  # past their window
             del self.checks[vid]
-        if not todo:
+        if not todo or len(meas) == 0:
+            return
+        capacity = pos.capacity(filt)
+        if capacity.sum() < pos.config.min_points:  # the map is not ready (map_ready)
             return
         world = inp.world_measurements()
         odo_row = {v: i for i, v in enumerate(odo.vehicles.tolist())}
         rows = np.array([odo_row[v] for _, v in todo], dtype=np.int64)
-        decodable = pos.decodable(world, rows, pos.capacity(filt))
+        decodable = pos.decodable(world, rows, capacity)
         cache: dict = {}  # the mapped points of each set of stations, this step
         for (r, vid), i, ok in zip(todo, rows.tolist(), decodable.tolist()):
             if not ok:  # too few paths (wait), or paths that cannot take points one to one
