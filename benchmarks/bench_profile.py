@@ -2,6 +2,7 @@
 
     python benchmarks/bench_profile.py [--scenarios paper_road,urban_grid,city]
         [--seconds paper_road=120,urban_grid=60,city=20] [--methods coop-slam,tcse] [--seed 1]
+        [--set gnss.until_s=150]     # scenario overrides (e.g. newcomers without GNSS: wake-up)
     python benchmarks/bench_profile.py --growth
         [--lengths 120,240,480,960,1920] [--measure-s 30]
         [--figure benchmarks/results/bench_profile_growth.png] [--profile-json bench_profile.json]
@@ -235,15 +236,21 @@ def git_commit() -> str | None:
 
 
 def profile(args) -> dict:
-    from tcse_sumo.scenario import load_scenario
+    from tcse_sumo.scenario import load_scenario, with_overrides
 
     seconds = dict(DEFAULT_SECONDS)
     for item in filter(None, args.seconds.split(",")):
         name, _, value = item.partition("=")
         seconds[name] = float(value)
     out: dict = {"scenarios": {}}
+    from bench_estimators import parse_value
+
+    overrides = {key: parse_value(value) for key, _, value in
+                 (item.partition("=") for item in args.set)}
     for name in args.scenarios.split(","):
         config = load_scenario(name)
+        if overrides:
+            config = with_overrides(config, overrides)
         with tempfile.TemporaryDirectory() as tmp:
             log.info("%s: simulating %.0f s", name, seconds[name])
             sim = simulate(config, Path(tmp) / "run", seconds[name], args.seed)
@@ -414,6 +421,8 @@ def main() -> None:
     ap.add_argument("--seconds", default="", help="per scenario, e.g. city=20,paper_road=120")
     ap.add_argument("--methods", default="coop-slam,tcse")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE",
+                    help="profile mode: a scenario override for every scenario")
     ap.add_argument("--growth", action="store_true")
     ap.add_argument("--lengths", default="120,240,480,960,1920")
     ap.add_argument("--measure-s", type=float, default=30.0)

@@ -223,6 +223,40 @@ def _viterbi_forward(log_b: np.ndarray, back: np.ndarray, store: bool) -> tuple[
 
 
 @numba.njit(cache=True, nogil=True)
+def _lower_envelope(a: np.ndarray, m: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """(X,) min over lines s of a_s + m_s x at every ``x`` (X,) (lines with a NaN intercept
+    left out; +inf without lines): the lower hull of the lines by decreasing slope, walked in
+    the order of x."""
+    keep = np.flatnonzero(~np.isnan(a))
+    out = np.full(x.shape[0], np.inf)
+    if keep.size == 0:
+        return out
+    order = keep[np.argsort(-m[keep], kind="mergesort")]
+    hull = np.empty(order.size, dtype=np.int64)
+    h = 0
+    for s in order:
+        if h > 0 and m[hull[h - 1]] == m[s]:  # parallel: the lower one
+            if a[s] >= a[hull[h - 1]]:
+                continue
+            h -= 1
+        while h >= 2:  # the middle line is nowhere the lowest
+            l1, l2 = hull[h - 2], hull[h - 1]
+            if (a[s] - a[l1]) * (m[l1] - m[l2]) <= (a[l2] - a[l1]) * (m[l1] - m[s]):
+                h -= 1
+            else:
+                break
+        hull[h] = s
+        h += 1
+    ptr = 0
+    for g in np.argsort(x, kind="mergesort"):
+        while ptr + 1 < h and (a[hull[ptr + 1]] + m[hull[ptr + 1]] * x[g]
+                               <= a[hull[ptr]] + m[hull[ptr]] * x[g]):
+            ptr += 1
+        out[g] = a[hull[ptr]] + m[hull[ptr]] * x[g]
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
 def _viterbi(toa: np.ndarray, u: np.ndarray, points: np.ndarray, ok: np.ndarray,
              bias: np.ndarray, scale: float) -> tuple[int, np.ndarray, float]:
     """The best decoding over the bias grid: paths in ToA order (``toa`` (P,), arrival
@@ -231,21 +265,29 @@ def _viterbi(toa: np.ndarray, u: np.ndarray, points: np.ndarray, ok: np.ndarray,
     (P,) in ToA order and the log-probability.
 
     The first bias value with the best final log-probability wins. A value whose bound, the
-    sum of its layers' best emissions (added in the recursion's order, so never below its
-    decoding's log-probability), cannot beat the best so far is skipped without its
-    recursion; the values are tried in the order of their bounds."""
+    sum of its layers' best emissions (never below its decoding's log-probability), cannot
+    beat the best so far is skipped without its recursion; the values are tried in the order
+    of their bounds. A layer's best emission at b is -scale max(c2 b^2 + min_s (c0_s + 2 b
+    c1_s), 0) (:func:`_layer_terms`; one curvature c2 for all states), the lower envelope of
+    one line per state evaluated at every grid value, so the bound costs O(U log U + G) per
+    layer instead of O(G U); a slack of 1e-9 of the terms' size covers its rounding."""
     n = points.shape[0]
     n_layers = toa.shape[0] - 2
     c0, c1, c2 = _layer_terms(toa, u, points, ok)
     log_b = np.empty((n_layers, n, n, n))
     n_bias = bias.shape[0]
-    bound = np.empty(n_bias)
-    for g in range(n_bias):
-        _emissions(c0, c1, c2, bias[g], scale, log_b)
-        total = 0.0
-        for d in range(n_layers):
-            total += log_b[d].max()
-        bound[g] = total
+    bound = np.zeros(n_bias)
+    for d in range(n_layers):
+        a, m = c0[d].ravel(), 2.0 * c1[d].ravel()
+        if np.all(np.isnan(a)):  # no state allowed: no decoding at any bias
+            bound[:] = -np.inf
+            break
+        env = _lower_envelope(a, m, bias)
+        size = (np.nanmax(np.abs(a)) + np.abs(bias).max() * np.nanmax(np.abs(m))
+                + np.abs(bias).max() ** 2 * c2[d])
+        slack = 1e-9 * scale * size + 1e-12  # far above the rounding (~1e-16 of the size)
+        for g in range(n_bias):
+            bound[g] += -scale * max(env[g] + bias[g] * bias[g] * c2[d], 0.0) + slack
     back = np.zeros((max(n_layers - 1, 0), n, n, n), dtype=np.int64)
     best, best_g = -np.inf, 0
     for g in np.argsort(-bound, kind="mergesort"):
