@@ -21,6 +21,7 @@ from ..gaussian import fuse_isotropic
 from ..particles import weighted_mean
 from .config import TcseConfig
 from .reflectors import Reflector, image_points, learn_many, reflecting_elements, reflective_probabilities
+from .mapping_kernels import unique_small
 from .sampling import image_message_increment, reweight_resample, steer_particles
 
 __all__ = ["MapView", "ReflectorMap", "toa_innovation_excess"]
@@ -93,6 +94,9 @@ class ReflectorMap:
         self.spawned: set[int] = set()  # CVTs started from a reflector for another station
         self._version = 0  # bumped whenever reflectors, their planes, edges or rho change
         self._view: tuple | None = None  # ((version, CVT ids as bytes), MapView)
+        # speed: the (S, L, 3) image points, cached until a plane or the reflector list changes
+        self._geometry = 0  # bumped with _version and whenever reflectors are added or merged
+        self._images: tuple | None = None  # (geometry, images)
         self._moments: tuple | None = None  # (key, the VT view's means and covariances)
         # sampling_method = "importance": the image-point message each CVT's particles hold,
         # CVT id -> (reflector, R_l (3,), precision, step applied)
@@ -102,10 +106,14 @@ class ReflectorMap:
 
     def _changed(self) -> None:
         self._version += 1
+        self._geometry += 1
 
     def images(self) -> np.ndarray:
-        """(S, L, 3) float [m]: every base station's image about every reflector (eq. 4)."""
-        return image_points(self.reflectors, self.stations)
+        """(S, L, 3) float [m]: every base station's image about every reflector (eq. 4);
+        cached until a plane or the reflector list changes (do not modify the array)."""
+        if self._images is None or self._images[0] != self._geometry:
+            self._images = (self._geometry, image_points(self.reflectors, self.stations))
+        return self._images[1]
 
     def cvt_images(self, cvts: CvtMap, rows: np.ndarray, refl: np.ndarray) -> np.ndarray:
         """(K, 3) float [m]: the image points of reflectors ``refl`` (K,) for the base stations
@@ -199,7 +207,9 @@ class ReflectorMap:
             use = refl >= 0
             if use.any():
                 rows = assoc.row[cv][use]
-                ant = filt.geometry.antenna(weighted_mean(filt.bank.x[rows], filt.bank.logw[rows]))
+                veh = unique_small(rows)  # each vehicle's estimate once
+                ant = filt.geometry.antenna(weighted_mean(filt.bank.x[veh], filt.bank.logw[veh])
+                                            )[np.searchsorted(veh, rows)]
                 rows_c = target[cv][use]
                 pts, th, ph = reflecting_elements(cvts.mean[rows_c], ant,
                                                   self.stations[cvts.station[rows_c]])
@@ -207,7 +217,7 @@ class ReflectorMap:
                 self._changed()
                 filt.stats["elements"] += int(use.sum())
                 if cfg.feedback.image_point_fusion == "adaptive":
-                    self._track_misfit(cvts, np.unique(target[cv][use]))
+                    self._track_misfit(cvts, unique_small(target[cv][use]))
                     if cfg.feedback.image_point_variance == "innovation":
                         self._track_innovation(filt, prediction, assoc)
         if prediction.every(cfg.mapping.edge_every_steps):
@@ -215,10 +225,11 @@ class ReflectorMap:
                 r.estimate_edge()  # eqs. (31)-(32)
             self._changed()
         if cfg.feedback.sampling_strategy:
+            observed = unique_small(target[cv])
             if cfg.feedback.sampling_method == "importance":
-                self._importance(filt, np.unique(target[cv]), prediction.step)
+                self._importance(filt, observed, prediction.step)
             else:
-                self._steer(cvts, np.unique(target[cv]))
+                self._steer(cvts, observed)
 
     def _track_misfit(self, cvts: CvtMap, rows: np.ndarray) -> None:
         """m_l <- (1 - a) m_l + a |R_l - mean of CVT row|^2 for the CVT rows (K,) associated
@@ -301,19 +312,19 @@ class ReflectorMap:
                     rho[c] = l
             self.rho = rho
         self._merge_reflectors(merge_m)
-        images = self.images()
-        for n in mature:
-            cid = int(cvts.ids[n])
-            if cid in self.rho:
-                continue
+        # mature CVTs that no reflector explains found one, unless a reflector's image (of the
+        # map before this pass) is within merge_m (taken by a closer CVT: no duplicate)
+        free = np.array([int(c) not in self.rho for c in cvts.ids[mature].tolist()], dtype=bool)
+        if self.reflectors and free.any():
+            images = self.images()[station[free]]  # (F, L, 3)
+            near = np.linalg.norm(images - cvts.mean[mature[free]][:, None], axis=-1)
+            free[np.flatnonzero(free)[np.min(near, axis=1) < merge_m]] = False
+        for n in mature[free].tolist():
             s = int(cvts.station[n])
-            near = np.linalg.norm(images[s] - cvts.mean[n], axis=1) if self.reflectors else []
-            if len(near) and near.min() < merge_m:
-                continue  # its reflector exists (taken by a closer CVT): no duplicate
-            # a mature CVT that no reflector explains: a new reflector
             self.reflectors.append(Reflector.from_cvt(cvts.mean[n], self.stations[s],
                                                       cfg.mapping, self.offset_scale, station=s))
-            self.rho[cid] = len(self.reflectors) - 1
+            self.rho[int(cvts.ids[n])] = len(self.reflectors) - 1
+            self._geometry += 1
             filt.stats["reflectors"] += 1
 
     def _share_across_stations(self, filt, assoc: Association, step: int) -> None:
@@ -393,23 +404,38 @@ class ReflectorMap:
     def _merge_reflectors(self, distance_m: float) -> None:
         """Reflectors whose image points (of the first one's base station) converged within
         ``distance_m`` are one surface: keep the one with more elements (CVT links to the
-        other move to it)."""
+        other move to it).
+
+        Greedy in list order: reflector i is compared with every later one at once (the
+        cached image points), and after a merge with the rest from the merged position on."""
+        if len(self.reflectors) < 2:
+            return
+        images = self.images()  # (S, L, 3), the reflectors' original order
+        refl = list(self.reflectors)  # originals; ``idx`` maps positions to them
+        station = np.array([r.station for r in refl])
+        idx = list(range(len(refl)))
+        merged = False
         i = 0
-        while i < len(self.reflectors):
-            img = self._reference_image(i, i)
+        while i < len(idx):
             j = i + 1
-            while j < len(self.reflectors):
-                if np.linalg.norm(self._reference_image(i, j) - img) < distance_m:
-                    keep, drop = (i, j) if self.reflectors[i].count >= self.reflectors[j].count else (j, i)
-                    self.reflectors[keep].count += self.reflectors[drop].count
-                    self.reflectors[i] = self.reflectors[keep]
-                    del self.reflectors[j]
-                    self.rho = {c: (i if l in (i, j) else (l - 1 if l > j else l))
-                                for c, l in self.rho.items()}
-                    img = self._reference_image(i, i)
-                else:
-                    j += 1
+            while j < len(idx):
+                img = images[station[idx[i]], idx[i]]
+                d = np.linalg.norm(images[station[idx[i]], idx[j:]] - img, axis=1)
+                hit = np.flatnonzero(d < distance_m)
+                if hit.size == 0:
+                    break
+                j += int(hit[0])
+                keep, drop = (i, j) if refl[idx[i]].count >= refl[idx[j]].count else (j, i)
+                refl[idx[keep]].count += refl[idx[drop]].count
+                idx[i] = idx[keep]
+                del idx[j]
+                self.rho = {c: (i if l in (i, j) else (l - 1 if l > j else l))
+                            for c, l in self.rho.items()}
+                merged = True
             i += 1
+        if merged:
+            self.reflectors = [refl[k] for k in idx]
+            self._geometry += 1
 
     def _steer(self, cvts: CvtMap, cvt_rows: np.ndarray) -> None:
         """The sampling strategy (eqs. 23-24) on the observed CVTs with a reliable reflector."""

@@ -18,8 +18,9 @@ import numpy as np
 
 from ...configtools import check_min_int, check_positive, check_probability, plain
 from ...errors import ConfigError
-from ...geometry import reflect_points, wrap_angle
-from ..gaussian import wrap_small
+from ...geometry import reflect_points
+from .mapping_kernels import (edge_radii_kernel, ftrl_kernel, image_points_kernel,
+                              reflecting_elements_kernel, unique_small)
 
 __all__ = ["MappingConfig", "reflecting_elements", "plane_normal", "Reflector",
            "point_in_polygon_2d", "reflective_probabilities", "learn_many", "image_points"]
@@ -96,14 +97,6 @@ class MappingConfig:
         check_probability(self, "f0", "edge_quantile")
 
 
-def _sorted_quantile(sorted_values: np.ndarray, q: float) -> float:
-    """np.quantile(values, q) (linear interpolation) of values already sorted ascending."""
-    pos = q * (sorted_values.size - 1)
-    lo = int(np.floor(pos))
-    hi = min(lo + 1, sorted_values.size - 1)
-    return float(sorted_values[lo] + (sorted_values[hi] - sorted_values[lo]) * (pos - lo))
-
-
 def plane_normal(theta: np.ndarray, phi: np.ndarray) -> np.ndarray:
     """n = (sin phi cos theta, sin phi sin theta, cos phi) (Sec. II-D)."""
     return np.stack([np.sin(phi) * np.cos(theta), np.sin(phi) * np.sin(theta), np.cos(phi)],
@@ -124,17 +117,10 @@ def reflecting_elements(cvt: np.ndarray, vehicle: np.ndarray, bs: np.ndarray):
         kappa^-1(x_bs - r_n) (pointing from the image to the base station, i.e. to the
         reflecting side)
     """
-    bs = np.broadcast_to(bs, cvt.shape)
-    n = bs - cvt
-    n = n / np.linalg.norm(n, axis=1, keepdims=True)
-    mid = 0.5 * (bs + cvt)
-    d = vehicle - cvt
-    denom = np.einsum("ij,ij->i", d, n)
-    t = np.einsum("ij,ij->i", mid - cvt, n) / np.where(np.abs(denom) > 1e-9, denom, np.nan)
-    t = np.where((t > 0) & (t < 1), t, np.nan)  # the reflection lies between VT and vehicle
-    points = cvt + t[:, None] * d
-    theta = np.arctan2(n[:, 1], n[:, 0])
-    phi = np.arccos(np.clip(n[:, 2], -1.0, 1.0))
+    cvt = np.ascontiguousarray(cvt, dtype=float)
+    bs = np.ascontiguousarray(np.broadcast_to(np.asarray(bs, dtype=float), cvt.shape))
+    points, theta, phi = reflecting_elements_kernel(
+        cvt, np.ascontiguousarray(vehicle, dtype=float), bs)  # one compiled pass
     return points, theta, phi
 
 
@@ -175,10 +161,10 @@ def image_points(reflectors: list, bs: np.ndarray) -> np.ndarray:
     bs = np.asarray(bs, dtype=float)
     if not reflectors:
         return np.zeros(bs.shape[:-1] + (0, 3))
-    w = np.array([r.w for r in reflectors])
-    n = plane_normal(w[:, 0], w[:, 1])
-    anchor = np.array([r.anchor for r in reflectors])
-    return reflect_points(bs[..., None, :], n, w[:, 2] - np.einsum("ld,ld->l", n, anchor))
+    out = image_points_kernel(np.array([r.w for r in reflectors], dtype=float),
+                              np.array([r.anchor for r in reflectors], dtype=float),
+                              np.ascontiguousarray(bs.reshape(-1, 3)))  # one compiled pass
+    return out.reshape(bs.shape[:-1] + out.shape[1:])
 
 
 def reflective_probabilities(reflectors: list, antenna: np.ndarray, bs: np.ndarray,
@@ -286,6 +272,7 @@ class Reflector:
     _image_cache: tuple | None = None
     _normal_cache: tuple | None = None
     _density: float = 0.0
+    _rates_cache: tuple | None = None
     _pending: list = field(default_factory=list)
     _n_pending: int = 0
     misfit_m2: float = float("nan")
@@ -322,6 +309,17 @@ class Reflector:
     def lambda_ref(self) -> float:
         """lambda_ref of eq. (29): ``lambda_ref_factor`` (sigma_d / sigma_theta)^2 (Table I)."""
         return self.config.lambda_ref_factor * self.offset_scale**2
+
+    @property
+    def rates(self) -> np.ndarray:
+        """(6,) FTRL's constants: alpha (theta, phi, d), l_beta, the element gate [m] and
+        lambda_ref (cached: they depend on the config and ``offset_scale`` alone)."""
+        c = self._rates_cache
+        if c is None or c[0] is not self.config or c[1] != self.offset_scale:
+            cfg = self.config
+            c = self._rates_cache = (cfg, self.offset_scale, np.concatenate(
+                [self._alpha, [cfg.l_beta, cfg.element_gate_m, self.lambda_ref]]))
+        return c[2]
 
     @property
     def _alpha(self) -> np.ndarray:
@@ -390,24 +388,13 @@ class Reflector:
         proj = self.points - (self.points @ n + self.offset)[:, None] * n  # onto the plane
         centre = proj.mean(axis=0)
         rel = proj - centre
+        th = -np.pi + (np.arange(cfg.edge_directions) + 0.5) * (2 * np.pi / cfg.edge_directions)
+        # in each direction, the elements of a narrow cone around it (half the sector) keep
+        # the corners of the sector from pushing the edge outwards; the edge is where their
+        # radial density runs out (a high quantile of their distances from the centre)
         a, b = rel @ u, rel @ v
-        ang = np.arctan2(b, a)
-        rad = np.hypot(a, b)
-        width = 2 * np.pi / cfg.edge_directions
-        th = -np.pi + (np.arange(cfg.edge_directions) + 0.5) * width
-        order = np.argsort(rad, kind="stable")
-        rad_sorted = rad[order]
-        off = np.abs(wrap_small(ang[order][None, :] - th[:, None]))  # (V, H)
-        narrow = off <= width / 4
-        radii = np.zeros(cfg.edge_directions)
-        for k in range(cfg.edge_directions):
-            # the elements of a narrow cone around the direction (half the sector) keep the
-            # corners of the sector from pushing the edge outwards; the edge is where their
-            # radial density runs out (a high quantile of their distances from the centre)
-            sel = narrow[k] if np.count_nonzero(narrow[k]) >= 3 else off[k] <= width / 2
-            vals = rad_sorted[sel]  # ascending
-            if vals.size:
-                radii[k] = _sorted_quantile(vals, cfg.edge_quantile)
+        radii = edge_radii_kernel(np.hypot(a, b), np.arctan2(b, a), cfg.edge_directions,
+                                  cfg.edge_quantile)
         edges = centre + radii[:, None] * (np.cos(th)[:, None] * u + np.sin(th)[:, None] * v)
         self.edge = np.asarray(edges)
         area = self.area()
@@ -448,46 +435,21 @@ def learn_many(reflectors: list, which: np.ndarray, points: np.ndarray, theta_ba
     """
     if len(points) == 0:
         return
-    ks = np.unique(which)
-    refl = [reflectors[k] for k in ks]
+    ks = unique_small(which)
+    refl = [reflectors[k] for k in ks.tolist()]
     pos = np.searchsorted(ks, which)
-    w = np.array([r.w for r in refl])  # (K, 3)
-    th, ph, d = w[:, 0], w[:, 1], w[:, 2]
-    st, ct, sp, cp = np.sin(th), np.cos(th), np.sin(ph), np.cos(ph)
-    n = np.stack([sp * ct, sp * st, cp], -1)  # (K, 3), plane_normal
-    dn_dth = np.stack([-sp * st, sp * ct, np.zeros_like(th)], -1)
-    dn_dph = np.stack([cp * ct, cp * st, -sp], -1)
-    rel = points - np.array([x.anchor for x in refl])[pos]  # elements relative to the anchors
-    r = np.einsum("ad,ad->a", rel, n[pos]) + d[pos]  # point-to-plane residuals
-    gate = np.array([x.config.element_gate_m for x in refl])[pos]
-    ok = np.all(np.isfinite(points), axis=1) & (np.abs(r) < gate)
-    lam = np.array([x.lambda_ref for x in refl])
-    # per-reflector sums over its elements in one product: sum r p (3), sum r, and the sums of
-    # the angle residuals; d r / d theta = p . dn/dtheta, so sum r (p . dn) = (sum r p) . dn
-    feats = np.concatenate([r[:, None] * rel, r[:, None], wrap_angle(th[pos] - theta_bar)[:, None],
-                            (ph[pos] - phi_bar)[:, None]], axis=1)  # (A, 6)
-    feats = np.where(ok[:, None], feats, 0.0)
-    onehot = (pos[None, :] == np.arange(len(ks))[:, None]) & ok[None, :]  # (K, A)
-    sums = onehot @ feats  # (K, 6)
-    k_count = np.count_nonzero(onehot, axis=1).astype(float)
-    h = np.maximum(k_count, 1.0)
-    g = np.stack([
-        (np.sum(sums[:, :3] * dn_dth, axis=1) + 2 * lam * sums[:, 4]) / h,
-        (np.sum(sums[:, :3] * dn_dph, axis=1) + 2 * lam * sums[:, 5]) / h,
-        sums[:, 3] / h,
-    ], axis=1)  # (K, 3): dJ/dw of eq. (29)
-    # FTRL-Proximal step of eq. (30), per coordinate, for all K reflectors at once
-    alpha = np.array([x._alpha for x in refl])  # (K, 3)
-    l_beta = np.array([x.config.l_beta for x in refl])[:, None]
-    n_old = np.array([x.n_ftrl for x in refl])
-    z_old = np.array([x.z_ftrl for x in refl])
-    sigma = (np.sqrt(n_old + g**2) - np.sqrt(n_old)) / alpha
-    z_new = z_old + g - sigma * w
-    n_new = n_old + g**2
-    w_new = -alpha / (l_beta + np.sqrt(n_new)) * z_new  # w = -eta z (eq. 30)
-    sel, pts_ok = pos[ok], points[ok]
-    for i in np.flatnonzero(k_count > 0):
-        x = refl[i]
-        x.z_ftrl, x.n_ftrl, x.w = z_new[i], n_new[i], w_new[i]
-        x.count += int(k_count[i])
-        x.add_points(pts_ok[sel == i])
+    z_new, n_new, w_new, k_count, ok = ftrl_kernel(  # eqs. (29)-(30), one compiled pass
+        pos, np.ascontiguousarray(points, dtype=float),
+        np.ascontiguousarray(theta_bar, dtype=float), np.ascontiguousarray(phi_bar, dtype=float),
+        np.array([x.w for x in refl], dtype=float), np.array([x.anchor for x in refl], dtype=float),
+        np.array([x.rates for x in refl]), np.array([x.z_ftrl for x in refl], dtype=float),
+        np.array([x.n_ftrl for x in refl], dtype=float))
+    # the usable elements, reflector by reflector (in their order within each)
+    usable = points[ok][np.argsort(pos[ok], kind="stable")]
+    end = np.cumsum(k_count).tolist()
+    for i, c in enumerate(k_count.tolist()):
+        if c:
+            x = refl[i]
+            x.z_ftrl, x.n_ftrl, x.w = z_new[i], n_new[i], w_new[i]
+            x.count += c
+            x.add_points(usable[end[i] - c:end[i]])

@@ -7,6 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..particles import normalize_log_weights, regularized_resample
+from .mapping_kernels import steer_kernel
 
 __all__ = ["steer_particles", "image_message_increment", "reweight_resample"]
 
@@ -27,26 +28,12 @@ def steer_particles(x: np.ndarray, logw: np.ndarray, images: np.ndarray, sigma_m
     -------
     x : (B, N, 3), logw : (B, N) normalised
     """
-    b, nc = logw.shape
-    dev = x - images[:, None]
-    d2 = dev[..., 0] ** 2 + dev[..., 1] ** 2 + dev[..., 2] ** 2
-    lw = normalize_log_weights(logw - 0.5 * d2 / sigma_m**2)  # eq. (23)
-    w = np.exp(lw)
-    n_eff = np.clip(np.floor(1.0 / np.sum(w**2, axis=1)), 1, nc - 1).astype(int)  # step 1
-    order = np.argsort(-lw, axis=1)  # step 2: by descending weight
-    rank = np.empty_like(order)
-    bi = np.arange(b)[:, None]
-    rank[bi, order] = np.arange(nc)[None]
-    low = rank >= n_eff[:, None]  # lower-weighted particles
-    partner_rank = (rng.random(low.shape) * n_eff[:, None]).astype(int)
-    partner = order[bi, partner_rank]  # a higher-weighted one
-    xh = x[bi, partner]
-    mutate = rng.random(low.shape) <= p_mutation
-    crossed = np.where(mutate[..., None], alpha * (2 * xh - x) + (1 - alpha) * xh,
-                       alpha * x + (1 - alpha) * xh)  # step 3, eq. (24)
-    high_mean = np.log(np.sum(np.where(low, 0.0, w), axis=1) / n_eff)
-    return (np.where(low[..., None], crossed, x),
-            normalize_log_weights(np.where(low, high_mean[:, None], lw)))
+    # the same draws as the array form: the partners' ranks, then the mutation tests
+    u_partner = rng.random(logw.shape)
+    u_mutation = rng.random(logw.shape)
+    return steer_kernel(np.ascontiguousarray(x, dtype=float), np.ascontiguousarray(logw, dtype=float),
+                        np.ascontiguousarray(images, dtype=float), float(sigma_m), float(alpha),
+                        float(p_mutation), u_partner, u_mutation)  # one compiled pass
 
 
 def image_message_increment(x: np.ndarray, images: np.ndarray, precision: np.ndarray,
