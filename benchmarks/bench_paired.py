@@ -74,9 +74,13 @@ def estimate(job: tuple) -> dict:
     m = pipeline.evaluate(run_dir, out_dir, skip_vehicles=skip)
     errors = read_errors(out_dir)
     kept = errors["vehicle_index"] >= skip
+    mp = m.extra.get("map") or {}  # the estimated map at the end (NaN without one)
     return {"median_m": m.position_error_m.median, "mean_m": m.position_error_m.mean,
             "p90_m": m.position_error_m.p90, "clock_bias_mean_m": m.clock_bias_error_m.mean,
             "cpu_ms_per_step": 1e3 * cpu / max(res.steps, 1),
+            **{f"map_{k}": float(mp.get(f"{k}_mean", float("nan")) or float("nan"))
+               for k in ("image_point_error_m", "normal_error_deg", "offset_error_m")},
+            "map_reflectors": float(len(mp.get("reflectors", []))) if mp else float("nan"),
             "wakeup": wakeups(errors, first_with_paths(run_dir)),
             "_errors": (errors["error_m"][kept], np.abs(errors["bias_error_m"][kept]))}
 

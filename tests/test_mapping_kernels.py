@@ -209,3 +209,26 @@ def test_unique_small_is_np_unique():
     rng = np.random.default_rng(2)
     for a in (rng.integers(0, 40, 25), np.zeros(0, dtype=np.int64), np.array([7, 7, 3])):
         np.testing.assert_array_equal(unique_small(a), np.unique(a))
+
+
+def test_an_unchanged_reflector_keeps_its_edge_and_a_changed_one_refreshes_it():
+    rng = np.random.default_rng(8)
+    refl = Reflector(w=np.array([-np.pi / 2, np.pi / 2, 0.0]), config=MappingConfig(),
+                     offset_scale=11.0, anchor=np.array([0.0, 20.0, 5.0]))
+    pts = np.c_[rng.uniform(-10, 10, 600), np.full(600, 20.0), rng.uniform(1, 3, 600)]
+    refl.points, refl.count = pts, 600
+    refl.estimate_edge()
+    edge, dens = refl.edge.copy(), refl.density_factor()
+    refl.estimate_edge()  # nothing new: skipped, same edge
+    np.testing.assert_array_equal(refl.edge, edge)
+    learn_many([refl], np.zeros(200, dtype=np.int64),
+               np.c_[rng.uniform(10, 30, 200), np.full(200, 20.0), rng.uniform(1, 3, 200)],
+               np.full(200, -np.pi / 2), np.full(200, np.pi / 2))
+    refl.estimate_edge()  # new elements to the right: the edge grows
+    assert refl.edge[:, 0].max() > edge[:, 0].max() + 5
+    fresh = Reflector(w=refl.w.copy(), config=refl.config, offset_scale=11.0,
+                      anchor=refl.anchor.copy())
+    fresh.points, fresh.count = refl.points, refl.count
+    fresh.estimate_edge()
+    np.testing.assert_array_equal(fresh.edge, refl.edge)
+    assert fresh.density_factor() == refl.density_factor() != dens

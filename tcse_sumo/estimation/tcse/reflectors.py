@@ -273,6 +273,7 @@ class Reflector:
     _normal_cache: tuple | None = None
     _density: float = 0.0
     _rates_cache: tuple | None = None
+    _edge_key: tuple | None = None
     _pending: list = field(default_factory=list)
     _n_pending: int = 0
     misfit_m2: float = float("nan")
@@ -383,6 +384,11 @@ class Reflector:
         cfg = self.config
         if len(self.points) < 3 * cfg.edge_directions:
             return
+        # nothing new since the last estimate (no element, no merge, same plane): same edge
+        key = (self.count, self.w.tobytes(), id(self._points), cfg)
+        if self._edge_key == key:
+            return
+        self._edge_key = key
         self._basis_cache = self._make_basis()
         n, u, v = self._basis_cache
         proj = self.points - (self.points @ n + self.offset)[:, None] * n  # onto the plane
