@@ -232,3 +232,11 @@ def test_an_unchanged_reflector_keeps_its_edge_and_a_changed_one_refreshes_it():
     fresh.estimate_edge()
     np.testing.assert_array_equal(fresh.edge, refl.edge)
     assert fresh.density_factor() == refl.density_factor() != dens
+
+
+def test_cross3_is_np_cross_bit_for_bit():
+    from tcse_sumo.estimation.tcse.reflectors import _cross3
+
+    rng = np.random.default_rng(6)
+    for a, b in rng.normal(size=(500, 2, 3)):
+        np.testing.assert_array_equal(_cross3(a, b), np.cross(a, b))

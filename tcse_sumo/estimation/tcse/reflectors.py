@@ -97,6 +97,13 @@ class MappingConfig:
         check_probability(self, "f0", "edge_quantile")
 
 
+def _cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """a x b of two (3,) vectors: np.cross's products and differences, without its axis
+    handling (which costs ~10x the arithmetic on one pair)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]])
+
+
 def plane_normal(theta: np.ndarray, phi: np.ndarray) -> np.ndarray:
     """n = (sin phi cos theta, sin phi sin theta, cos phi) (Sec. II-D)."""
     return np.stack([np.sin(phi) * np.cos(theta), np.sin(phi) * np.sin(theta), np.cos(phi)],
@@ -375,9 +382,9 @@ class Reflector:
     def _make_basis(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         n = self.normal
         helper = np.array([0.0, 0.0, 1.0]) if abs(n[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
-        u = np.cross(helper, n)
+        u = _cross3(helper, n)
         u /= np.linalg.norm(u)
-        return n, u, np.cross(n, u)
+        return n, u, _cross3(n, u)
 
     def estimate_edge(self) -> None:
         """Edge points Gamma_l in ``edge_directions`` sectors around the elements' centre."""
@@ -412,7 +419,7 @@ class Reflector:
         if len(self.edge) < 3:
             return 0.0
         _, u, v = self._basis()
-        p = np.c_[self.edge @ u, self.edge @ v]
+        p = np.stack([self.edge @ u, self.edge @ v], axis=1)
         return 0.5 * abs(np.dot(p[:, 0], np.roll(p[:, 1], -1)) - np.dot(p[:, 1], np.roll(p[:, 0], -1)))
 
     def density_factor(self) -> float:
