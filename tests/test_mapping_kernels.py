@@ -240,3 +240,14 @@ def test_cross3_is_np_cross_bit_for_bit():
     rng = np.random.default_rng(6)
     for a, b in rng.normal(size=(500, 2, 3)):
         np.testing.assert_array_equal(_cross3(a, b), np.cross(a, b))
+
+
+def test_warm_up_runs_every_kernel_once():
+    from tcse_sumo.estimation.tcse import mapping_kernels
+
+    mapping_kernels._WARM[0] = False
+    mapping_kernels.warm_up()
+    assert mapping_kernels._WARM[0]
+    for k in (reflecting_elements_kernel, ftrl_kernel, edge_radii_kernel, steer_kernel,
+              mapping_kernels.image_points_kernel):
+        assert k.signatures  # loaded or compiled

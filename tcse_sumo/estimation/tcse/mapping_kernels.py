@@ -16,11 +16,30 @@ import math
 import numba
 import numpy as np
 
-__all__ = ["unique_small", "reflecting_elements_kernel", "ftrl_kernel", "image_points_kernel",
+__all__ = ["warm_up", "unique_small", "reflecting_elements_kernel", "ftrl_kernel", "image_points_kernel",
            "edge_radii_kernel", "steer_kernel"]
 
 _TWO_PI = 2.0 * np.pi
 _INV_TWO_PI = 1.0 / _TWO_PI  # as gaussian.wrap_small
+
+
+_WARM = [False]
+
+
+def warm_up() -> None:
+    """Load (or, the first time on a machine, compile) every kernel now, with the argument
+    types the mapping role passes, so that the first reflector of a run does not pay it in the
+    middle of a step (~10 ms per kernel from numba's cache; once per process)."""
+    if _WARM[0]:
+        return
+    _WARM[0] = True
+    one, pos = np.zeros((1, 3)), np.zeros(1, dtype=np.int64)
+    reflecting_elements_kernel(one, one + 1.0, one + 2.0)
+    ftrl_kernel(pos, one, np.zeros(1), np.zeros(1), one, one, np.ones((1, 6)), one, one)
+    image_points_kernel(one, one, one)
+    edge_radii_kernel(np.ones(3), np.zeros(3), 3, 0.5)
+    steer_kernel(np.zeros((1, 2, 3)), np.zeros((1, 2)), one, 1.0, 0.5, 0.0, np.zeros((1, 2)),
+                 np.zeros((1, 2)))
 
 
 def unique_small(a: np.ndarray) -> np.ndarray:

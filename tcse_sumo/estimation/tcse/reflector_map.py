@@ -21,7 +21,7 @@ from ..gaussian import fuse_isotropic
 from ..particles import weighted_mean
 from .config import TcseConfig
 from .reflectors import Reflector, image_points, learn_many, reflecting_elements, reflective_probabilities
-from .mapping_kernels import unique_small
+from .mapping_kernels import unique_small, warm_up
 from .sampling import image_message_increment, reweight_resample, steer_particles
 
 __all__ = ["MapView", "ReflectorMap", "toa_innovation_excess"]
@@ -101,6 +101,7 @@ class ReflectorMap:
         # sampling_method = "importance": the image-point message each CVT's particles hold,
         # CVT id -> (reflector, R_l (3,), precision, step applied)
         self.messages: dict[int, tuple[int, np.ndarray, float, int]] = {}
+        warm_up()  # the mapping kernels, once per process (not in the first mapped step)
 
     # -- views -------------------------------------------------------------------------------
 

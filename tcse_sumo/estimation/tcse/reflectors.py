@@ -125,7 +125,8 @@ def reflecting_elements(cvt: np.ndarray, vehicle: np.ndarray, bs: np.ndarray):
         reflecting side)
     """
     cvt = np.ascontiguousarray(cvt, dtype=float)
-    bs = np.ascontiguousarray(np.broadcast_to(np.asarray(bs, dtype=float), cvt.shape))
+    # a writable copy (a read-only broadcast view would be another type for the kernel)
+    bs = np.array(np.broadcast_to(np.asarray(bs, dtype=float), cvt.shape), order="C")
     points, theta, phi = reflecting_elements_kernel(
         cvt, np.ascontiguousarray(vehicle, dtype=float), bs)  # one compiled pass
     return points, theta, phi
