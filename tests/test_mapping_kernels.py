@@ -251,3 +251,52 @@ def test_warm_up_runs_every_kernel_once():
     for k in (reflecting_elements_kernel, ftrl_kernel, edge_radii_kernel, steer_kernel,
               mapping_kernels.image_points_kernel):
         assert k.signatures  # loaded or compiled
+
+
+def reference_merge(reflectors, rho, stations, distance_m):
+    """The former pair-by-pair merge of ReflectorMap._merge_reflectors."""
+    reflectors, i = list(reflectors), 0
+    while i < len(reflectors):
+        img = reflectors[i].image_point(stations[reflectors[i].station])
+        j = i + 1
+        while j < len(reflectors):
+            if np.linalg.norm(reflectors[j].image_point(stations[reflectors[i].station])
+                              - img) < distance_m:
+                keep, drop = (i, j) if reflectors[i].count >= reflectors[j].count else (j, i)
+                reflectors[keep].count += reflectors[drop].count
+                reflectors[i] = reflectors[keep]
+                del reflectors[j]
+                rho = {c: (i if l in (i, j) else (l - 1 if l > j else l)) for c, l in rho.items()}
+                img = reflectors[i].image_point(stations[reflectors[i].station])
+            else:
+                j += 1
+        i += 1
+    return reflectors, rho
+
+
+def test_merge_reflectors_matches_the_pairwise_loop():
+    from tcse_sumo.estimation.tcse.config import TcseConfig
+    from tcse_sumo.estimation.tcse.reflector_map import ReflectorMap
+
+    stations = np.array([[0.0, 0.0, 10.0], [40.0, 0.0, 10.0]])
+    rng = np.random.default_rng(9)
+    for trial in range(20):
+        def make():
+            r = np.random.default_rng(trial)
+            out = []
+            for k in range(12):  # clusters of near-duplicate planes
+                y = 15.0 + 2.0 * (k % 4) + r.normal(0, 0.05)
+                out.append(Reflector(w=np.array([-np.pi / 2, np.pi / 2, 0.0]),
+                                     config=MappingConfig(), offset_scale=11.0,
+                                     anchor=np.array([0.0, y, 5.0]), station=int(r.integers(2)),
+                                     count=int(r.integers(1, 50))))
+            return out
+        rho = {int(c): int(l) for c, l in zip(rng.permutation(30)[:15], rng.integers(0, 12, 15))}
+        rmap = ReflectorMap(TcseConfig(), stations, 0.9, 11.0, np.random.default_rng(0))
+        rmap.reflectors, rmap.rho = make(), dict(rho)
+        rmap._merge_reflectors(0.5)
+        want, want_rho = reference_merge(make(), dict(rho), stations, 0.5)
+        assert [(r.anchor.tolist(), r.count, r.station) for r in rmap.reflectors] == [
+            (r.anchor.tolist(), r.count, r.station) for r in want]
+        assert rmap.rho == want_rho
+        assert len(want) < 12

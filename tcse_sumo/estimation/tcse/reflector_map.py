@@ -398,10 +398,6 @@ class ReflectorMap:
         out[has] = np.maximum(p_o[has] / count[has], 0.01)
         return out
 
-    def _reference_image(self, i: int, of: int) -> np.ndarray:
-        """The image of reflector ``i``'s own base station about reflector ``of``'s plane."""
-        return self.reflectors[of].image_point(self.stations[self.reflectors[i].station])
-
     def _merge_reflectors(self, distance_m: float) -> None:
         """Reflectors whose image points (of the first one's base station) converged within
         ``distance_m`` are one surface: keep the one with more elements (CVT links to the
