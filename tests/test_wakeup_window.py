@@ -8,7 +8,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
-from tcse_sumo.contract import NoiseConfig, RunInfo
+from tcse_sumo.contract import BaseStation, NoiseConfig, RunInfo
 from tcse_sumo.errors import ConfigError
 from tcse_sumo.estimation.filter.kernels import RadioGeometry
 from tcse_sumo.estimation.tcse.config import WakeupConfig
@@ -170,3 +170,102 @@ def test_window_decision_is_deterministic():
         est = pos.decide_window(filt, snaps)
         out.append(pos.particles_around(est, 50, np.random.default_rng(4)))
     np.testing.assert_array_equal(out[0], out[1])
+
+
+def test_new_options_are_validated():
+    with pytest.raises(ConfigError, match="particles"):
+        WakeupConfig(particles="wide")
+    with pytest.raises(ConfigError, match="window"):
+        WakeupConfig(particles="posterior")  # the first decoding has no covariance
+    with pytest.raises(ConfigError, match="errors"):
+        WakeupConfig(decoding="window", errors="common")
+
+
+def _fit_inputs(pos, filt, snaps, point_of_path):
+    mp = pos.mapped(filt)
+    z, _, off, sid = pos._window(snaps)
+    pts = mp.points[point_of_path] + np.c_[off, np.zeros(len(z))]
+    pid = np.where(mp.station_point(point_of_path), -1, point_of_path)
+    return z, pts, mp.cov[point_of_path], sid, pid
+
+
+def test_shared_errors_reduce_to_independent_without_them():
+    # no heading noise and base-station points only: nothing is shared, the two fits agree
+    from tcse_sumo.estimation.tcse.shared_errors import shared_error_fit
+    stations = ((0.0, 0.0, 8.0), (60.0, 10.0, 8.0), (120.0, -9.0, 8.0))
+    info = RunInfo(None, 0.1, HEIGHT, NoiseConfig(sigma_heading_deg=0.0),
+                   base_stations=tuple(BaseStation(f"bs{i}", p) for i, p in enumerate(stations)))
+    geo = RadioGeometry(info)
+    pos = positioner()
+    rng = np.random.default_rng(3)
+    seen = np.tile(np.asarray(stations), (6, 1, 1))
+    snaps, now = window(seen, np.array([-30.0, 1.0, HEIGHT]), np.array([1.0, 0.0]), 0.7, 6,
+                        rng, geo.noise)
+    z, _, off, sid = pos._window(snaps)
+    pts = seen.reshape(-1, 3) + np.c_[off, np.zeros(len(z))]
+    cov = np.zeros((len(z), 3, 3))
+    start = np.array([now[0] + 0.3, now[1] - 0.2, 0.5])
+    m1, c1 = pos._fit(geo, start, z, pts, cov, 5)
+    m2, c2 = shared_error_fit(geo, start, z, pts, cov, sid, np.full(len(z), -1), 5)
+    np.testing.assert_allclose(m2, m1, atol=1e-6)
+    np.testing.assert_allclose(c2, c1, rtol=1e-4, atol=1e-10)
+
+
+def test_shared_errors_std_is_honest():
+    # a vehicle 80 m from the station sees it and two CVTs near it for 10 steps; each run
+    # draws one heading error per step (common to its paths) and one offset per CVT (common
+    # to the window) from their priors: the spread of the shared-error estimates matches
+    # their covariance, while the independent fit (each path's error its own) is
+    # over-confident (its errors several times its variance) and less accurate
+    from tcse_sumo.estimation.tcse.shared_errors import shared_error_fit
+    cvts = np.array([[-70.0, 14.0, 8.0], [-60.0, -12.0, 8.0]])
+    filt = fake_filter(cvts)
+    c_std = 0.3
+    filt.cvts.cov[:] = np.eye(3) * c_std**2
+    geo, noise = filt.geometry, filt.geometry.noise
+    pos = positioner()
+    rng = np.random.default_rng(11)
+    steps, move = 10, np.array([1.0, 0.0])
+    rx0, bias = np.array([-80.0, 1.0, HEIGHT]), 0.4
+    sig_h = np.sqrt(noise.sigma_azimuth_rad**2 - noise.sigma_polar_rad**2)
+    errs, covs = {"shared": [], "independent": []}, {}
+    for _ in range(150):
+        true = np.array([BS, *(cvts + rng.normal(0, c_std, cvts.shape))])
+        snaps, now = window(np.tile(true, (steps, 1, 1)), rx0, move, bias, steps)
+        for s in snaps:
+            s.z[:, 0] += rng.normal(0, noise.sigma_toa_m, 3)
+            s.z[:, 1] += rng.normal(0, noise.sigma_polar_rad, 3) + rng.normal(0, sig_h)
+            s.z[:, 2] += rng.normal(0, noise.sigma_polar_rad, 3)
+        z, pts, cov, sid, pid = _fit_inputs(pos, filt, snaps, np.tile([0, 1, 2], steps))
+        truth = np.array([now[0], now[1], bias])
+        m, covs["shared"] = shared_error_fit(geo, truth, z, pts, cov, sid, pid, 4)
+        errs["shared"].append(m - truth)
+        m, covs["independent"] = pos._fit(geo, truth, z, pts, cov, 4)
+        errs["independent"].append(m - truth)
+    mse = {k: np.trace(np.cov(np.array(e).T)[:2, :2]) for k, e in errs.items()}
+    ratio = {k: mse[k] / np.trace(covs[k][:2, :2]) for k in errs}
+    assert 0.7 < ratio["shared"] < 1.4
+    assert ratio["independent"] > 3.0
+    assert mse["shared"] < mse["independent"]
+
+
+def test_posterior_particles_and_the_prior_without_the_current_step():
+    from tcse_sumo.estimation.tcse.wakeup import posterior_particles
+    cov = np.array([[0.09, 0.0, 0.08], [0.0, 0.01, 0.0], [0.08, 0.0, 0.09]])
+    parts = posterior_particles(np.array([1.0, 2.0, 3.0]), cov, 4000, np.random.default_rng(1))
+    np.testing.assert_allclose(np.cov(parts.T), cov, atol=0.01)
+    np.testing.assert_allclose(parts.mean(axis=0), [1.0, 2.0, 3.0], atol=0.02)
+    # the filter's prior is the winning hypothesis on the earlier steps: a current step far
+    # off (its paths a metre out) moves the wake-up solution but not the prior
+    cvts = np.array([[0.0, 14.0, 8.0], [0.0, -12.0, 8.0], [40.0, 16.0, 8.0]])
+    filt = fake_filter(cvts)
+    seen = np.tile(np.array([BS, cvts[0]]), (6, 1, 1))
+    snaps, now = window(seen, np.array([-6.0, 2.0, HEIGHT]), np.array([1.0, 0.0]), -2.4, 6)
+    snaps[-1].z[:, 0] += 0.5
+    pos = positioner(max_std_m=0.5, particles="posterior")
+    est = pos.decide_window(filt, snaps)
+    assert est is not None
+    mean, prior_cov = pos.last_prior
+    np.testing.assert_allclose(mean, [now[0], now[1], -2.4], atol=1e-3)
+    assert abs(est[2] + 2.4) > 0.05
+    assert np.all(np.linalg.eigvalsh(prior_cov) > 0)

@@ -125,6 +125,16 @@ class WakeupConfig:
         vehicle wakes up under ``margin``, ``max_rms`` and ``max_std_m`` as above (the std
         is the inverse Fisher information of all the associated paths)
     window : steps kept by the window decoding
+    particles : how a woken vehicle's particles are drawn: ``"fixed"`` around the solution
+        with std ``std_m`` on x, y and b independently; ``"posterior"`` (window decoding) from
+        the Gaussian of the winning hypothesis' paths of the earlier steps of the window (the
+        inverse Fisher information: the position along the road and the bias correlated), the
+        filter's update of the step adding the current paths once
+    errors : window decoding: the error model of the winning hypothesis' solution and std
+        (``max_std_m``, the particles): ``"independent"`` every path's error its own (R plus
+        its point's covariance); ``"shared"`` the odometry heading error shared by the paths
+        of a step and a CVT's position error by all its paths of the window, estimated as
+        nuisance parameters (:mod:`~tcse_sumo.estimation.tcse.shared_errors`)
     """
 
     min_paths: int = 4
@@ -140,10 +150,17 @@ class WakeupConfig:
     points: Literal["cvt", "view"] = "cvt"
     decoding: Literal["first", "window"] = "first"
     window: int = 20
+    particles: Literal["fixed", "posterior"] = "fixed"
+    errors: Literal["independent", "shared"] = "independent"
 
     def __post_init__(self) -> None:
         check_choice(self, "points", ("cvt", "view"))
         check_choice(self, "decoding", ("first", "window"))
+        check_choice(self, "particles", ("fixed", "posterior"))
+        check_choice(self, "errors", ("independent", "shared"))
+        if self.particles == "posterior" and self.decoding != "window":
+            raise ConfigError('particles = "posterior" needs decoding = "window" (the first '
+                              "decoding has no covariance of its solution)")
         check_min_int(self, 1, "window")
         check_min_int(self, 3, "min_paths", "min_points")
         check_min_int(self, 0, "min_observations")

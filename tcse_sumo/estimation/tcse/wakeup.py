@@ -20,7 +20,7 @@ are combined by maximum likelihood (Gauss-Newton on eq. 8).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from itertools import permutations
 
 import numpy as np
@@ -35,6 +35,7 @@ from .config import RelockConfig, WakeupConfig
 from .geometrization import (
     WakeupResult, cwls_position, horizontal_std, recast_states, reflection_side, viterbi_decode,
 )
+from .shared_errors import shared_error_fit
 
 __all__ = ["Snapshot", "RadioFix", "MappedPoints", "Hypothesis", "RadioPositioner", "WakeupInitiator", "RelockCheck"]
 
@@ -195,8 +196,11 @@ class Hypothesis:
     std_m : float [m], the largest position std of the maximum-likelihood solution and of
         the solutions without each of its mapped points (with ``max_std_m`` set); with the
         window decoding that of the solution alone (the rest: :meth:`RadioPositioner._loo_std`)
-    fit : window decoding: the associated paths, their shifted points, covariances and
-        point indices (for the leave-one-point-out std)
+    fit : window decoding: the associated paths, their shifted points, covariances, point
+        indices (-1: a base station) and snapshot indices (for the leave-one-point-out std and
+        the prior of the filter, :meth:`RadioPositioner.prior`)
+    cov : window decoding: (3, 3) float [m^2], the covariance of ``est`` (the inverse Fisher
+        information of the associated paths)
     """
 
     loglik: float
@@ -205,6 +209,7 @@ class Hypothesis:
     cwls_rms: float
     std_m: float
     fit: tuple = ()
+    cov: np.ndarray | None = None
 
 
 #: cost of an impossible (path, point) pair in the optimal one-to-one assignments (a path
@@ -241,6 +246,7 @@ class RadioPositioner:
         self.bias_grid = np.arange(-4 * sigma_clock_m, 4 * sigma_clock_m + 1e-9,
                                    config.bias_step_m)
         self.last_std = np.inf  # the best hypothesis' std of the last window decision [m]
+        self.last_prior = None  # (mean (3,), cov (3, 3)) of the last window wake-up
 
     def _mapped(self, filt) -> np.ndarray:
         return np.flatnonzero(filt.cvts.n_obs >= self.config.min_observations)
@@ -594,16 +600,21 @@ class RadioPositioner:
                               + OUTLIER_CHI2 * (len(z) - len(use)))
         cvt = np.where(mp.station_point(idx[use]), -1, idx[use])  # -1: a station (exact)
         return Hypothesis(loglik, est, tuple(idx.tolist()), rms, float(horizontal_std(P)),
-                          (z[use], pts_all[use, idx[use]], mp.cov[idx[use]], cvt))
+                          (z[use], pts_all[use, idx[use]], mp.cov[idx[use]], cvt, sid[use]), P)
 
     def _loo_std(self, filt, hyp: Hypothesis) -> float:
         """The largest horizontal std of ``hyp``'s solution and of its solutions without each
         one of its mapped CVTs' paths (the solution must not hinge on one learned point; the
         base stations are known exactly)."""
-        z, pts, cov, used = hyp.fit
+        z, pts, cov, used, _ = hyp.fit
         std = hyp.std_m
         cvts = np.unique(used[used >= 0])
         if len(cvts) == 0 or len(np.unique(used)) < 2:
+            return std
+        if self.config.errors == "shared":
+            for point in cvts:
+                _, post = self._solve(filt, hyp.est, hyp.fit, used != point, 1)
+                std = max(std, float(horizontal_std(post)))
             return std
         lin = filt.geometry.vehicle_lin(pts[None], cov[None])
         for point in cvts:
@@ -638,13 +649,49 @@ class RadioPositioner:
             if hyp is not None and (hyp.key not in scored or hyp.loglik > scored[hyp.key].loglik):
                 scored[hyp.key] = hyp
         if scored:
-            self.last_std = max(scored.values(), key=lambda h: h.loglik).std_m
+            top = max(scored, key=lambda k: scored[k].loglik)
+            if cfg.errors == "shared":
+                scored[top] = self._with_shared_errors(filt, scored[top])
+            self.last_std = scored[top].std_m
         best = _clear_winner(scored, cfg)
         if best is None:
             return None
         if np.isfinite(cfg.max_std_m) and self._loo_std(filt, best) > cfg.max_std_m:
             return None
+        self.last_prior = self.prior(filt, best, len(snaps) - 1)
         return best.est
+
+    def prior(self, filt, hyp: Hypothesis, now: int) -> tuple[np.ndarray, np.ndarray]:
+        """(3,), (3, 3): the Gaussian of (x, y, b) now from ``hyp``'s associated paths of every
+        snapshot but the current one ``now`` (the filter's prior: the filter's update of this
+        step adds the current paths once), or the hypothesis' own solution when the earlier
+        paths are too few to fix (x, y, b)."""
+        keep = hyp.fit[4] != now
+        if keep.sum() < 3 or keep.all():
+            return hyp.est, hyp.cov
+        mean, post = self._solve(filt, hyp.est, hyp.fit, keep, 3)
+        if not (np.all(np.isfinite(mean)) and np.all(np.isfinite(post))):
+            return hyp.est, hyp.cov
+        return mean, post
+
+    def _solve(self, filt, start: np.ndarray, fit: tuple, keep: np.ndarray, iterations: int
+               ) -> tuple[np.ndarray, np.ndarray]:
+        """(3,), (3, 3): (x, y, b) now and its covariance from the paths ``keep`` (K,) bool of
+        a hypothesis' ``fit``, from ``start``, under the ``errors`` model (independent:
+        :meth:`_fit`; shared: :func:`~.shared_errors.shared_error_fit`)."""
+        z, pts, cov, pid, sid = fit
+        if self.config.errors == "shared":
+            return shared_error_fit(filt.geometry, start, z[keep], pts[keep], cov[keep],
+                                    sid[keep], pid[keep], iterations)
+        return self._fit(filt.geometry, start, z[keep], pts[keep], cov[keep], iterations)
+
+    def _with_shared_errors(self, filt, hyp: Hypothesis) -> Hypothesis:
+        """``hyp`` with its solution and covariance refitted under shared errors (the
+        heading error of each step, the offset of each CVT; :mod:`.shared_errors`)."""
+        mean, post = self._solve(filt, hyp.est, hyp.fit, np.ones(len(hyp.fit[0]), bool), 3)
+        if not (np.all(np.isfinite(mean)) and np.all(np.isfinite(post))):
+            return hyp
+        return replace(hyp, est=mean, cov=post, std_m=float(horizontal_std(post)))
 
     def explain(self, filt, snaps: list[Snapshot], est: np.ndarray) -> float:
         """The truncated log-likelihood (as :meth:`score`) of all the stored snapshots' paths
@@ -819,10 +866,23 @@ class WakeupInitiator:
                 continue
             self.skip.pop(vid, None)
             del self.pending[vid]
-            filt.bank.add([vid], pos.particles_around(est, filt.bank.n_particles, filt.rng)[None])
+            parts = (posterior_particles(*pos.last_prior, filt.bank.n_particles, filt.rng)
+                     if cfg.particles == "posterior"
+                     else pos.particles_around(est, filt.bank.n_particles, filt.rng))
+            filt.bank.add([vid], parts[None])
             woken.add(vid)
             filt.stats["wakeups"] += 1
         return woken
+
+
+def posterior_particles(est: np.ndarray, cov: np.ndarray, n: int, rng: np.random.Generator
+                        ) -> np.ndarray:
+    """(n, 3) vehicle particles (x, y, b) [m] drawn from the wake-up's Gaussian N(est, cov)
+    ((3,), (3, 3) [m^2]; :meth:`RadioPositioner.prior`): the filter starts from what the
+    window determined, the position along the road and the clock bias correlated as the
+    range / clock-bias trade-off leaves them (an isotropic spread forgets the correlation)."""
+    chol = np.linalg.cholesky(0.5 * (cov + cov.T) + 1e-9 * np.eye(3))
+    return est + rng.standard_normal((n, 3)) @ chol.T
 
 
 class RelockCheck:
