@@ -134,7 +134,8 @@ class WakeupConfig:
         (``max_std_m``, the particles): ``"independent"`` every path's error its own (R plus
         its point's covariance); ``"shared"`` the odometry heading error shared by the paths
         of a step and a CVT's position error by all its paths of the window, estimated as
-        nuisance parameters (:mod:`~tcse_sumo.estimation.tcse.shared_errors`)
+        nuisance parameters (:mod:`~tcse_sumo.estimation.tcse.shared_errors`); ``"heading"``
+        the heading error alone shared (the points' covariances per path, as independent)
     """
 
     min_paths: int = 4
@@ -151,13 +152,13 @@ class WakeupConfig:
     decoding: Literal["first", "window"] = "first"
     window: int = 20
     particles: Literal["fixed", "posterior"] = "fixed"
-    errors: Literal["independent", "shared"] = "independent"
+    errors: Literal["independent", "heading", "shared"] = "independent"
 
     def __post_init__(self) -> None:
         check_choice(self, "points", ("cvt", "view"))
         check_choice(self, "decoding", ("first", "window"))
         check_choice(self, "particles", ("fixed", "posterior"))
-        check_choice(self, "errors", ("independent", "shared"))
+        check_choice(self, "errors", ("independent", "heading", "shared"))
         if self.particles == "posterior" and self.decoding != "window":
             raise ConfigError('particles = "posterior" needs decoding = "window" (the first '
                               "decoding has no covariance of its solution)")

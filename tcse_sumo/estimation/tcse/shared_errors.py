@@ -34,8 +34,8 @@ MIN_POINT_VAR_M2 = 1e-6
 
 
 def shared_error_fit(geo, est: np.ndarray, z: np.ndarray, pts: np.ndarray, cov: np.ndarray,
-                     sid: np.ndarray, pid: np.ndarray, iterations: int = 3
-                     ) -> tuple[np.ndarray, np.ndarray]:
+                     sid: np.ndarray, pid: np.ndarray, iterations: int = 3,
+                     points: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """Gauss-Newton on eq. (8) of (x, y, b) now with per-step heading errors and per-CVT
     offsets as nuisance parameters.
 
@@ -49,6 +49,8 @@ def shared_error_fit(geo, est: np.ndarray, z: np.ndarray, pts: np.ndarray, cov: 
     sid : (K,) int, the step (snapshot) of each path
     pid : (K,) int, the mapped point of each path (-1: a base station, known exactly)
     iterations : Gauss-Newton iterations
+    points : share the CVT offsets too (False: the heading errors alone; each path then has
+        its point's covariance in its own innovation covariance, as in the independent fit)
 
     Returns
     -------
@@ -60,6 +62,8 @@ def shared_error_fit(geo, est: np.ndarray, z: np.ndarray, pts: np.ndarray, cov: 
     var_heading = max(noise.sigma_azimuth_rad**2 - sig_theta**2, 0.0)
     w = 1.0 / np.array([noise.sigma_toa_m, sig_theta, noise.sigma_polar_rad]) ** 2  # R0^-1
     steps, s_col = np.unique(sid, return_inverse=True)
+    if not points:
+        pid = np.full(len(z), -1)
     cvts, c_col = np.unique(pid[pid >= 0], return_inverse=True)
     k, n_s, n_c = len(z), len(steps), len(cvts)
     n = 3 + n_s + 3 * n_c
@@ -96,8 +100,12 @@ def shared_error_fit(geo, est: np.ndarray, z: np.ndarray, pts: np.ndarray, cov: 
         J[:, :, :3] = vehicle_jacobian(jac)
         J[rows, 1, 3 + s_col] = 1.0
         J[on_cvt[:, None, None], np.arange(3)[None, :, None], cvt_cols[:, None, :]] = jac[on_cvt]
+        if points:
+            s_inv = np.broadcast_to(np.diag(w), (k, 3, 3))
+        else:  # R0 + J C J^T per path (the heading error is a parameter)
+            s_inv = np.linalg.inv(np.diag(1.0 / w) + jac @ cov @ np.swapaxes(jac, -1, -2))
+        jw = np.einsum("kia,kij->akj", J, s_inv).reshape(n, 3 * k)  # J^T S^-1
         J = J.reshape(3 * k, n)
-        jw = J.T * np.tile(w, k)  # (n, 3K): J^T R0^-1
         info = prior + jw @ J
         dev = theta.copy()
         dev[:3] -= x0

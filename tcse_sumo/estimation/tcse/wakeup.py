@@ -611,7 +611,7 @@ class RadioPositioner:
         cvts = np.unique(used[used >= 0])
         if len(cvts) == 0 or len(np.unique(used)) < 2:
             return std
-        if self.config.errors == "shared":
+        if self.config.errors != "independent":
             for point in cvts:
                 _, post = self._solve(filt, hyp.est, hyp.fit, used != point, 1)
                 std = max(std, float(horizontal_std(post)))
@@ -650,7 +650,7 @@ class RadioPositioner:
                 scored[hyp.key] = hyp
         if scored:
             top = max(scored, key=lambda k: scored[k].loglik)
-            if cfg.errors == "shared":
+            if cfg.errors != "independent":
                 scored[top] = self._with_shared_errors(filt, scored[top])
             self.last_std = scored[top].std_m
         best = _clear_winner(scored, cfg)
@@ -680,9 +680,10 @@ class RadioPositioner:
         a hypothesis' ``fit``, from ``start``, under the ``errors`` model (independent:
         :meth:`_fit`; shared: :func:`~.shared_errors.shared_error_fit`)."""
         z, pts, cov, pid, sid = fit
-        if self.config.errors == "shared":
+        if self.config.errors != "independent":
             return shared_error_fit(filt.geometry, start, z[keep], pts[keep], cov[keep],
-                                    sid[keep], pid[keep], iterations)
+                                    sid[keep], pid[keep], iterations,
+                                    points=self.config.errors == "shared")
         return self._fit(filt.geometry, start, z[keep], pts[keep], cov[keep], iterations)
 
     def _with_shared_errors(self, filt, hyp: Hypothesis) -> Hypothesis:
