@@ -209,6 +209,14 @@ def test_shared_errors_reduce_to_independent_without_them():
     m2, c2 = shared_error_fit(geo, start, z, pts, cov, sid, np.full(len(z), -1), 5)
     np.testing.assert_allclose(m2, m1, atol=1e-6)
     np.testing.assert_allclose(c2, c1, rtol=1e-4, atol=1e-10)
+    # with the heading error alone shared (errors = "heading"), a CVT's covariance stays in
+    # its paths' own innovation covariance, as in the independent fit
+    cov[::3] = np.diag([0.04, 0.09, 0.01])
+    pid = np.where(np.arange(len(z)) % 3 == 0, 5, -1)
+    m1, c1 = pos._fit(geo, start, z, pts, cov, 5)
+    m2, c2 = shared_error_fit(geo, start, z, pts, cov, sid, pid, 5, points=False)
+    np.testing.assert_allclose(m2, m1, atol=1e-6)
+    np.testing.assert_allclose(c2, c1, rtol=1e-4, atol=1e-10)
 
 
 def test_shared_errors_std_is_honest():

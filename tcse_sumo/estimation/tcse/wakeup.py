@@ -658,7 +658,8 @@ class RadioPositioner:
             return None
         if np.isfinite(cfg.max_std_m) and self._loo_std(filt, best) > cfg.max_std_m:
             return None
-        self.last_prior = self.prior(filt, best, len(snaps) - 1)
+        self.last_prior = (self.prior(filt, best, len(snaps) - 1)
+                           if cfg.particles == "posterior" else None)
         return best.est
 
     def prior(self, filt, hyp: Hypothesis, now: int) -> tuple[np.ndarray, np.ndarray]:
