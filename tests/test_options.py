@@ -112,6 +112,8 @@ NON_DEFAULT = {
     "wakeup.points": "view",
     "wakeup.decoding": "window",
     "wakeup.window": 5,
+    "wakeup.particles": "posterior",
+    "wakeup.errors": "shared",
     "relock.enabled": False,
     "relock.gate_m": 100.0,  # suppresses the run's relock (0.2 m acted only at one step phase)
     "relock.window_steps": 0,
@@ -137,6 +139,8 @@ NEEDS = {
     "feedback.reflective_floor": {"feedback.reflective_probability": True},
     "wakeup.max_std_m": {"wakeup.margin": 3.0},  # the std test is part of the margin's decision
     "wakeup.window": {"wakeup.decoding": "window"},  # only the window decoding keeps a window
+    "wakeup.particles": {"wakeup.decoding": "window"},  # (the first decoding has no covariance)
+    "wakeup.errors": {"wakeup.decoding": "window"},
 }
 
 #: options that coop-slam has too (the tcse-only tables are not)
