@@ -688,8 +688,9 @@ class RadioPositioner:
         return self._fit(filt.geometry, start, z[keep], pts[keep], cov[keep], iterations)
 
     def _with_shared_errors(self, filt, hyp: Hypothesis) -> Hypothesis:
-        """``hyp`` with its solution and covariance refitted under shared errors (the
-        heading error of each step, the offset of each CVT; :mod:`.shared_errors`)."""
+        """``hyp`` with its solution and covariance refitted under the ``errors`` model (the
+        heading error of each step, with ``"shared"`` the offset of each CVT too;
+        :mod:`.shared_errors`)."""
         mean, post = self._solve(filt, hyp.est, hyp.fit, np.ones(len(hyp.fit[0]), bool), 3)
         if not (np.all(np.isfinite(mean)) and np.all(np.isfinite(post))):
             return hyp
