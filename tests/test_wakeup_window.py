@@ -277,3 +277,40 @@ def test_posterior_particles_and_the_prior_without_the_current_step():
     np.testing.assert_allclose(mean, [now[0], now[1], -2.4], atol=1e-3)
     assert abs(est[2] + 2.4) > 0.05
     assert np.all(np.linalg.eigvalsh(prior_cov) > 0)
+
+
+def test_three_stations_wake_up_at_a_road_end_with_the_bias_correlated():
+    # a newcomer 30 m before the first of three stations, all ahead: three LoS paths per step
+    # (one clock bias: their ToA differences are TDoA) determine (x, y, b); along the road the
+    # position and the bias trade (a range too long is a bias too short), which the Gaussian
+    # the particles are drawn from keeps
+    stations = ((0.0, 0.0, 8.0), (60.0, 10.0, 8.0), (120.0, -9.0, 8.0))
+    info = RunInfo(None, 0.1, HEIGHT,
+                   base_stations=tuple(BaseStation(f"bs{i}", p) for i, p in enumerate(stations)))
+    cvt = np.array([[0.0, 14.0, 8.0]])
+    filt = SimpleNamespace(
+        geometry=RadioGeometry(info),
+        cvts=SimpleNamespace(mean=cvt, cov=np.eye(3)[None] * 1e-4, n_obs=np.array([1000]),
+                             station=np.zeros(1, dtype=np.int64), ids=np.array(["cvt0"])),
+        vt_view=lambda c: (c.mean, c.cov))
+    rng = np.random.default_rng(8)
+    seen = np.tile(np.asarray(stations), (8, 1, 1))
+    snaps, now = window(seen, np.array([-30.0, 1.0, HEIGHT]), np.array([1.0, 0.0]), 1.1, 8,
+                        rng, filt.geometry.noise)
+    for s in snaps:
+        s.station = np.arange(3)
+    assert positioner(max_std_m=0.5).decide_window(filt, snaps) is None  # std 0.66 m: wait
+    pos = positioner(max_std_m=1.0, particles="posterior")
+    est = pos.decide_window(filt, snaps)
+    assert est is not None
+    assert np.hypot(*(est[:2] - now[:2])) < 1.0
+    mean, cov = pos.last_prior
+    corr = cov[0, 2] / np.sqrt(cov[0, 0] * cov[2, 2])
+    assert corr > 0.8  # x (along the road, towards the stations) and the bias
+    parts = posterior_particles_of(pos, 2000)
+    assert np.corrcoef(parts[:, 0], parts[:, 2])[0, 1] > 0.8
+
+
+def posterior_particles_of(pos, n):
+    from tcse_sumo.estimation.tcse.wakeup import posterior_particles
+    return posterior_particles(*pos.last_prior, n, np.random.default_rng(0))
