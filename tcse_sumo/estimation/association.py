@@ -17,13 +17,128 @@ messages are iterated as in Meyer et al. (2018), Sec. V (loopy BP for data assoc
 
 and the association probabilities of eq. (14) are
 ``p(o_p = n) = phi[n -> p] / (1 + sum_n' phi[n' -> p])``, ``p(o_p = 0) = 1 / (...)``.
+
+The message loop and the consistent decision of eq. (15) are compiled (numba) for one problem
+at a time (:func:`bp_problem`, :func:`most_probable_problem`); the batched functions loop over
+the problems, and the filter's association kernel
+(:mod:`tcse_sumo.estimation.filter.associator_kernels`) calls the same two per vehicle.
 """
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 
-__all__ = ["bp_association", "most_probable_association"]
+__all__ = ["bp_association", "most_probable_association", "bp_problem", "most_probable_problem"]
+
+
+@numba.njit(cache=True, nogil=True)
+def bp_problem(beta: np.ndarray, beta0: np.ndarray, max_iter: int, tol: float,
+               prob: np.ndarray) -> int:
+    """Loopy BP of one association problem (eqs. (13)-(14)).
+
+    Parameters
+    ----------
+    beta : (N, P) float >= 0; beta0 : (N,) float > 0 (see :func:`bp_association`)
+    max_iter, tol : iteration cap and tolerance on the messages nu
+
+    Writes ``prob`` (P, N + 1): row p [p(o_p = 0), p(o_p = 1), ..., p(o_p = N)]; returns
+    the iterations run. The sums are taken in the array form's order (over p per CVT, over
+    n per measurement, sequentially).
+    """
+    n, p = beta.shape
+    nu = np.ones((n, p))
+    phi = np.zeros((n, p))
+    row = np.empty(n)
+    col = np.empty(p)
+    it = 0
+    for it in range(1, max_iter + 1):
+        for i in range(n):  # CVT -> measurement (pi^epsilon of Sec. III-A2)
+            acc = 0.0
+            for j in range(p):
+                acc += beta[i, j] * nu[i, j]
+            row[i] = beta0[i] + acc
+        for i in range(n):
+            for j in range(p):
+                phi[i, j] = beta[i, j] / (row[i] - beta[i, j] * nu[i, j])
+        for j in range(p):  # measurement -> CVT
+            acc = 0.0
+            for i in range(n):
+                acc += phi[i, j]
+            col[j] = 1.0 + acc
+        delta = 0.0
+        for i in range(n):
+            for j in range(p):
+                new = 1.0 / (col[j] - phi[i, j])
+                d = abs(new - nu[i, j])
+                if d > delta:
+                    delta = d
+                nu[i, j] = new
+        if delta < tol:
+            break
+    for j in range(p):
+        acc = 0.0
+        for i in range(n):
+            acc += phi[i, j]
+        denom = 1.0 + acc
+        prob[j, 0] = 1.0 / denom  # eq. (14), o_p = 0
+        for i in range(n):
+            prob[j, 1 + i] = phi[i, j] / denom
+    return it
+
+
+@numba.njit(cache=True, nogil=True)
+def most_probable_problem(prob: np.ndarray, rounds: int, out: np.ndarray) -> None:
+    """Eq. (15) with the consistency of eq. (5) for one problem (greedy by confidence).
+
+    Parameters
+    ----------
+    prob : (P, N + 1) float, :func:`bp_problem`'s output (overwritten: lost choices -> -1)
+    rounds : cap on the rounds of conflict resolution (N + 1 of the batch)
+
+    Writes ``out`` (P,) int: 0 for "no legacy CVT", else the CVT index + 1.
+    """
+    p, m = prob.shape
+    conf = np.empty(p)
+    winner = np.empty(m, dtype=np.int64)
+    for j in range(p):
+        out[j] = np.argmax(prob[j])
+    for _ in range(rounds):
+        for j in range(p):
+            conf[j] = prob[j, out[j]]
+        winner[:] = -1
+        order = np.argsort(conf, kind="mergesort")  # ascending: the last write wins
+        for j in order:
+            if out[j] > 0:
+                winner[out[j]] = j
+        lost = False
+        for j in range(p):  # losers give up that CVT and try their next choice
+            if out[j] > 0 and winner[out[j]] != j:
+                prob[j, out[j]] = -1.0
+                lost = True
+        if not lost:
+            break
+        for j in range(p):
+            out[j] = np.argmax(prob[j])
+
+
+@numba.njit(cache=True, nogil=True)
+def _bp_batch(beta: np.ndarray, beta0: np.ndarray, max_iter: int, tol: float):
+    b, n, p = beta.shape
+    prob = np.empty((b, p, n + 1))
+    iterations = 0
+    for k in range(b):
+        iterations = max(iterations, bp_problem(beta[k], beta0[k], max_iter, tol, prob[k]))
+    return prob, iterations
+
+
+@numba.njit(cache=True, nogil=True)
+def _most_probable_batch(prob: np.ndarray) -> np.ndarray:
+    b, p, m = prob.shape
+    out = np.zeros((b, p), dtype=np.int64)
+    for k in range(b):
+        most_probable_problem(prob[k], m, out[k])
+    return out
 
 
 def bp_association(
@@ -37,12 +152,13 @@ def bp_association(
         (0 for padding rows / columns)
     beta0 : (..., N) float > 0, weight of CVT n generating no measurement (missed detection)
     max_iter : int, iteration cap
-    tol : float, convergence tolerance on the messages
+    tol : float, convergence tolerance on the messages (per batch entry: an entry stops when
+        its own messages converged)
 
     Returns
     -------
     prob : (..., P, N + 1) float, row p: [p(o_p = 0), p(o_p = 1), ..., p(o_p = N)]
-    iterations : int
+    iterations : int, the most any entry needed
     """
     n, p = beta.shape[-2:]
     lead = beta.shape[:-2]
@@ -50,39 +166,11 @@ def bp_association(
         return np.zeros(lead + (0, n + 1)), 0
     if n == 0:
         return np.ones(lead + (p, 1)), 0
-    # the batch (the leading axes) flattened; an entry whose messages converged leaves the
-    # active set (its phi is final), so a batch costs what its slow entries need, not
-    # max_iter times all of them
-    beta_b = beta.reshape((-1, n, p))
-    beta0_b = np.broadcast_to(beta0, lead + (n,)).reshape((-1, n))
-    phi_out = np.zeros(beta_b.shape)
-    active = np.arange(len(beta_b))
-    b, b0 = beta_b, beta0_b[:, :, None]
-    nu = np.ones(b.shape)  # nu[., n, p]: message p -> n
-    it = 0
-    for it in range(1, max_iter + 1):
-        bn = b * nu
-        # CVT -> measurement (pi^epsilon of Sec. III-A2)
-        phi = b / (b0 + bn.sum(axis=-1, keepdims=True) - bn)
-        # measurement -> CVT
-        s = phi.sum(axis=-2, keepdims=True)
-        nu_new = 1.0 / (1.0 + s - phi)
-        delta = np.max(np.abs(nu_new - nu), axis=(-2, -1))  # per batch entry
-        nu = nu_new
-        done = delta < tol
-        if done.all() or it == max_iter:
-            phi_out[active] = phi
-            break
-        if done.any():
-            phi_out[active[done]] = phi[done]
-            keep = ~done
-            active, b, b0, nu = active[keep], b[keep], b0[keep], nu[keep]
-    phi = phi_out.reshape(beta.shape)
-    denom = 1.0 + phi.sum(axis=-2)  # (..., P)
-    prob = np.empty(lead + (p, n + 1))
-    prob[..., 0] = 1.0 / denom  # eq. (14), o_p = 0
-    prob[..., 1:] = np.swapaxes(phi, -1, -2) / denom[..., None]
-    return prob, it
+    beta_b = np.ascontiguousarray(np.reshape(beta, (-1, n, p)), dtype=float)
+    beta0_b = np.ascontiguousarray(np.broadcast_to(beta0, lead + (n,)).reshape((-1, n)),
+                                   dtype=float)
+    prob, iterations = _bp_batch(beta_b, beta0_b, int(max_iter), float(tol))
+    return prob.reshape(lead + (p, n + 1)), int(iterations)
 
 
 def most_probable_association(prob: np.ndarray) -> np.ndarray:
@@ -90,7 +178,7 @@ def most_probable_association(prob: np.ndarray) -> np.ndarray:
 
     The most probable target of every measurement is taken; where several measurements of one
     vehicle pick the same CVT, the most probable of them keeps it and the others fall back to
-    their best other choice (greedy by confidence).
+    their best other choice (greedy by confidence; ties: the later measurement keeps it).
 
     Parameters
     ----------
@@ -100,34 +188,9 @@ def most_probable_association(prob: np.ndarray) -> np.ndarray:
     -------
     (..., P) int, 0 for "no legacy CVT", else the CVT index + 1
     """
-    prob = np.array(prob, dtype=float)
-    p = prob.shape[-2]
+    prob = np.array(prob, dtype=float)  # a copy: the decision overwrites lost choices
+    p, m = prob.shape[-2:]
     lead = prob.shape[:-2]
-    flat = prob.reshape((-1,) + prob.shape[-2:])
-    out = np.zeros(flat.shape[:2], dtype=np.int64)
-    if p == 0 or prob.shape[-1] == 1:
-        return out.reshape(lead + (p,))
-    rows = np.arange(flat.shape[0])[:, None]
-    best = np.argmax(flat, axis=-1)
-    claimed = best > 0
-    keys = (rows * flat.shape[-1] + best)[claimed]
-    if keys.size == 0 or np.bincount(keys).max() <= 1:
-        return best.reshape(lead + (p,))  # no two measurements of a vehicle claim one CVT
-    for _ in range(prob.shape[-1]):
-        best = np.argmax(flat, axis=-1)  # (B, P)
-        conf = np.take_along_axis(flat, best[..., None], axis=-1)[..., 0]
-        # for every (batch, CVT), the measurement that wants it most
-        claim = np.where(best > 0, best, -1)
-        winner = np.full(flat.shape[:1] + flat.shape[-1:], -1, dtype=np.int64)
-        order = np.argsort(conf, axis=-1, kind="stable")  # ascending: the last write wins
-        b_idx = np.broadcast_to(rows, order.shape)
-        c_sorted = np.take_along_axis(claim, order, axis=-1)
-        ok = c_sorted >= 0
-        winner[b_idx[ok], c_sorted[ok]] = order[ok]
-        lost = (claim >= 0) & (winner[rows, np.maximum(claim, 0)] != np.arange(p)[None, :])
-        if not lost.any():
-            break
-        # losers give up that CVT and try their next choice
-        flat[np.nonzero(lost)[0], np.nonzero(lost)[1], best[lost]] = -1.0
-    out = np.argmax(flat, axis=-1)
-    return out.reshape(lead + (p,))
+    if p == 0 or m == 1:
+        return np.zeros(lead + (p,), dtype=np.int64)
+    return _most_probable_batch(prob.reshape((-1, p, m))).reshape(lead + (p,))

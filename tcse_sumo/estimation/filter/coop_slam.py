@@ -167,12 +167,14 @@ class CoopSlamFilter:
         bank, stats = self.bank, self.stats
         assoc = self.associator.associate(m_row, z, bank, self.cvts, prediction, station)
         target = assoc.target
-        los_rows = np.unique(m_row[assoc.to_base_station])
-        with_meas = np.unique(m_row)
+        los_rows = np.flatnonzero(bank.row_mask(m_row[assoc.to_base_station]))
+        with_meas = np.flatnonzero(bank.row_mask(m_row))
         bank.lost[with_meas] += 1
         bank.lost[los_rows] = 0
-        seen_now = {int(r): set(self.cvts.ids[target[(m_row == r) & (target >= 0)]].tolist())
-                    for r in with_meas}
+        seen_now: dict[int, set[int]] = {r: set() for r in with_meas.tolist()}
+        cv = target >= 0
+        for r, c in zip(m_row[cv].tolist(), self.cvts.ids[target[cv]].tolist()):
+            seen_now[r].add(c)
         ok = assoc.associated
         stats["associated"] += int(assoc.to_cvt.sum())
         stats["to_bs"] += int(assoc.to_base_station.sum())
