@@ -151,3 +151,18 @@ def test_conditioning_matches_gauss_newton(n_stations):
         np.testing.assert_allclose(c_mean, ref_mean, rtol=1e-12, atol=1e-9)
         np.testing.assert_allclose(c_cov, ref_cov + 1e-6 * np.eye(3), rtol=1e-9, atol=1e-12)
         np.testing.assert_allclose(c_ant[:, :2], c_mean[:, :2])
+
+
+def test_grouping_is_a_stable_sort_by_row():
+    rng = np.random.default_rng(40)
+    for _ in range(20):
+        m = rng.integers(1, 30)
+        rows = rng.integers(0, m, rng.integers(1, 60))
+        mean, cov = rng.normal(size=(m, 3)), rng.normal(size=(m, 3, 3))
+        keys, starts, order, g_mean, g_cov, ant = group_vehicles(rows, mean, cov, H)
+        np.testing.assert_array_equal(order, np.argsort(rows, kind="stable"))
+        np.testing.assert_array_equal(keys, np.unique(rows))
+        np.testing.assert_array_equal(np.diff(starts), np.bincount(rows)[keys])
+        np.testing.assert_array_equal(g_mean, mean[keys])
+        np.testing.assert_array_equal(g_cov, cov[keys])
+        np.testing.assert_array_equal(ant[:, 2], H)

@@ -106,11 +106,11 @@ def most_probable_problem(prob: np.ndarray, rounds: int, out: np.ndarray) -> Non
     for _ in range(rounds):
         for j in range(p):
             conf[j] = prob[j, out[j]]
-        winner[:] = -1
-        order = np.argsort(conf, kind="mergesort")  # ascending: the last write wins
-        for j in order:
-            if out[j] > 0:
-                winner[out[j]] = j
+        winner[:] = -1  # per CVT, the measurement that wants it most (ties: the later one)
+        for j in range(p):
+            c = out[j]
+            if c > 0 and (winner[c] < 0 or conf[j] >= conf[winner[c]]):
+                winner[c] = j
         lost = False
         for j in range(p):  # losers give up that CVT and try their next choice
             if out[j] > 0 and winner[out[j]] != j:

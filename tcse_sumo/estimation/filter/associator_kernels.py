@@ -52,18 +52,28 @@ def group_vehicles(rows: np.ndarray, pred_mean: np.ndarray, pred_cov: np.ndarray
     antenna : (V, 3) [m], the moments and antenna positions of the groups' vehicles
     """
     p = rows.shape[0]
-    order = np.argsort(rows, kind="mergesort")
-    keys = np.empty(p, dtype=np.int64)
-    starts = np.empty(p + 1, dtype=np.int64)
-    nv = 0
+    n_rows = pred_mean.shape[0]
+    count = np.zeros(n_rows + 1, dtype=np.int64)  # a counting sort by row (stable)
     for i in range(p):
-        r = rows[order[i]]
-        if i == 0 or r != keys[nv - 1]:
-            keys[nv] = r
-            starts[nv] = i
-            nv += 1
+        count[rows[i] + 1] += 1
+    nv = 0
+    for r in range(n_rows):
+        nv += count[r + 1] > 0
+        count[r + 1] += count[r]
+    order = np.empty(p, dtype=np.int64)
+    fill = count[:n_rows].copy()
+    for i in range(p):
+        order[fill[rows[i]]] = i
+        fill[rows[i]] += 1
+    keys = np.empty(nv, dtype=np.int64)
+    starts = np.empty(nv + 1, dtype=np.int64)
+    v = 0
+    for r in range(n_rows):
+        if count[r + 1] > count[r]:
+            keys[v] = r
+            starts[v] = count[r]
+            v += 1
     starts[nv] = p
-    keys = keys[:nv].copy()
     mean = np.empty((nv, 3))
     cov = np.empty((nv, 3, 3))
     antenna = np.empty((nv, 3))
@@ -71,7 +81,7 @@ def group_vehicles(rows: np.ndarray, pred_mean: np.ndarray, pred_cov: np.ndarray
         mean[v] = pred_mean[keys[v]]
         cov[v] = pred_cov[keys[v]]
         antenna[v, 0], antenna[v, 1], antenna[v, 2] = mean[v, 0], mean[v, 1], antenna_height_m
-    return keys, starts[:nv + 1].copy(), order, mean, cov, antenna
+    return keys, starts, order, mean, cov, antenna
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
