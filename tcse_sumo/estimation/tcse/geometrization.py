@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 from ...errors import GeometryError
@@ -106,69 +107,205 @@ def viterbi_decode(
         raise GeometryError(f"Viterbi decoding needs >= 3 paths and >= 3 mapped points, got {p}, {n}")
     order = np.argsort(z[:, 0], kind="stable")  # layers follow increasing ToA
     zs = z[order]
-    u = _unit(zs[:, 1], zs[:, 2])  # (P, 3) arrival directions
-    bias = np.asarray(bias_grid_m, dtype=float)
-    # recast offsets o_p(b) = kappa(d_p - b, theta_p, phi_p): (G, P, 3)
-    offsets = (zs[None, :, 0] - bias[:, None])[..., None] * u[None]
-    triples = ordered_triples(n)  # states: (U, 3)
-    diff = points[:, None, :] - points[None, :, :]  # (L, L, 3): R_i - R_j
-    # the relative geometry of state (i, j, k): R_i - R_j, R_j - R_k, R_k - R_i (eq. 37, Delta)
-    q_rel = np.stack([diff[triples[:, 0], triples[:, 1]], diff[triples[:, 1], triples[:, 2]],
-                      diff[triples[:, 2], triples[:, 0]]], axis=1)  # (U, 3, 3)
-    n_layers = p - 2
-    # log emissions b_u(V^(d)) per bias: (G, D, U)
-    log_b = np.empty((len(bias), n_layers, len(triples)))
-    q_flat = q_rel.reshape(len(triples), 9)
-    qq = np.sum(q_flat * q_flat, axis=1)  # (U,)
-    for d in range(n_layers):
-        o = offsets[:, d:d + 3]  # (G, 3, 3)
-        o_rel = np.stack([o[:, 0] - o[:, 1], o[:, 1] - o[:, 2], o[:, 2] - o[:, 0]], axis=1)
-        o_flat = o_rel.reshape(len(bias), 9)
-        # |Q - O|^2 = |Q|^2 - 2 Q.O + |O|^2 over the (G, U) pairs in one product
-        varpi2 = np.maximum(qq[None] - 2.0 * (o_flat @ q_flat.T)
-                            + np.sum(o_flat * o_flat, axis=1)[:, None], 0.0)  # (G, U)
-        log_b[:, d] = -0.5 * varpi2 / sigma_m**2  # eq. (37), Gaussian in varpi
-    if allowed is not None:
-        ok = np.asarray(allowed, dtype=bool)[order]  # (P, L) in the ToA order
-        for d in range(n_layers):
-            keep = ok[d, triples[:, 0]] & ok[d + 1, triples[:, 1]] & ok[d + 2, triples[:, 2]]
-            log_b[:, d, ~keep] = -np.inf
-    # Viterbi over layers on the dense (i, j, k) cube; -inf marks invalid (repeated) states
-    neg = -np.inf
-    cube = np.full((len(bias), n, n, n), neg)
-    cube[:, triples[:, 0], triples[:, 1], triples[:, 2]] = log_b[:, 0]  # eq. (40) uniform prior
-    back = []
-    gi = np.arange(len(bias))[:, None, None]
-    ji, ki = np.arange(n)[None, :, None], np.arange(n)[None, None, :]
-    l_idx = np.arange(n)[None, None, None, :]
-    for d in range(1, n_layers):
-        # delta^(d+1)(j, k, l) = max_{i != l} delta^(d)(i, j, k) + log b(V^(d+1)) (eqs. 39, 42):
-        # the transition only forbids i = l, so the best i is the best over all i unless that
-        # is l, in which case it is the second best (the same argmax as over the masked cube)
-        i1 = np.argmax(cube, axis=1)  # (G, j, k), first maximiser
-        v1 = cube[gi, i1, ji, ki]
-        masked = cube.copy()
-        masked[gi, i1, ji, ki] = neg
-        i2 = np.argmax(masked, axis=1)
-        v2 = masked[gi, i2, ji, ki]
-        clash = i1[..., None] == l_idx  # (G, j, k, l)
-        best_i = np.where(clash, i2[..., None], i1[..., None])  # eq. (43)
-        best = np.where(clash, v2[..., None], v1[..., None])
-        emis = np.full((len(bias), n, n, n), neg)
-        emis[:, triples[:, 0], triples[:, 1], triples[:, 2]] = log_b[:, d]
-        cube = best + emis
-        back.append(best_i)
-    flat = cube.reshape(len(bias), -1)
-    g = int(np.argmax(flat.max(axis=1)))
-    state = np.unravel_index(int(np.argmax(flat[g])), (n, n, n))  # q_D* (step 3)
-    path = list(state)  # measurements D-1 .. D+1 (0-based: n_layers-1 .. n_layers+1)
-    for d in range(n_layers - 2, -1, -1):  # step 4: backtracking
-        j, k, l_ = path[0], path[1], path[2]
-        i = int(back[d][g, j, k, l_])
-        path.insert(0, i)
+    bias = np.ascontiguousarray(bias_grid_m, dtype=float)
+    ok = (np.ones((p, n), dtype=np.bool_) if allowed is None
+          else np.ascontiguousarray(np.asarray(allowed, dtype=np.bool_)[order]))
+    g, path, log_prob = _viterbi(np.ascontiguousarray(zs[:, 0]), _unit(zs[:, 1], zs[:, 2]),
+                                 np.ascontiguousarray(points), ok, bias, 0.5 / sigma_m**2)
     assignment = np.empty(p, dtype=np.int64)
-    assignment[order] = np.asarray(path, dtype=np.int64)
-    return ViterbiResult(assignment, float(bias[g]), float(flat[g].max()))
+    assignment[order] = path
+    return ViterbiResult(assignment, float(bias[g]), float(log_prob))
+
+
+@numba.njit(cache=True, nogil=True)
+def _layer_terms(toa: np.ndarray, u: np.ndarray, points: np.ndarray, ok: np.ndarray):
+    """The emission of every layer and state as a quadratic in the clock bias b.
+
+    The recast offsets o_p(b) = kappa(d_p - b, theta_p, phi_p) = (d_p - b) u_p make the
+    layer's relative geometry O(b) = (o_a - o_b, o_b - o_c, o_c - o_a) = A - b B linear in b,
+    so the mismatch of state (i, j, k), varpi^2 = |Q_ijk - O(b)|^2 with Q_ijk =
+    (R_i - R_j, R_j - R_k, R_k - R_i) (eq. 37), is c0 + 2 b c1 + b^2 c2 with E = Q - A:
+    c0 = |E|^2, c1 = E . B, c2 = |B|^2.
+
+    Returns c0, c1 (D, L, L, L) (NaN: a repeated point or a pair ``ok`` (P, L) forbids) and
+    c2 (D,)."""
+    p, n = toa.shape[0], points.shape[0]
+    n_layers = p - 2
+    c0 = np.full((n_layers, n, n, n), np.nan)
+    c1 = np.full((n_layers, n, n, n), np.nan)
+    c2 = np.zeros(n_layers)
+    a = np.empty(9)
+    b = np.empty(9)
+    for d in range(n_layers):
+        for t in range(3):  # pairs (a, b), (b, c), (c, a) of the layer's three paths
+            m, m2 = d + t, d + (t + 1) % 3
+            for x in range(3):
+                a[3 * t + x] = toa[m] * u[m, x] - toa[m2] * u[m2, x]
+                b[3 * t + x] = u[m, x] - u[m2, x]
+        c2[d] = np.sum(b * b)
+        for i in range(n):
+            if not ok[d, i]:
+                continue
+            for j in range(n):
+                if j == i or not ok[d + 1, j]:
+                    continue
+                for k in range(n):
+                    if k == i or k == j or not ok[d + 2, k]:
+                        continue
+                    s0, s1 = 0.0, 0.0
+                    for x in range(3):
+                        e0 = points[i, x] - points[j, x] - a[x]
+                        e1 = points[j, x] - points[k, x] - a[3 + x]
+                        e2 = points[k, x] - points[i, x] - a[6 + x]
+                        s0 += e0 * e0 + e1 * e1 + e2 * e2
+                        s1 += e0 * b[x] + e1 * b[3 + x] + e2 * b[6 + x]
+                    c0[d, i, j, k] = s0
+                    c1[d, i, j, k] = s1
+    return c0, c1, c2
+
+
+@numba.njit(cache=True, nogil=True)
+def _emissions(c0: np.ndarray, c1: np.ndarray, c2: np.ndarray, bias: float, scale: float,
+               out: np.ndarray) -> None:
+    """Log emissions (D, L, L, L) into ``out`` at clock bias ``bias``: -varpi^2 / (2 sigma^2)
+    (eq. 37, Gaussian in varpi; ``scale`` = 1 / (2 sigma^2)), -inf for the states of NaN
+    terms (:func:`_layer_terms`)."""
+    flat0, flat1, res = c0.reshape(-1), c1.reshape(-1), out.reshape(-1)
+    per_layer = flat0.size // c2.shape[0]
+    for s in range(flat0.size):
+        if np.isnan(flat0[s]):
+            res[s] = -np.inf
+        else:
+            v = flat0[s] + 2.0 * bias * flat1[s] + bias * bias * c2[s // per_layer]
+            res[s] = -scale * max(v, 0.0)
+
+
+@numba.njit(cache=True, nogil=True)
+def _viterbi_forward(log_b: np.ndarray, back: np.ndarray, store: bool) -> tuple[float, int]:
+    """The Viterbi recursion (eqs. 39-43) of one bias value over the log emissions ``log_b``
+    (D, L, L, L) of the layers' states (i, j, k) (-inf: a state the decoding may not use);
+    the back pointers (D-1, L, L, L) into ``back`` when ``store``. Returns the best final
+    log-probability and its flat (j, k, l) state (C order; the first maximiser).
+
+    delta^(d+1)(j, k, l) = max_{i != l} delta^(d)(i, j, k) + log b(V^(d+1)): the transition
+    only forbids i = l, so the best i is the first maximiser over all i unless that is l, and
+    then the first maximiser over i != l (eq. 43); states are initialised with the uniform
+    prior of eq. (40)."""
+    n_layers, n = log_b.shape[0], log_b.shape[1]
+    neg = -np.inf
+    cube = log_b[0].copy()
+    new = np.empty((n, n, n))
+    for d in range(1, n_layers):
+        for j in range(n):
+            for k in range(n):
+                i1, v1 = 0, cube[0, j, k]  # first maximiser over i
+                for i in range(1, n):
+                    if cube[i, j, k] > v1:
+                        i1, v1 = i, cube[i, j, k]
+                i2 = 0  # first maximiser over i != i1 (i1's value masked to -inf)
+                v2 = cube[0, j, k] if i1 != 0 else neg
+                for i in range(1, n):
+                    c = cube[i, j, k] if i != i1 else neg
+                    if c > v2:
+                        i2, v2 = i, c
+                for l_ in range(n):
+                    clash = l_ == i1
+                    new[j, k, l_] = (v2 if clash else v1) + log_b[d, j, k, l_]
+                    if store:
+                        back[d - 1, j, k, l_] = i2 if clash else i1
+        cube, new = new, cube
+    best, state = neg, 0
+    flat = cube.ravel()
+    for s in range(flat.size):
+        if flat[s] > best:
+            best, state = flat[s], s
+    return best, state
+
+
+@numba.njit(cache=True, nogil=True)
+def _lower_envelope(a: np.ndarray, m: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """(X,) min over lines s of a_s + m_s x at every ``x`` (X,) (lines with a NaN intercept
+    left out; +inf without lines): the lower hull of the lines by decreasing slope, walked in
+    the order of x."""
+    keep = np.flatnonzero(~np.isnan(a))
+    out = np.full(x.shape[0], np.inf)
+    if keep.size == 0:
+        return out
+    order = keep[np.argsort(-m[keep], kind="mergesort")]
+    hull = np.empty(order.size, dtype=np.int64)
+    h = 0
+    for s in order:
+        if h > 0 and m[hull[h - 1]] == m[s]:  # parallel: the lower one
+            if a[s] >= a[hull[h - 1]]:
+                continue
+            h -= 1
+        while h >= 2:  # the middle line is nowhere the lowest
+            l1, l2 = hull[h - 2], hull[h - 1]
+            if (a[s] - a[l1]) * (m[l1] - m[l2]) <= (a[l2] - a[l1]) * (m[l1] - m[s]):
+                h -= 1
+            else:
+                break
+        hull[h] = s
+        h += 1
+    ptr = 0
+    for g in np.argsort(x, kind="mergesort"):
+        while ptr + 1 < h and (a[hull[ptr + 1]] + m[hull[ptr + 1]] * x[g]
+                               <= a[hull[ptr]] + m[hull[ptr]] * x[g]):
+            ptr += 1
+        out[g] = a[hull[ptr]] + m[hull[ptr]] * x[g]
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
+def _viterbi(toa: np.ndarray, u: np.ndarray, points: np.ndarray, ok: np.ndarray,
+             bias: np.ndarray, scale: float) -> tuple[int, np.ndarray, float]:
+    """The best decoding over the bias grid: paths in ToA order (``toa`` (P,), arrival
+    directions ``u`` (P, 3)), ``points`` (L, 3), allowed pairs ``ok`` (P, L), the bias grid
+    (G,) and ``scale`` = 1 / (2 sigma^2). Returns the bias index, the point of every path
+    (P,) in ToA order and the log-probability.
+
+    The first bias value with the best final log-probability wins. A value whose bound, the
+    sum of its layers' best emissions (never below its decoding's log-probability), cannot
+    beat the best so far is skipped without its recursion; the values are tried in the order
+    of their bounds. A layer's best emission at b is -scale max(c2 b^2 + min_s (c0_s + 2 b
+    c1_s), 0) (:func:`_layer_terms`; one curvature c2 for all states), the lower envelope of
+    one line per state evaluated at every grid value, so the bound costs O(U log U + G) per
+    layer instead of O(G U); a slack of 1e-9 of the terms' size covers its rounding."""
+    n = points.shape[0]
+    n_layers = toa.shape[0] - 2
+    c0, c1, c2 = _layer_terms(toa, u, points, ok)
+    log_b = np.empty((n_layers, n, n, n))
+    n_bias = bias.shape[0]
+    bound = np.zeros(n_bias)
+    for d in range(n_layers):
+        a, m = c0[d].ravel(), 2.0 * c1[d].ravel()
+        if np.all(np.isnan(a)):  # no state allowed: no decoding at any bias
+            bound[:] = -np.inf
+            break
+        env = _lower_envelope(a, m, bias)
+        size = (np.nanmax(np.abs(a)) + np.abs(bias).max() * np.nanmax(np.abs(m))
+                + np.abs(bias).max() ** 2 * c2[d])
+        slack = 1e-9 * scale * size + 1e-12  # far above the rounding (~1e-16 of the size)
+        for g in range(n_bias):
+            bound[g] += -scale * max(env[g] + bias[g] * bias[g] * c2[d], 0.0) + slack
+    back = np.zeros((max(n_layers - 1, 0), n, n, n), dtype=np.int64)
+    best, best_g = -np.inf, 0
+    for g in np.argsort(-bound, kind="mergesort"):
+        if bound[g] < best or (bound[g] == best and g > best_g):
+            continue  # cannot beat the best (ties go to the first bias value)
+        _emissions(c0, c1, c2, bias[g], scale, log_b)
+        value, _ = _viterbi_forward(log_b, back, False)
+        if value > best or (value == best and g < best_g):
+            best, best_g = value, g
+    _emissions(c0, c1, c2, bias[best_g], scale, log_b)
+    best, state = _viterbi_forward(log_b, back, True)
+    path = np.empty(n_layers + 2, dtype=np.int64)  # step 3: q_D*, then step 4: backtracking
+    path[n_layers - 1] = state // (n * n)
+    path[n_layers] = (state // n) % n
+    path[n_layers + 1] = state % n
+    for d in range(n_layers - 2, -1, -1):
+        path[d] = back[d, path[d + 1], path[d + 2], path[d + 3]]
+    return best_g, path, best
 
 
 def _weights(z, vts, theta, noise: NoiseModel, height_sigma_m: float | None) -> np.ndarray:
