@@ -234,6 +234,32 @@ def test_an_unchanged_reflector_keeps_its_edge_and_a_changed_one_refreshes_it():
     assert fresh.density_factor() == refl.density_factor() != dens
 
 
+def test_fuse_isotropic_rows_is_fuse_isotropic_bit_for_bit():
+    """The compiled image-point fusion of vt_moments, in place on the given rows, against the
+    numpy form it replaced (golden runs stay identical); an infinite variance leaves a row's
+    moments (up to symmetrisation) as they were."""
+    from tcse_sumo.estimation.gaussian import fuse_isotropic
+    from tcse_sumo.estimation.tcse.mapping_kernels import fuse_isotropic_rows
+
+    rng = np.random.default_rng(7)
+    c = 400
+    mean = rng.normal(size=(c, 3)) * 20.0
+    l = rng.normal(size=(c, 3, 3))
+    cov = l @ np.swapaxes(l, -1, -2) + 0.01 * np.eye(3)
+    rows = np.flatnonzero(rng.random(c) < 0.5)
+    point = mean[rows] + rng.normal(size=(rows.size, 3))
+    var = rng.uniform(0.01, 4.0, rows.size)
+    var[::9] = np.inf
+    want_mean, want_cov = fuse_isotropic(mean[rows], cov[rows], point, var)
+    got_mean, got_cov = mean.copy(), cov.copy()
+    fuse_isotropic_rows(got_mean, got_cov, rows, point, var)
+    np.testing.assert_array_equal(got_mean[rows], want_mean)
+    np.testing.assert_array_equal(got_cov[rows], want_cov)
+    rest = np.setdiff1d(np.arange(c), rows)
+    np.testing.assert_array_equal(got_mean[rest], mean[rest])
+    np.testing.assert_array_equal(got_cov[rest], cov[rest])
+
+
 def test_cross3_is_np_cross_bit_for_bit():
     from tcse_sumo.estimation.tcse.reflectors import _cross3
 
@@ -249,7 +275,7 @@ def test_warm_up_runs_every_kernel_once():
     mapping_kernels.warm_up()
     assert mapping_kernels._WARM[0]
     for k in (reflecting_elements_kernel, ftrl_kernel, edge_radii_kernel, steer_kernel,
-              mapping_kernels.image_points_kernel):
+              mapping_kernels.image_points_kernel, mapping_kernels.fuse_isotropic_rows):
         assert k.signatures  # loaded or compiled
 
 

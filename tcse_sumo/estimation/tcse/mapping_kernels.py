@@ -16,8 +16,10 @@ import math
 import numba
 import numpy as np
 
+from ..filter.update_kernels import _inv3
+
 __all__ = ["warm_up", "unique_small", "reflecting_elements_kernel", "ftrl_kernel", "image_points_kernel",
-           "edge_radii_kernel", "steer_kernel"]
+           "edge_radii_kernel", "steer_kernel", "fuse_isotropic_rows"]
 
 _TWO_PI = 2.0 * np.pi
 _INV_TWO_PI = 1.0 / _TWO_PI  # as gaussian.wrap_small
@@ -40,6 +42,17 @@ def warm_up() -> None:
     edge_radii_kernel(np.ones(3), np.zeros(3), 3, 0.5)
     steer_kernel(np.zeros((1, 2, 3)), np.zeros((1, 2)), one, 1.0, 0.5, 0.0, np.zeros((1, 2)),
                  np.zeros((1, 2)))
+    fuse_isotropic_rows(one.copy(), np.eye(3)[None].copy(), pos, one, np.ones(1))
+    # the compiled kernels tcse reaches later in a run: the reflector association's BP and
+    # decision (eqs. 21-22) and the wake-up's Viterbi decoding (eqs. 35-43); ~15-50 ms each
+    # when first called, in the middle of a step, otherwise
+    from ..association import bp_association, most_probable_association
+    from .geometrization import viterbi_decode
+
+    most_probable_association(bp_association(np.ones((1, 2, 2)), np.ones((1, 2)))[0])
+    tri = np.array([[0.0, 0.0, 0.0], [10.0, 0.0, 0.0], [0.0, 10.0, 0.0]])
+    viterbi_decode(np.array([[10.0, 0.0, 1.5], [15.0, 1.0, 1.5], [20.0, 2.0, 1.5]]), tri, 1.0,
+                   np.zeros(1))
 
 
 def unique_small(a: np.ndarray) -> np.ndarray:
@@ -312,3 +325,41 @@ def steer_kernel(x: np.ndarray, logw: np.ndarray, images: np.ndarray, sigma_m: f
         for i in range(nc):
             lw_out[b, i] -= lse
     return x_out, lw_out
+
+
+@numba.njit(inline="always", cache=True, nogil=True)
+def _dot3(a, i, x):
+    """Row ``i`` of the 3x3 ``a`` times the 3-vector ``x``, summed as numpy's
+    ``einsum("kij,kj->ki")`` sums it on this machine's two-lane SIMD loop: (0 + 2) + 1."""
+    return (a[i, 0] * x[0] + a[i, 2] * x[2]) + a[i, 1] * x[1]
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def fuse_isotropic_rows(mean: np.ndarray, cov: np.ndarray, rows: np.ndarray, point: np.ndarray,
+                        var: np.ndarray) -> None:
+    """:func:`~..gaussian.fuse_isotropic` of rows ``rows`` (K,) of ``mean`` (C, 3) [m] and
+    ``cov`` (C, 3, 3) [m^2] with ``point`` (K, 3) [m] of per-axis variance ``var`` (K,) [m^2],
+    in place: the product of N(mean, cov) and N(point, var I), in information form (the same
+    operations in the same order as the numpy form; ``tests/test_mapping_kernels.py`` checks it
+    against :func:`~..gaussian.fuse_isotropic`)."""
+    a = np.empty((3, 3))
+    info = np.empty((3, 3))
+    post = np.empty((3, 3))
+    rhs = np.empty(3)
+    for k in range(rows.size):
+        r = rows[k]
+        for i in range(3):
+            for j in range(3):
+                a[i, j] = cov[r, i, j] + (1e-12 if i == j else 0.0)
+        _inv3(a, info)
+        for i in range(3):
+            for j in range(3):
+                a[i, j] = info[i, j] + ((1.0 if i == j else 0.0) / var[k])  # information adds
+        _inv3(a, post)
+        for i in range(3):
+            rhs[i] = _dot3(info, i, mean[r]) + point[k, i] / var[k]
+        for i in range(3):
+            for j in range(3):
+                cov[r, i, j] = 0.5 * (post[i, j] + post[j, i])
+        for i in range(3):
+            mean[r, i] = _dot3(cov[r], i, rhs)

@@ -17,12 +17,11 @@ from ..association import bp_association, most_probable_association
 from ..filter.associator import Association
 from ..filter.predictor import Prediction
 from ..filter.state import CvtMap
-from ..gaussian import fuse_isotropic
 from ..particles import weighted_mean
 from .config import TcseConfig
 from .fusion import ShadowCvts
 from .reflectors import Reflector, image_points, learn_many, reflecting_elements, reflective_probabilities
-from .mapping_kernels import unique_small, warm_up
+from .mapping_kernels import fuse_isotropic_rows, unique_small, warm_up
 from .sampling import image_message_increment, reweight_resample, steer_particles
 
 __all__ = ["MapView", "ReflectorMap", "toa_innovation_excess"]
@@ -175,8 +174,8 @@ class ReflectorMap:
                     q = np.array([self.reflectors[l].innovation_m2 for l in view.reflector[j]])
                 else:
                     q = np.array([self.reflectors[l].misfit_m2 for l in view.reflector[j]]) / 3
-                var = np.maximum(var, np.nan_to_num(q, nan=np.inf))
-                mean[j], cov[j] = fuse_isotropic(mean[j], cov[j], view.images[j], var)
+                var = np.maximum(var, np.where(np.isnan(q), np.inf, q))  # nan: no misfit yet
+                fuse_isotropic_rows(mean, cov, j, view.images[j], var)  # in place, compiled
         self._moments = (key, (mean, cov))
         return mean, cov
 
