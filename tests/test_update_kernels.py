@@ -26,8 +26,8 @@ from tcse_sumo.estimation.filter.update_kernels import (
 from tcse_sumo.estimation.filter.updater import TeamUpdater
 from tcse_sumo.estimation.gaussian import predict_measurement
 from tcse_sumo.estimation.particles import (
-    _mean_cov_numpy, exp_nonpositive, normalize_log_weights, normalize_rows, weighted_mean,
-    weighted_mean_cov,
+    _mean_cov_numpy, exp_nonpositive, mean_cov_rows, normalize_log_weights, normalize_rows,
+    weighted_mean, weighted_mean_cov,
 )
 
 H = 1.5
@@ -211,6 +211,23 @@ def test_weighted_mean_cov_matches_numpy():
     np.testing.assert_array_equal(weighted_mean(x, logw), mean)
     m2, c2 = weighted_mean_cov(x[..., :2], logw)  # D != 3: numpy
     np.testing.assert_allclose(c2, ref_cov[..., :2, :2], rtol=1e-12, atol=1e-13)
+
+
+def test_mean_cov_rows_is_weighted_mean_cov_of_the_rows_bit_for_bit():
+    """CvtMap.refresh's in-place kernel: the rows' moments (+ jitter I) as the copying form
+    gives them, the other rows untouched (a row of -inf weights included)."""
+    rng = np.random.default_rng(8)
+    x = rng.normal(size=(15, 120, 3)) * 4.0
+    logw = rng.normal(size=(15, 120)) * 3.0
+    logw[4] = -np.inf
+    rows = np.array([0, 4, 7, 14])
+    mean, cov = rng.normal(size=(15, 3)), rng.normal(size=(15, 3, 3))
+    want_mean, want_cov = mean.copy(), cov.copy()
+    m, c = weighted_mean_cov(x[rows], logw[rows])
+    want_mean[rows], want_cov[rows] = m, c + 1e-8 * np.eye(3)
+    mean_cov_rows(x, logw, rows, mean, cov, 1e-8)
+    np.testing.assert_array_equal(mean, want_mean)
+    np.testing.assert_array_equal(cov, want_cov)
 
 
 def test_normalize_rows_matches_numpy_and_gives_the_ess():

@@ -22,6 +22,7 @@ __all__ = [
     "systematic_resample",
     "regularized_resample",
     "normalize_rows",
+    "mean_cov_rows",
     "exp_nonpositive",
 ]
 
@@ -82,47 +83,72 @@ def _weights(logw: np.ndarray) -> np.ndarray:
     return w / np.sum(w, axis=-1, keepdims=True)
 
 
+@numba.njit(inline="always", cache=True, nogil=True, error_model="numpy")
+def _mean_cov3_row(x, logw, i, w, mean, cov):
+    """Weighted mean into ``mean[i]`` (3,) and covariance into ``cov[i]`` (3, 3) of the
+    particle set x[i] (N, 3) with log-weights logw[i] (N,); ``w`` (N,) is scratch: the formulas
+    of :func:`_mean_cov_numpy`, written out for D = 3."""
+    n = logw.shape[1]
+    top = -np.inf
+    for k in range(n):
+        top = max(top, logw[i, k])
+    top = top if np.isfinite(top) else 0.0
+    for k in range(n):
+        w[k] = logw[i, k] - top
+    exp_nonpositive(w)
+    total = 0.0
+    for k in range(n):
+        total += w[k]
+    m0 = m1 = m2 = 0.0
+    for k in range(n):
+        wk = w[k] / total
+        w[k] = wk
+        m0 += wk * x[i, k, 0]
+        m1 += wk * x[i, k, 1]
+        m2 += wk * x[i, k, 2]
+    c00 = c01 = c02 = c11 = c12 = c22 = 0.0
+    for k in range(n):
+        d0, d1, d2 = x[i, k, 0] - m0, x[i, k, 1] - m1, x[i, k, 2] - m2
+        w0, w1 = w[k] * d0, w[k] * d1
+        c00 += w0 * d0
+        c01 += w0 * d1
+        c02 += w0 * d2
+        c11 += w1 * d1
+        c12 += w1 * d2
+        c22 += w[k] * d2 * d2
+    mean[i, 0], mean[i, 1], mean[i, 2] = m0, m1, m2
+    cov[i, 0, 0], cov[i, 0, 1], cov[i, 0, 2] = c00, c01, c02
+    cov[i, 1, 0], cov[i, 1, 1], cov[i, 1, 2] = c01, c11, c12
+    cov[i, 2, 0], cov[i, 2, 1], cov[i, 2, 2] = c02, c12, c22
+
+
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def _mean_cov3(x, logw):
     """Weighted means (R, 3) and covariances (R, 3, 3) of particle sets x (R, N, 3) with
-    log-weights (R, N): the formulas of :func:`_mean_cov_numpy`, written out for D = 3."""
+    log-weights (R, N)."""
     r, n = logw.shape
     mean = np.empty((r, 3))
     cov = np.empty((r, 3, 3))
     w = np.empty(n)
     for i in range(r):
-        top = -np.inf
-        for k in range(n):
-            top = max(top, logw[i, k])
-        top = top if np.isfinite(top) else 0.0
-        for k in range(n):
-            w[k] = logw[i, k] - top
-        exp_nonpositive(w)
-        total = 0.0
-        for k in range(n):
-            total += w[k]
-        m0 = m1 = m2 = 0.0
-        for k in range(n):
-            wk = w[k] / total
-            w[k] = wk
-            m0 += wk * x[i, k, 0]
-            m1 += wk * x[i, k, 1]
-            m2 += wk * x[i, k, 2]
-        c00 = c01 = c02 = c11 = c12 = c22 = 0.0
-        for k in range(n):
-            d0, d1, d2 = x[i, k, 0] - m0, x[i, k, 1] - m1, x[i, k, 2] - m2
-            w0, w1 = w[k] * d0, w[k] * d1
-            c00 += w0 * d0
-            c01 += w0 * d1
-            c02 += w0 * d2
-            c11 += w1 * d1
-            c12 += w1 * d2
-            c22 += w[k] * d2 * d2
-        mean[i, 0], mean[i, 1], mean[i, 2] = m0, m1, m2
-        cov[i, 0, 0], cov[i, 0, 1], cov[i, 0, 2] = c00, c01, c02
-        cov[i, 1, 0], cov[i, 1, 1], cov[i, 1, 2] = c01, c11, c12
-        cov[i, 2, 0], cov[i, 2, 1], cov[i, 2, 2] = c02, c12, c22
+        _mean_cov3_row(x, logw, i, w, mean, cov)
     return mean, cov
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def mean_cov_rows(x: np.ndarray, logw: np.ndarray, rows: np.ndarray, mean: np.ndarray,
+                  cov: np.ndarray, jitter: float) -> None:
+    """In place: ``mean[r]`` (3,) and ``cov[r]`` (3, 3) + jitter I of the particle sets x[r]
+    (N, 3) [m] with log-weights logw[r] (N,) for every row r of ``rows`` (K,): what
+    ``mean[rows], cov[rows] = weighted_mean_cov(x[rows], logw[rows]); cov[rows] += jitter I``
+    gives, bit for bit, without copying the rows' particles."""
+    w = np.empty(logw.shape[1])
+    for k in range(rows.size):
+        r = rows[k]
+        _mean_cov3_row(x, logw, r, w, mean, cov)
+        for a in range(3):
+            for b in range(3):
+                cov[r, a, b] = cov[r, a, b] + (jitter if a == b else 0.0)
 
 
 def _mean_cov_numpy(x: np.ndarray, logw: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

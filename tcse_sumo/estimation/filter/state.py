@@ -12,7 +12,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from ..particles import weighted_mean, weighted_mean_cov
+from ..particles import mean_cov_rows, weighted_mean, weighted_mean_cov
 
 __all__ = ["VehicleBank", "CvtMap", "VtBuffer"]
 
@@ -132,9 +132,9 @@ class CvtMap:
             which = np.arange(len(self))
         if len(which) == 0:
             return
-        mean, cov = weighted_mean_cov(self.x[which], self.logw[which])
-        self.mean[which] = mean
-        self.cov[which] = cov + 1e-8 * np.eye(3)
+        # in place, the particles not copied (as weighted_mean_cov of the rows, + 1e-8 I)
+        mean_cov_rows(self.x, self.logw, np.asarray(which, dtype=np.int64), self.mean, self.cov,
+                      1e-8)
         self.version += 1
 
     def add(self, particles: np.ndarray, step: int, owner: str | None, n_obs: int,
