@@ -121,6 +121,34 @@ def test_affinity_propagation_finds_separated_clusters():
     assert affinity_propagation(np.zeros((0, 3)), -1.0).size == 0
 
 
+def _inv3_elementwise(a):
+    """The numpy form gaussian.inv3 had before it was compiled (issue 14)."""
+    a00, a01, a02 = a[..., 0, 0], a[..., 0, 1], a[..., 0, 2]
+    a10, a11, a12 = a[..., 1, 0], a[..., 1, 1], a[..., 1, 2]
+    a20, a21, a22 = a[..., 2, 0], a[..., 2, 1], a[..., 2, 2]
+    c00, c01, c02 = a11 * a22 - a12 * a21, a12 * a20 - a10 * a22, a10 * a21 - a11 * a20
+    det = a00 * c00 + a01 * c01 + a02 * c02
+    adj = np.empty(a.shape)
+    adj[..., 0, 0], adj[..., 1, 0], adj[..., 2, 0] = c00, c01, c02
+    adj[..., 0, 1], adj[..., 0, 2] = a02 * a21 - a01 * a22, a01 * a12 - a02 * a11
+    adj[..., 1, 1], adj[..., 1, 2] = a00 * a22 - a02 * a20, a02 * a10 - a00 * a12
+    adj[..., 2, 1], adj[..., 2, 2] = a01 * a20 - a00 * a21, a00 * a11 - a01 * a10
+    return adj / det[..., None, None], det
+
+
+def test_compiled_inv3_is_the_elementwise_form_bit_for_bit():
+    rng = np.random.default_rng(9)
+    for shape in ((3, 3), (1, 3, 3), (40, 3, 3), (6, 5, 3, 3)):
+        a = rng.normal(size=shape)
+        inv, det = inv3(a)
+        want_inv, want_det = _inv3_elementwise(a)
+        np.testing.assert_array_equal(inv, want_inv)
+        np.testing.assert_array_equal(det, want_det)
+        assert inv.shape == shape and np.shape(det) == shape[:-2]
+    a = rng.normal(size=(4, 3, 3)).transpose(0, 2, 1)  # not contiguous
+    np.testing.assert_array_equal(inv3(a)[0], _inv3_elementwise(a)[0])
+
+
 def test_closed_form_3x3_helpers_match_numpy():
     rng = np.random.default_rng(4)
     a = rng.normal(size=(20, 3, 3))

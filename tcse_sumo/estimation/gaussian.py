@@ -7,10 +7,11 @@ filter (an extended-Kalman proposal, in the spirit of the paper's ref. [52]).
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 
 __all__ = ["predict_measurement", "vehicle_jacobian", "wrap_residual", "inv3", "chol3",
-           "wrap_small", "quad_form_sym", "fuse_isotropic"]
+           "wrap_small", "quad_form_sym", "fuse_isotropic", "inv3_into"]
 
 
 
@@ -87,27 +88,44 @@ def quad_form_sym(r0: np.ndarray, r1: np.ndarray, r2: np.ndarray, a: np.ndarray)
             + 2.0 * (a[..., 0, 1] * r0 * r1 + a[..., 0, 2] * r0 * r2 + a[..., 1, 2] * r1 * r2))
 
 
+@numba.njit(inline="always", cache=True, nogil=True, error_model="numpy")
+def inv3_into(a, out):
+    """``out`` (3, 3) = inverse of the 3x3 ``a`` by the adjugate; returns the determinant
+    (compiled code's form of :func:`inv3`, the same operations in the same order)."""
+    c00 = a[1, 1] * a[2, 2] - a[1, 2] * a[2, 1]
+    c01 = a[1, 2] * a[2, 0] - a[1, 0] * a[2, 2]
+    c02 = a[1, 0] * a[2, 1] - a[1, 1] * a[2, 0]
+    det = a[0, 0] * c00 + a[0, 1] * c01 + a[0, 2] * c02
+    out[0, 0], out[1, 0], out[2, 0] = c00 / det, c01 / det, c02 / det
+    out[0, 1] = (a[0, 2] * a[2, 1] - a[0, 1] * a[2, 2]) / det
+    out[0, 2] = (a[0, 1] * a[1, 2] - a[0, 2] * a[1, 1]) / det
+    out[1, 1] = (a[0, 0] * a[2, 2] - a[0, 2] * a[2, 0]) / det
+    out[1, 2] = (a[0, 2] * a[1, 0] - a[0, 0] * a[1, 2]) / det
+    out[2, 1] = (a[0, 1] * a[2, 0] - a[0, 0] * a[2, 1]) / det
+    out[2, 2] = (a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0]) / det
+    return det
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def _inv3_batch(a):
+    n = a.shape[0]
+    inv = np.empty((n, 3, 3))
+    det = np.empty(n)
+    for k in range(n):
+        det[k] = inv3_into(a[k], inv[k])
+    return inv, det
+
+
 def inv3(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Inverse and determinant of stacked 3x3 matrices (..., 3, 3) in closed form (adjugate).
 
-    numpy's batched LAPACK calls cost microseconds per tiny matrix; this is elementwise.
+    numpy's batched LAPACK calls cost microseconds per tiny matrix, and the elementwise
+    numpy form some twenty array operations per call: one compiled pass (:func:`inv3_into`;
+    a singular matrix gives inf / nan, as the elementwise form did, without its warning).
     """
-    a00, a01, a02 = a[..., 0, 0], a[..., 0, 1], a[..., 0, 2]
-    a10, a11, a12 = a[..., 1, 0], a[..., 1, 1], a[..., 1, 2]
-    a20, a21, a22 = a[..., 2, 0], a[..., 2, 1], a[..., 2, 2]
-    c00 = a11 * a22 - a12 * a21
-    c01 = a12 * a20 - a10 * a22
-    c02 = a10 * a21 - a11 * a20
-    det = a00 * c00 + a01 * c01 + a02 * c02
-    adj = np.empty(a.shape)
-    adj[..., 0, 0], adj[..., 1, 0], adj[..., 2, 0] = c00, c01, c02
-    adj[..., 0, 1] = a02 * a21 - a01 * a22
-    adj[..., 0, 2] = a01 * a12 - a02 * a11
-    adj[..., 1, 1] = a00 * a22 - a02 * a20
-    adj[..., 1, 2] = a02 * a10 - a00 * a12
-    adj[..., 2, 1] = a01 * a20 - a00 * a21
-    adj[..., 2, 2] = a00 * a11 - a01 * a10
-    return adj / det[..., None, None], det
+    a = np.ascontiguousarray(a, dtype=np.float64)
+    inv, det = _inv3_batch(a.reshape(-1, 3, 3))
+    return inv.reshape(a.shape), det.reshape(a.shape[:-2])[()]
 
 
 def chol3(a: np.ndarray) -> np.ndarray:

@@ -29,6 +29,7 @@ import math
 import numba
 import numpy as np
 
+from ..gaussian import inv3_into as _inv3  # the adjugate inverse, shared with gaussian.inv3
 from ..particles import exp_nonpositive
 
 __all__ = ["atan2_fast", "group_rows", "gaussian_proposal_update"]
@@ -106,22 +107,6 @@ def group_rows(keys: np.ndarray):
         order[count[keys[i]]] = i
         count[keys[i]] += 1
     return unique, order, starts
-
-
-@numba.njit(inline="always", **_JIT)
-def _inv3(a, out):
-    """``out`` = inverse of the 3x3 ``a`` by the adjugate (as :func:`~..gaussian.inv3`)."""
-    c00 = a[1, 1] * a[2, 2] - a[1, 2] * a[2, 1]
-    c01 = a[1, 2] * a[2, 0] - a[1, 0] * a[2, 2]
-    c02 = a[1, 0] * a[2, 1] - a[1, 1] * a[2, 0]
-    det = a[0, 0] * c00 + a[0, 1] * c01 + a[0, 2] * c02
-    out[0, 0], out[1, 0], out[2, 0] = c00 / det, c01 / det, c02 / det
-    out[0, 1] = (a[0, 2] * a[2, 1] - a[0, 1] * a[2, 2]) / det
-    out[0, 2] = (a[0, 1] * a[1, 2] - a[0, 2] * a[1, 1]) / det
-    out[1, 1] = (a[0, 0] * a[2, 2] - a[0, 2] * a[2, 0]) / det
-    out[1, 2] = (a[0, 2] * a[1, 0] - a[0, 0] * a[1, 2]) / det
-    out[2, 1] = (a[0, 1] * a[2, 0] - a[0, 0] * a[2, 1]) / det
-    out[2, 2] = (a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0]) / det
 
 
 @numba.njit(inline="always", **_JIT)

@@ -16,7 +16,7 @@ import math
 import numba
 import numpy as np
 
-from ..filter.update_kernels import _inv3
+from ..gaussian import inv3_into as _inv3
 
 __all__ = ["warm_up", "unique_small", "reflecting_elements_kernel", "ftrl_kernel", "image_points_kernel",
            "edge_radii_kernel", "steer_kernel", "fuse_isotropic_rows"]
