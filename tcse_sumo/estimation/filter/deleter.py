@@ -10,6 +10,7 @@ sees (its surface is still there) unless it never matured and has not been seen 
 from __future__ import annotations
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from ..particles import systematic_resample
 from .config import DeletionConfig
@@ -18,13 +19,35 @@ from .state import CvtMap
 __all__ = ["merge_cvts", "stale_cvts", "CvtDeleter"]
 
 
+def _receivers(mean: np.ndarray, ids: np.ndarray, distance_m: float) -> set[int]:
+    """Ids of the CVTs that may receive a merge: those with a later row within ``distance_m``.
+
+    In :func:`merge_cvts` a row's mean changes only at its own turn (as the receiver) and rows
+    are visited in order, so a row with no later row in reach of the means at the start never
+    receives one; the pairs come from a k-d tree (O(C log C) instead of a distance pass per
+    row), with a small tolerance, and the loop applies the exact test.
+
+    Parameters
+    ----------
+    mean : (C, 3) float [m], ids : (C,) int
+    """
+    if len(mean) < 2:
+        return set()
+    pairs = cKDTree(mean).query_pairs(distance_m * (1.0 + 1e-9) + 1e-12, output_type="ndarray")
+    return set(ids[np.minimum(pairs[:, 0], pairs[:, 1])].tolist()) if len(pairs) else set()
+
+
 def merge_cvts(cvts: CvtMap, distance_m: float, share: bool, rng: np.random.Generator) -> int:
     """Merge CVTs whose means are closer than ``distance_m`` (pooling their particles by
     observation count); without sharing only CVTs of one owner merge, and CVTs of different
     base stations never merge. Returns the merges."""
     merged = 0
+    receivers = _receivers(cvts.mean, cvts.ids, distance_m)
     i = 0
     while i < len(cvts):
+        if cvts.ids[i] not in receivers:  # no CVT ahead of it was ever within reach
+            i += 1
+            continue
         d = np.linalg.norm(cvts.mean - cvts.mean[i], axis=1)
         same = (d < distance_m) & (np.arange(len(cvts)) > i)
         if not share:
