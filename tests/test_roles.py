@@ -552,38 +552,18 @@ def test_merge_cvts_merges_close_ones_and_keeps_far_ones():
     assert merge_cvts(cvts, 2.0, False, rng) == 1 and cvts.owner.tolist() == ["a", "b"]
 
 
-def _merge_every_row(cvts, distance_m, share, rng):
-    """The merge loop as it was: a distance pass from every row (the reference)."""
-    from tcse_sumo.estimation.particles import systematic_resample
-    merged, i = 0, 0
-    while i < len(cvts):
-        d = np.linalg.norm(cvts.mean - cvts.mean[i], axis=1)
-        same = (d < distance_m) & (np.arange(len(cvts)) > i)
-        if not share:
-            same &= cvts.owner == cvts.owner[i]
-        same &= cvts.station == cvts.station[i]
-        for j in np.flatnonzero(same)[::-1]:
-            wi, wj = max(cvts.n_obs[i], 1), max(cvts.n_obs[j], 1)
-            pool = np.concatenate([cvts.x[i], cvts.x[j]])
-            lw = np.concatenate([cvts.logw[i] + np.log(wi), cvts.logw[j] + np.log(wj)])
-            pick = systematic_resample(lw, rng)[:: 2][: cvts.n_particles]
-            cvts.x[i] = pool[pick]
-            cvts.logw[i] = -np.log(cvts.n_particles)
-            cvts.n_obs[i] += cvts.n_obs[j]
-            cvts.last_seen[i] = max(cvts.last_seen[i], cvts.last_seen[j])
-            keep = np.ones(len(cvts), dtype=bool)
-            keep[j] = False
-            cvts.keep(keep)
-            cvts.refresh(np.array([i]))
-            merged += 1
-        i += 1
-    return merged
-
-
 @pytest.mark.parametrize("share", [True, False])
-def test_merge_cvts_equals_the_every_row_loop(share):
+def test_merge_cvts_equals_the_every_row_loop(share, monkeypatch):
     # clustered maps (chains of close CVTs, so a merge moves a receiver's mean) in UTM-sized
-    # coordinates: the k-d tree's candidate receivers give exactly the former loop's result
+    # coordinates: the k-d tree's candidate receivers give exactly the result of visiting
+    # every row (the former loop: every CVT a candidate receiver)
+    from tcse_sumo.estimation.filter import deleter
+
+    def every_row(cvts, distance_m, share, rng):
+        with monkeypatch.context() as m:
+            m.setattr(deleter, "_receivers", lambda mean, ids, d: set(ids.tolist()))
+            return merge_cvts(cvts, distance_m, share, rng)
+
     for case in range(20):
         rng = np.random.default_rng(100 + case)
         centres = rng.uniform(-60, 60, (6, 3)) + [650000.0, 5500000.0, 0.0]
@@ -594,7 +574,7 @@ def test_merge_cvts_equals_the_every_row_loop(share):
         a.station[:] = b.station[:] = rng.integers(0, 2, 30)
         a.n_obs[:] = b.n_obs[:] = rng.integers(1, 300, 30)
         ra, rb = np.random.default_rng(7), np.random.default_rng(7)
-        assert merge_cvts(a, 2.0, share, ra) == _merge_every_row(b, 2.0, share, rb)
+        assert merge_cvts(a, 2.0, share, ra) == every_row(b, 2.0, share, rb)
         assert a.ids.tolist() == b.ids.tolist()
         np.testing.assert_array_equal(a.x, b.x)
         np.testing.assert_array_equal(a.mean, b.mean)
