@@ -84,18 +84,26 @@ def _weights(logw: np.ndarray) -> np.ndarray:
 
 
 @numba.njit(inline="always", cache=True, nogil=True, error_model="numpy")
+def shifted_exp(lw: np.ndarray, w: np.ndarray) -> float:
+    """w (N,) := exp(lw - top) for log-weights lw (N,), top their maximum (0 where that is not
+    finite); returns top. The linear-domain weights of a row, scaled so the largest is 1."""
+    top = -np.inf
+    for k in range(lw.shape[0]):
+        top = max(top, lw[k])
+    top = top if np.isfinite(top) else 0.0
+    for k in range(lw.shape[0]):
+        w[k] = lw[k] - top
+    exp_nonpositive(w)
+    return top
+
+
+@numba.njit(inline="always", cache=True, nogil=True, error_model="numpy")
 def _mean_cov3_row(x, logw, i, w, mean, cov):
     """Weighted mean into ``mean[i]`` (3,) and covariance into ``cov[i]`` (3, 3) of the
     particle set x[i] (N, 3) with log-weights logw[i] (N,); ``w`` (N,) is scratch: the formulas
     of :func:`_mean_cov_numpy`, written out for D = 3."""
     n = logw.shape[1]
-    top = -np.inf
-    for k in range(n):
-        top = max(top, logw[i, k])
-    top = top if np.isfinite(top) else 0.0
-    for k in range(n):
-        w[k] = logw[i, k] - top
-    exp_nonpositive(w)
+    shifted_exp(logw[i], w)
     total = 0.0
     for k in range(n):
         total += w[k]
@@ -196,13 +204,7 @@ def normalize_rows(logw: np.ndarray, rows: np.ndarray) -> np.ndarray:
     w = np.empty(n)
     for i in range(rows.shape[0]):
         lw = logw[rows[i]]
-        top = -np.inf
-        for k in range(n):
-            top = max(top, lw[k])
-        top = top if np.isfinite(top) else 0.0
-        for k in range(n):
-            w[k] = lw[k] - top
-        exp_nonpositive(w)
+        top = shifted_exp(lw, w)
         total = sq = 0.0
         for k in range(n):
             total += w[k]

@@ -30,7 +30,7 @@ import numba
 import numpy as np
 
 from ..gaussian import inv3_into as _inv3  # the adjugate inverse, shared with gaussian.inv3
-from ..particles import exp_nonpositive
+from ..particles import shifted_exp
 
 __all__ = ["atan2_fast", "group_rows", "gaussian_proposal_update"]
 
@@ -304,13 +304,7 @@ def gaussian_proposal_update(x_out, logw_out, states, prior_mean, prior_cov, wal
                             1.0, 1.0, other_mean[o, 2], zero, z[p], s_inv[p])
         for k in range(n):
             acc[k] = acc[k] + ll[k] - log_q[k]
-        top = -np.inf
-        for k in range(n):
-            top = max(top, acc[k])
-        top = top if np.isfinite(top) else 0.0
-        for k in range(n):
-            ll[k] = acc[k] - top
-        exp_nonpositive(ll)
+        top = shifted_exp(acc, ll)
         total = 0.0
         for k in range(n):
             total += ll[k]
