@@ -46,23 +46,29 @@ def brute_force_association(beta: np.ndarray, beta0: np.ndarray) -> np.ndarray:
     return marg / total
 
 
-def viterbi_brute_force(z: np.ndarray, points: np.ndarray, sigma: float,
-                        grid: np.ndarray) -> float:
-    """Best log-probability of eqs. (37)-(41) by enumerating every assignment of distinct points.
+def viterbi_brute_force_decoding(z: np.ndarray, points: np.ndarray, sigma: float,
+                                 grid: np.ndarray, allowed: np.ndarray | None = None):
+    """(best log-probability, its assignment (P,), its bias) of eqs. (37)-(41) by enumerating
+    every assignment of distinct (allowed) points; the first of the best in grid and
+    enumeration order.
 
     Parameters
     ----------
     z : (P, 3) measurements [toa_m, azimuth_rad, polar_rad]; points : (L, 3) mapped points;
-    sigma : emission std [m]; grid : clock-bias values to try [m]
+    sigma : emission std [m]; grid : clock-bias values to try [m]; allowed : (P, L) bool,
+    which point each path may take (default: all)
     """
     order = np.argsort(z[:, 0], kind="stable")
     zs = z[order]
+    ok = None if allowed is None else allowed[order]
     u = np.c_[np.cos(zs[:, 1]) * np.sin(zs[:, 2]), np.sin(zs[:, 1]) * np.sin(zs[:, 2]),
               np.cos(zs[:, 2])]
-    best = -np.inf
+    best = (-np.inf, None, None)
     for b in grid:
         o = (zs[:, 0] - b)[:, None] * u
         for assign in itertools.permutations(range(len(points)), len(z)):
+            if ok is not None and not ok[np.arange(len(z)), list(assign)].all():
+                continue
             q = points[list(assign)]
             lp = 0.0
             for d in range(len(z) - 2):
@@ -70,5 +76,15 @@ def viterbi_brute_force(z: np.ndarray, points: np.ndarray, sigma: float,
                 qr = np.stack([q[a] - q[c], q[c] - q[e], q[e] - q[a]])
                 orl = np.stack([o[a] - o[c], o[c] - o[e], o[e] - o[a]])
                 lp += -0.5 * np.sum((qr - orl) ** 2) / sigma**2
-            best = max(best, lp)
+            if lp > best[0]:
+                out = np.empty(len(z), dtype=np.int64)
+                out[order] = assign
+                best = (lp, out, b)
     return best
+
+
+def viterbi_brute_force(z: np.ndarray, points: np.ndarray, sigma: float,
+                        grid: np.ndarray) -> float:
+    """Best log-probability of eqs. (37)-(41) over every assignment of distinct points
+    (:func:`viterbi_brute_force_decoding`)."""
+    return viterbi_brute_force_decoding(z, points, sigma, grid)[0]

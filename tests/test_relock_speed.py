@@ -4,12 +4,12 @@ would fail anyway."""
 
 from __future__ import annotations
 
-import itertools
 from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
+from oracles import viterbi_brute_force_decoding
 from tcse_sumo.contract import BaseStation, NoiseConfig, RunInfo, WorldMeasurements
 from tcse_sumo.estimation.filter.kernels import RadioGeometry
 from tcse_sumo.estimation.tcse.config import WakeupConfig
@@ -18,33 +18,6 @@ from tcse_sumo.estimation.tcse.wakeup import RadioPositioner
 
 HEIGHT = 1.5
 STATIONS = np.array([[0.0, 0.0, 8.0], [60.0, -4.0, 8.0], [30.0, 25.0, 8.0]])
-
-
-def _brute_force(z, points, sigma, grid, allowed):
-    """(best log-probability, its assignment, its bias) over every assignment of distinct
-    allowed points (eqs. 37-41), the first one of the best in grid and enumeration order."""
-    order = np.argsort(z[:, 0], kind="stable")
-    zs, ok = z[order], allowed[order]
-    u = np.c_[np.cos(zs[:, 1]) * np.sin(zs[:, 2]), np.sin(zs[:, 1]) * np.sin(zs[:, 2]),
-              np.cos(zs[:, 2])]
-    best = (-np.inf, None, None)
-    for b in grid:
-        o = (zs[:, 0] - b)[:, None] * u
-        for assign in itertools.permutations(range(len(points)), len(z)):
-            if not ok[np.arange(len(z)), list(assign)].all():
-                continue
-            q = points[list(assign)]
-            lp = 0.0
-            for d in range(len(z) - 2):
-                a, c, e = d, d + 1, d + 2
-                qr = np.stack([q[a] - q[c], q[c] - q[e], q[e] - q[a]])
-                orl = np.stack([o[a] - o[c], o[c] - o[e], o[e] - o[a]])
-                lp += -0.5 * np.sum((qr - orl) ** 2) / sigma**2
-            if lp > best[0]:
-                out = np.empty(len(z), dtype=np.int64)
-                out[order] = assign
-                best = (lp, out, b)
-    return best
 
 
 @pytest.mark.parametrize("seed", range(4))
@@ -66,7 +39,7 @@ def test_compiled_viterbi_equals_exhaustive_search_with_allowed_pairs(seed):
         allowed = rng.random((p, n)) < 0.8
         allowed[np.arange(p), truth] = True
         res = viterbi_decode(z, pts, 2.0, grid, allowed=allowed)
-        lp, assign, b = _brute_force(z, pts, 2.0, grid, allowed)
+        lp, assign, b = viterbi_brute_force_decoding(z, pts, 2.0, grid, allowed)
         assert res.log_prob == pytest.approx(lp, rel=1e-9, abs=1e-9)
         np.testing.assert_array_equal(res.assignment, assign)
         assert res.bias_m == b
