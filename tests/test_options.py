@@ -108,12 +108,12 @@ NON_DEFAULT = {
     "wakeup.std_m": 2.0,
     "wakeup.refine": False,
     "wakeup.snapshots": 1,
-    "wakeup.margin": 3.0,
+    "wakeup.margin": 30.0,
     "wakeup.max_std_m": 0.3,
-    "wakeup.points": "view",
-    "wakeup.decoding": "window",
+    "wakeup.points": "cvt",
+    "wakeup.decoding": "first",
     "wakeup.window": 5,
-    "wakeup.particles": "posterior",
+    "wakeup.particles": "fixed",
     "wakeup.errors": "shared",
     "relock.enabled": False,
     "relock.gate_m": 100.0,  # suppresses the run's relock (0.2 m acted only at one step phase)
@@ -138,10 +138,10 @@ NEEDS = {
     "mapping.f0": {"feedback.reflective_probability": True},
     "feedback.edge_softness_m": {"feedback.reflective_probability": True},
     "feedback.reflective_floor": {"feedback.reflective_probability": True},
-    "wakeup.max_std_m": {"wakeup.margin": 3.0},  # the std test is part of the margin's decision
-    "wakeup.window": {"wakeup.decoding": "window"},  # only the window decoding keeps a window
-    "wakeup.particles": {"wakeup.decoding": "window"},  # (the first decoding has no covariance)
-    "wakeup.errors": {"wakeup.decoding": "window"},
+    # the first decoding has no covariance for the posterior particles (the default)
+    "wakeup.decoding": {"wakeup.particles": "fixed"},
+    # only the first decoding refines its solution over the snapshots (the window's is ML)
+    "wakeup.refine": {"wakeup.decoding": "first", "wakeup.particles": "fixed"},
 }
 
 #: options that coop-slam has too (the tcse-only tables are not)

@@ -72,7 +72,7 @@ def test_paths_that_cannot_take_points_one_to_one_neither_decode_nor_follow():
     paths, so the relock check and the wake-up skip them with the same outcome."""
     rng = np.random.default_rng(2)
     filt = _filter([0, 0, 0, 1, 2, 2])  # capacity: 4, 2, 3 points
-    pos = RadioPositioner(WakeupConfig(min_paths=4), NoiseConfig().sigma_clock_m)
+    pos = RadioPositioner(WakeupConfig.first_snapshot(min_paths=4), NoiseConfig().sigma_clock_m)
     capacity = pos.capacity(filt)
     np.testing.assert_array_equal(capacity, [4, 2, 3])
     assert pos.map_ready(filt) == (len(pos.mapped(filt)) >= pos.config.min_points)

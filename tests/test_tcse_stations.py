@@ -93,7 +93,7 @@ def test_wakeup_with_two_los_paths_and_one_reflection(rx):
     rx, bias = np.r_[rx, HEIGHT], 2.1
     z = measure(np.array([STATIONS[0], STATIONS[1], cvts[1]]), rx, bias)
     station = np.array([0, 1, 1])
-    pos = RadioPositioner(WakeupConfig(min_paths=3, snapshots=1), NoiseConfig().sigma_clock_m)
+    pos = RadioPositioner(WakeupConfig.first_snapshot(min_paths=3, snapshots=1), NoiseConfig().sigma_clock_m)
     fix = pos.decode(filt, z, station=station)
     assert fix is not None
     np.testing.assert_allclose(fix.points, [STATIONS[0], STATIONS[1], cvts[1]])
@@ -111,7 +111,7 @@ def test_paths_decode_only_to_their_own_station():
     filt = fake_filter(np.concatenate([a_cvts, a_cvts + shift]), [0, 0, 1, 1])
     rx, bias = np.array([4.0, 2.0, HEIGHT]), 0.4
     z = measure(np.concatenate([STATIONS[:1], a_cvts]), rx, bias)
-    pos = RadioPositioner(WakeupConfig(min_paths=3, snapshots=1), NoiseConfig().sigma_clock_m)
+    pos = RadioPositioner(WakeupConfig.first_snapshot(min_paths=3, snapshots=1), NoiseConfig().sigma_clock_m)
     for station, where in ((np.zeros(3, dtype=np.int64), rx), (np.ones(3, dtype=np.int64),
                                                                rx + shift)):
         fix = pos.decode(filt, z, station=station)

@@ -35,7 +35,7 @@ def measure(points: np.ndarray, rx: np.ndarray, bias: float) -> np.ndarray:
 
 
 def positioner(filt, **kw) -> RadioPositioner:
-    cfg = WakeupConfig(min_paths=3, snapshots=1, **kw)
+    cfg = WakeupConfig.first_snapshot(min_paths=3, snapshots=1, **kw)
     return RadioPositioner(cfg, NoiseConfig().sigma_clock_m)
 
 
@@ -145,7 +145,7 @@ def _relock_world(margin):
     truth = {"a": np.array([4.0, 2.0, 1.3]), "b": np.array([34.0, 2.0, 1.3])}
     for vid, state in truth.items():
         filt.bank.add([vid], (state + 0.05 * filt.rng.standard_normal((200, 3)))[None])
-    pos = RadioPositioner(WakeupConfig(min_paths=3), NoiseConfig().sigma_clock_m)
+    pos = RadioPositioner(WakeupConfig.first_snapshot(min_paths=3), NoiseConfig().sigma_clock_m)
     check = RelockCheck(RelockConfig(margin=margin), pos)
     for k in range(pos.config.snapshots):
         now = {v: s + np.r_[1.0 * k, 0.0, 0.0] for v, s in truth.items()}

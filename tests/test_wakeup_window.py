@@ -176,7 +176,8 @@ def test_new_options_are_validated():
     with pytest.raises(ConfigError, match="particles"):
         WakeupConfig(particles="wide")
     with pytest.raises(ConfigError, match="window"):
-        WakeupConfig(particles="posterior")  # the first decoding has no covariance
+        WakeupConfig(decoding="first")  # the first decoding has no covariance
+    assert WakeupConfig(decoding="first", particles="fixed").particles == "fixed"
     with pytest.raises(ConfigError, match="errors"):
         WakeupConfig(decoding="window", errors="common")
 

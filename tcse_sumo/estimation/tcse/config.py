@@ -152,20 +152,31 @@ class WakeupConfig:
     """
 
     min_paths: int = 4
-    min_points: int = 4
+    min_points: int = 3
     min_observations: int = 200
     bias_step_m: float = 0.5
     max_rms: float = 3.0
     std_m: float = 0.5
     refine: bool = True
     snapshots: int = 5
-    margin: float = 0.0
-    max_std_m: float = math.inf
-    points: Literal["cvt", "view"] = "cvt"
-    decoding: Literal["first", "window"] = "first"
+    margin: float = 3.0
+    max_std_m: float = 0.5
+    points: Literal["cvt", "view"] = "view"
+    decoding: Literal["first", "window"] = "window"
     window: int = 20
-    particles: Literal["fixed", "posterior"] = "fixed"
+    particles: Literal["fixed", "posterior"] = "posterior"
     errors: Literal["independent", "heading", "shared"] = "independent"
+
+    @classmethod
+    def first_snapshot(cls, **changes) -> "WakeupConfig":
+        """The first-snapshot decoding (the paper's Sec. V, and this table's defaults before
+        the window decoding was): Viterbi and CWLS on the first snapshot with ``min_paths``
+        paths, the later ``snapshots`` followed by the odometry, the CVT particles' moments as
+        the mapped points, particles with std ``std_m`` around the solution, no margin; then
+        ``changes``."""
+        first = dict(decoding="first", particles="fixed", points="cvt", margin=0.0,
+                     max_std_m=math.inf, min_points=4)
+        return cls(**{**first, **changes})
 
     def __post_init__(self) -> None:
         check_choice(self, "points", ("cvt", "view"))
@@ -173,8 +184,9 @@ class WakeupConfig:
         check_choice(self, "particles", ("fixed", "posterior"))
         check_choice(self, "errors", ("independent", "heading", "shared"))
         if self.particles == "posterior" and self.decoding != "window":
-            raise ConfigError('particles = "posterior" needs decoding = "window" (the first '
-                              "decoding has no covariance of its solution)")
+            raise ConfigError('particles = "posterior" (the default) needs decoding = "window" '
+                              '(the first decoding has no covariance of its solution): with '
+                              'decoding = "first" set particles = "fixed"')
         check_min_int(self, 1, "window")
         check_min_int(self, 3, "min_paths", "min_points")
         check_min_int(self, 0, "min_observations")
