@@ -72,8 +72,46 @@ def load() -> list[float]:
     return [round(v, 2) for v in os.getloadavg()]
 
 
+class _Parts:
+    """CPU seconds of the parts of one role, each counted only within the role and only at
+    its outermost timed call (a part called inside another is that one's), so the parts and
+    the role's rest partition the role's time."""
+
+    def __init__(self, sink: dict) -> None:
+        self.sink, self.inside, self.depth = sink, False, 0
+
+    def role(self, obj, attr: str) -> None:
+        """Wrap the role's entry point ``obj.attr``: the parts count while it runs."""
+        inner = getattr(obj, attr)
+
+        def wrapper(*args, **kwargs):
+            self.inside = True
+            try:
+                return inner(*args, **kwargs)
+            finally:
+                self.inside = False
+
+        setattr(obj, attr, wrapper)
+
+    def part(self, key: str, inner):
+        """``inner`` timed into ``sink[key]``."""
+
+        def wrapper(*args, **kwargs):
+            if not self.inside or self.depth:
+                return inner(*args, **kwargs)
+            self.depth += 1
+            t = CLOCK()
+            try:
+                return inner(*args, **kwargs)
+            finally:
+                self.sink[key] = self.sink.get(key, 0.0) + CLOCK() - t
+                self.depth -= 1
+
+        return wrapper
+
+
 def _timed(obj, attr: str, sink: dict, key: str) -> None:
-    """Wrap ``obj.attr`` (an instance's method or a module's function) to add its wall time to
+    """Wrap ``obj.attr`` (an instance's method or a module's function) to add its CPU time to
     ``sink[key]`` (nested calls of the same key are counted once)."""
     inner = getattr(obj, attr)
     depth = [0]
@@ -92,37 +130,54 @@ def _timed(obj, attr: str, sink: dict, key: str) -> None:
     setattr(obj, attr, wrapper)
 
 
+#: the parts of tcse's mapping role (``ReflectorMap.after_update``) that ``mapping_detail``
+#: times: (key, owner, attribute); "rest" is the role's time outside them (the after-update's
+#: own array work: the vehicles' antennas, row look-ups, cache keys)
+MAP_PARTS = (
+    ("reflector_association", "map", "_associate_reflectors"),  # eqs. 17-22, merges, new
+    ("share_across_stations", "map", "_share_across_stations"),
+    ("map_view", "map", "view"),  # the CVT rows' reflectors, reliability, image points
+    ("reflecting_elements", "module", "reflecting_elements"),  # Sec. IV-A
+    ("ftrl_learning", "module", "learn_many"),  # eqs. 29-30
+    ("edges", "class", "estimate_edge"),  # eqs. 31-32, every reflector
+    ("image_point_misfit", "map", "_track_misfit"),  # image_point_fusion = "adaptive"
+    ("image_point_misfit", "map", "_track_innovation"),
+    ("shadow", "map", "_update_shadow"),  # cvt_reference = "shadow"
+    ("sampling_strategy", "map", "_steer"),  # eqs. 23-24
+    ("sampling_strategy", "map", "_importance"),
+)
+
+
 def _map_detail(est) -> dict[str, float] | None:
-    """Sub-timings of tcse's reflector map (None for a method without one)."""
+    """Sub-timings of tcse's reflector map (None for a method without one): the parts of
+    :data:`MAP_PARTS` within the mapping role (they partition it with "rest", see
+    :func:`summarise`) and, apart, the reflective probability (it runs in the association)."""
     rmap = getattr(est, "map", None)
     if rmap is None:
         return None
     from tcse_sumo.estimation.tcse import reflector_map, reflectors
 
     sink: dict[str, float] = {}
-    _timed(rmap, "_associate_reflectors", sink, "reflector_association")
-    _timed(rmap, "_steer", sink, "sampling_strategy")
+    parts = _Parts(sink)
+    cls = reflectors.Reflector
+    for key, owner, attr in MAP_PARTS:
+        if owner == "class":  # the class's method in this process, the original kept
+            orig = cls.__dict__.get(f"_profile_orig_{attr}") or getattr(cls, attr)
+            setattr(cls, f"_profile_orig_{attr}", orig)
+            setattr(cls, attr, parts.part(key, orig))
+        else:
+            obj = rmap if owner == "map" else reflector_map
+            setattr(obj, attr, parts.part(key, getattr(obj, attr)))
+    parts.role(rmap, "after_update")
     _timed(rmap, "reflective_probability", sink, "reflective_probability (in association)")
-    _timed(reflector_map, "learn_many", sink, "ftrl_learning")
-    _timed(reflector_map, "reflecting_elements", sink, "reflecting_elements")
-    # edges: every reflector's estimate_edge (eqs. 31-32), the class's method in this process
-    if not hasattr(reflectors.Reflector, "_profile_orig_edge"):
-        reflectors.Reflector._profile_orig_edge = reflectors.Reflector.estimate_edge
-    orig = reflectors.Reflector._profile_orig_edge
-
-    def edge(self):
-        t = CLOCK()
-        try:
-            return orig(self)
-        finally:
-            sink["edges"] = sink.get("edges", 0.0) + CLOCK() - t
-
-    reflectors.Reflector.estimate_edge = edge
     return sink
 
 
-def run_estimator(run_dir: Path, method: str, seed: int, detail: bool = True) -> dict:
-    """One method offline over a run; per-step arrays of role seconds, vehicles and CVTs."""
+def run_estimator(run_dir: Path, method: str, seed: int, detail: bool = True,
+                  options: dict | None = None) -> dict:
+    """One method offline over a run; per-step arrays of role seconds, vehicles and CVTs.
+    ``options``: the method's ``[estimator.<method>]`` settings (as ``pipeline.estimate``
+    takes them; the scenario's, with ``--set estimator.<method>.KEY=VALUE``)."""
     from tcse_sumo.estimation import make_estimator
     from tcse_sumo.estimation.filter.timing import ROLES, RoleTimer
     from tcse_sumo.rundir import load_run
@@ -130,14 +185,14 @@ def run_estimator(run_dir: Path, method: str, seed: int, detail: bool = True) ->
 
     run = load_run(run_dir)
     if method not in _WARMED:  # first calls (imports, caches) are not the steady cost
-        warm = make_estimator(method, run.info, np.random.default_rng(0), None)
+        warm = make_estimator(method, run.info, np.random.default_rng(0), options)
         for i, inp in enumerate(run.iter_steps()):
             if i == WARMUP_STEPS:
                 break
             warm.step(inp)
         _WARMED.add(method)
     _, est_rng = seed_generators(seed)
-    est = make_estimator(method, run.info, est_rng, None)
+    est = make_estimator(method, run.info, est_rng, options)
     est.filter.timings = RoleTimer(clock=CLOCK)
     sink = _map_detail(est) if detail else None
     roles = list(ROLES)
@@ -202,12 +257,34 @@ def summarise(r: dict, window: slice = slice(None), sim_ms: float | None = None)
         idx = np.arange(len(r["details"]))[window]
         end = r["details"][idx[-1]]
         before = r["details"][idx[0] - 1] if idx[0] > 0 else {}
-        out["mapping_detail_ms_per_step"] = {
-            k: 1e3 * (v - before.get(k, 0.0)) / max(steps, 1) for k, v in sorted(end.items())}
+        detail = {k: 1e3 * (v - before.get(k, 0.0)) / max(steps, 1)
+                  for k, v in sorted(end.items())}
+        # the mapping role outside the timed parts (the reflective probability is not in it)
+        detail["rest"] = ms["mapping"] - sum(v for k, v in detail.items()
+                                             if not k.startswith("reflective_probability"))
+        out["mapping_detail_ms_per_step"] = detail
     if sim_ms is not None:
         # the simulator side's stages are wall time (pipeline.simulate's stage timings)
         out["ratio_to_simulator"] = step_ms / sim_ms if sim_ms else None
         out["ratio_to_simulator_wall"] = wall_ms / sim_ms if sim_ms else None
+    return out
+
+
+def windows(r: dict, bounds: str) -> dict:
+    """The summary of each time window of one run (``--windows 0,300,1000``: 0-300 s,
+    300-1000 s, 1000 s to the end): whether the cost per step grows with run time, measured in
+    one process (one machine load, one warm-up) rather than across runs of several lengths."""
+    edges = sorted({float(v) for v in bounds.split(",")})
+    n = len(r["wall"])
+    steps = [int(round(e / r["slot_s"])) for e in edges] + [n]
+    out = {}
+    for a, b in zip(steps[:-1], steps[1:]):
+        if a >= min(b, n):
+            continue
+        w = summarise(r, slice(a, min(b, n)))
+        out[f"{a * r['slot_s']:g}-{min(b, n) * r['slot_s']:g}s"] = {
+            k: w[k] for k in ("steps", "step_cpu_ms_per_step", "ms_per_step", "cvts_per_step",
+                              "mapping_detail_ms_per_step", "reflectors_at_end") if k in w}
     return out
 
 
@@ -257,8 +334,11 @@ def profile(args) -> dict:
             entry = {"seconds": seconds[name], "base_stations": len(config.stations),
                      "simulator": sim, "methods": {}}
             for method in args.methods.split(","):
-                r = run_estimator(Path(tmp) / "run", method, args.seed)
+                r = run_estimator(Path(tmp) / "run", method, args.seed,
+                                  options=config.estimator_options(method))
                 s = summarise(r, sim_ms=sim["total_ms_per_step"])
+                if args.windows:
+                    s["windows"] = windows(r, args.windows)
                 entry["methods"][method] = s
                 log.info("%s %s: %.2f ms/step (%s)", name, method, s["step_cpu_ms_per_step"],
                          ", ".join(f"{k} {v:.2f}" for k, v in s["ms_per_step"].items() if v))
@@ -292,7 +372,8 @@ def growth(args) -> dict:
                    "simulated_s": seconds, "measured_s": args.measure_s, "simulator": sim,
                    "methods": {}}
             for method in args.methods.split(","):
-                r = run_estimator(run_dir, method, args.seed)
+                r = run_estimator(run_dir, method, args.seed,
+                                  options=config.estimator_options(method))
                 n_measure = int(round(args.measure_s / r["slot_s"]))
                 s = summarise(r, slice(len(r["wall"]) - n_measure, None))
                 row["methods"][method] = s
@@ -423,6 +504,9 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--set", action="append", default=[], metavar="SECTION.KEY=VALUE",
                     help="profile mode: a scenario override for every scenario")
+    ap.add_argument("--windows", default="", metavar="S0,S1,...",
+                    help="profile mode: also the summary per time window of each run, e.g. "
+                         "0,300,1000,3000 (seconds; the last window runs to the end)")
     ap.add_argument("--growth", action="store_true")
     ap.add_argument("--lengths", default="120,240,480,960,1920")
     ap.add_argument("--measure-s", type=float, default=30.0)

@@ -9,7 +9,8 @@ import pytest
 
 from tcse_sumo.estimation.particles import normalize_log_weights
 from tcse_sumo.estimation.tcse.mapping_kernels import (
-    edge_radii_kernel, ftrl_kernel, reflecting_elements_kernel, steer_kernel, unique_small)
+    edge_radii_kernel, ftrl_kernel, plane_frame_kernel, reflecting_elements_kernel, steer_kernel,
+    unique_small)
 from tcse_sumo.estimation.tcse.reflectors import (
     MappingConfig, Reflector, image_points, learn_many, plane_normal)
 from tcse_sumo.geometry import reflect_points
@@ -158,6 +159,21 @@ def test_ftrl_kernel_leaves_a_reflector_without_usable_elements_unchanged():
     assert out[3][0] == 0 and not out[4].any()
 
 
+@pytest.mark.parametrize("h", [1, 24, 4000])
+def test_plane_frame_kernel_is_the_array_form_bit_for_bit(h):
+    """estimate_edge's projection onto the plane and centring: the same bits as numpy's
+    ``proj = p - (p @ n + d) n; rel = proj - proj.mean(axis=0)``."""
+    rng = np.random.default_rng(h)
+    p = rng.normal([10.0, 40.0, 1.5], [30.0, 0.2, 0.3], (h, 3))
+    n = rng.normal(size=3)
+    n /= np.linalg.norm(n)
+    d = -17.25
+    proj = p - (p @ n + d)[:, None] * n
+    rel, centre = plane_frame_kernel(p, p @ n, d, n)
+    np.testing.assert_array_equal(centre, proj.mean(axis=0))
+    np.testing.assert_array_equal(rel, proj - proj.mean(axis=0))
+
+
 @pytest.mark.parametrize("h", [5, 30, 400])
 def test_edge_radii_kernel_matches_the_array_form(h):
     rng = np.random.default_rng(h)
@@ -274,8 +290,9 @@ def test_warm_up_runs_every_kernel_once():
     mapping_kernels._WARM[0] = False
     mapping_kernels.warm_up()
     assert mapping_kernels._WARM[0]
-    for k in (reflecting_elements_kernel, ftrl_kernel, edge_radii_kernel, steer_kernel,
-              mapping_kernels.image_points_kernel, mapping_kernels.fuse_isotropic_rows):
+    for k in (reflecting_elements_kernel, ftrl_kernel, plane_frame_kernel, edge_radii_kernel,
+              steer_kernel, mapping_kernels.image_points_kernel,
+              mapping_kernels.fuse_isotropic_rows):
         assert k.signatures  # loaded or compiled
 
 

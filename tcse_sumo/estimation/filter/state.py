@@ -103,26 +103,47 @@ class CvtMap:
     mean, cov : (C, 3), (C, 3, 3) the particles' moments (``refresh`` keeps them current)
     version : int, bumped whenever the rows or their moments change (a key for caches of
         views of the map; ``n_obs`` and ``last_seen`` changes do not bump it)
+
+    Storage: every attribute above is the view of the first C rows of a buffer with room for
+    ``capacity`` rows, doubled when full, so that a new CVT copies one row, not the whole map
+    (amortised O(1) per ``add`` instead of O(C)); ``keep`` compacts the kept rows into fresh
+    buffers of the same capacity. Rows are written in place (as ``refresh`` always did); a
+    view taken before ``add`` or ``keep`` keeps its rows.
     """
 
     _FIELDS = ("ids", "x", "logw", "n_obs", "last_seen", "owner", "station", "mean", "cov")
 
     def __init__(self, n_particles: int) -> None:
         self.n_particles = n_particles
-        self.ids = np.zeros(0, dtype=np.int64)
-        self.x = np.zeros((0, n_particles, 3))
-        self.logw = np.zeros((0, n_particles))
-        self.n_obs = np.zeros(0, dtype=np.int64)
-        self.last_seen = np.zeros(0, dtype=np.int64)
-        self.owner = np.zeros(0, dtype=object)
-        self.station = np.zeros(0, dtype=np.int64)
-        self.mean = np.zeros((0, 3))
-        self.cov = np.zeros((0, 3, 3))
+        self._rows = 0
+        nc = n_particles
+        # (row shape, dtype) of each field's buffer
+        self._layout = {"ids": ((), np.int64), "x": ((nc, 3), float), "logw": ((nc,), float),
+                        "n_obs": ((), np.int64), "last_seen": ((), np.int64),
+                        "owner": ((), object), "station": ((), np.int64),
+                        "mean": ((3,), float), "cov": ((3, 3), float)}
+        self._buffers = self._allocate(0)
+        self._expose()
         self._next_id = 0
         self.version = 0
 
     def __len__(self) -> int:
-        return int(self.ids.size)
+        return self._rows
+
+    @property
+    def capacity(self) -> int:
+        """Rows the buffers hold before the next ``add`` doubles them."""
+        return len(self._buffers["ids"])
+
+    def _allocate(self, capacity: int) -> dict[str, np.ndarray]:
+        return {name: (np.full(capacity, None, dtype=object) if dtype is object
+                       else np.empty((capacity, *shape), dtype=dtype))
+                for name, (shape, dtype) in self._layout.items()}
+
+    def _expose(self) -> None:
+        """The public attributes: views of the buffers' first ``len(self)`` rows."""
+        for name, buf in self._buffers.items():
+            setattr(self, name, buf[:self._rows])
 
     def refresh(self, which: np.ndarray | None = None) -> None:
         """Recompute the moments of ``which`` rows (default all)."""
@@ -141,25 +162,35 @@ class CvtMap:
             station: int = 0) -> None:
         """A new CVT of base station ``station`` from equally weighted ``particles`` (N_C, 3)
         with ``n_obs`` observations."""
-        self.ids = np.append(self.ids, self._next_id)
+        row = self._rows
+        if row == self.capacity:  # full: double (the rows so far copied once)
+            grown = self._allocate(max(2 * row, 8))
+            for name, buf in self._buffers.items():
+                grown[name][:row] = buf[:row]
+            self._buffers = grown
+        buf = self._buffers
+        buf["ids"][row] = self._next_id
         self._next_id += 1
-        self.x = np.concatenate([self.x, particles[None]], axis=0)
-        self.logw = np.concatenate([self.logw, np.full((1, self.n_particles),
-                                                       -np.log(self.n_particles))], axis=0)
-        self.n_obs = np.append(self.n_obs, n_obs)
-        self.last_seen = np.append(self.last_seen, step)
-        owner_arr = np.empty(1, dtype=object)
-        owner_arr[0] = owner
-        self.owner = np.concatenate([self.owner, owner_arr])
-        self.station = np.append(self.station, np.int64(station))
-        self.mean = np.concatenate([self.mean, np.zeros((1, 3))])
-        self.cov = np.concatenate([self.cov, np.zeros((1, 3, 3))])
-        self.refresh(np.array([len(self) - 1]))
+        buf["x"][row] = particles
+        buf["logw"][row] = -np.log(self.n_particles)
+        buf["n_obs"][row] = n_obs
+        buf["last_seen"][row] = step
+        buf["owner"][row] = owner
+        buf["station"][row] = station
+        buf["mean"][row] = 0.0
+        buf["cov"][row] = 0.0
+        self._rows = row + 1
+        self._expose()
+        self.refresh(np.array([row]))
 
     def keep(self, mask: np.ndarray) -> None:
         """Keep the rows where ``mask`` (C,) bool is True."""
+        kept = self._allocate(self.capacity)
+        rows = len(self.ids[mask])
         for name in self._FIELDS:
-            setattr(self, name, getattr(self, name)[mask])
+            kept[name][:rows] = getattr(self, name)[mask]
+        self._buffers, self._rows = kept, rows
+        self._expose()
         self.version += 1
 
     def reset(self, row: int, particles: np.ndarray) -> None:
@@ -167,7 +198,6 @@ class CvtMap:
         self.x[row] = particles
         self.logw[row] = -np.log(self.n_particles)
         self.refresh(np.array([row]))
-
 
 
 class VtBuffer:

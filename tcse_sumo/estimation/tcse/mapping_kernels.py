@@ -19,7 +19,7 @@ import numpy as np
 from ..gaussian import inv3_into as _inv3
 
 __all__ = ["warm_up", "unique_small", "reflecting_elements_kernel", "ftrl_kernel", "image_points_kernel",
-           "edge_radii_kernel", "steer_kernel", "fuse_isotropic_rows"]
+           "plane_frame_kernel", "edge_radii_kernel", "steer_kernel", "fuse_isotropic_rows"]
 
 _TWO_PI = 2.0 * np.pi
 _INV_TWO_PI = 1.0 / _TWO_PI  # as gaussian.wrap_small
@@ -39,6 +39,7 @@ def warm_up() -> None:
     reflecting_elements_kernel(one, one + 1.0, one + 2.0)
     ftrl_kernel(pos, one, np.zeros(1), np.zeros(1), one, one, np.ones((1, 6)), one, one)
     image_points_kernel(one, one, one)
+    plane_frame_kernel(one, np.zeros(1), 0.0, np.ones(3))
     edge_radii_kernel(np.ones(3), np.zeros(3), 3, 0.5)
     steer_kernel(np.zeros((1, 2, 3)), np.zeros((1, 2)), one, 1.0, 0.5, 0.0, np.zeros((1, 2)),
                  np.zeros((1, 2)))
@@ -202,6 +203,39 @@ def image_points_kernel(w: np.ndarray, anchor: np.ndarray, bs: np.ndarray) -> np
 
 
 @numba.njit(cache=True, nogil=True)
+def plane_frame_kernel(points: np.ndarray, along: np.ndarray, offset: float,
+                       normal: np.ndarray):
+    """H points projected onto a plane, relative to their centre (:meth:`~.reflectors.
+    Reflector.estimate_edge`): ``proj = points - (along + offset) n``, ``centre =
+    proj.mean(axis=0)``, ``rel = proj - centre``, the numpy form's operations in its order
+    (numpy's mean over the rows sums them one by one, as here: bit-identical).
+
+    Parameters
+    ----------
+    points : (H, 3) [m]; along : (H,) points @ n [m] (numpy's, BLAS-summed, handed in);
+        offset : the plane's d [m]; normal : (3,) n
+
+    Returns
+    -------
+    rel : (H, 3) [m], centre : (3,) [m]
+    """
+    h = points.shape[0]
+    rel = np.empty((h, 3))
+    centre = np.zeros(3)
+    for i in range(h):
+        signed = along[i] + offset
+        for j in range(3):
+            rel[i, j] = points[i, j] - signed * normal[j]
+            centre[j] += rel[i, j]
+    for j in range(3):
+        centre[j] = centre[j] / h
+    for i in range(h):
+        for j in range(3):
+            rel[i, j] -= centre[j]
+    return rel, centre
+
+
+@numba.njit(cache=True, nogil=True)
 def edge_radii_kernel(rad: np.ndarray, ang: np.ndarray, directions: int, quantile: float
                       ) -> np.ndarray:
     """The edge radius in each of V directions (eq. 32 as :meth:`~.reflectors.Reflector.
@@ -222,11 +256,12 @@ def edge_radii_kernel(rad: np.ndarray, ang: np.ndarray, directions: int, quantil
     """
     h = rad.size
     width = _TWO_PI / directions
-    # per direction, the distances of the elements in its narrow cone and in its sector; an
-    # element can only be within half a sector of its own sector's direction and the two
-    # next to it, so only those three are tested (with the same test as a scan of all)
-    narrow = np.empty((directions, h))
-    wide = np.empty((directions, h))
+    # an element can only be within half a sector of its own sector's direction and the two
+    # next to it, so only those three are tested (with the same test as a scan of all): per
+    # element and candidate, 1 in the sector, 2 also in its narrow cone; then the distances
+    # of each direction's cone and sector packed one direction after the other (in element
+    # order), so memory is O(H), not O(V H)
+    flags = np.zeros((h, 3), dtype=np.int8)
     n_narrow = np.zeros(directions, dtype=np.int64)
     n_wide = np.zeros(directions, dtype=np.int64)
     for i in range(h):
@@ -236,16 +271,34 @@ def edge_radii_kernel(rad: np.ndarray, ang: np.ndarray, directions: int, quantil
             x = ang[i] - (-np.pi + (k + 0.5) * width)
             off = abs(x - _TWO_PI * np.rint(x * _INV_TWO_PI))  # wrap_small
             if off <= width / 2:
-                wide[k, n_wide[k]] = rad[i]
+                flags[i, dk + 1] = 1
                 n_wide[k] += 1
                 if off <= width / 4:
-                    narrow[k, n_narrow[k]] = rad[i]
+                    flags[i, dk + 1] = 2
                     n_narrow[k] += 1
+    # the direction's values: its narrow cone's where it holds at least 3, else its sector's
+    use_narrow = n_narrow >= 3
+    size = np.where(use_narrow, n_narrow, n_wide)
+    start = np.zeros(directions + 1, dtype=np.int64)
+    for k in range(directions):
+        start[k + 1] = start[k] + size[k]
+    vals_all = np.empty(start[directions])
+    fill = start[:directions].copy()
+    for i in range(h):
+        k0 = min(int(math.floor((ang[i] + np.pi) / width)), directions - 1)
+        for dk in range(-1, 2):
+            f = flags[i, dk + 1]
+            if f == 0:
+                continue
+            k = (k0 + dk) % directions
+            if f == 2 or not use_narrow[k]:
+                vals_all[fill[k]] = rad[i]
+                fill[k] += 1
     radii = np.zeros(directions)
     for k in range(directions):
-        vals = narrow[k, :n_narrow[k]] if n_narrow[k] >= 3 else wide[k, :n_wide[k]]
-        m = vals.size
+        m = size[k]
         if m:
+            vals = vals_all[start[k]:start[k + 1]]
             q = quantile * (m - 1)
             lo = int(math.floor(q))
             part = np.partition(vals, lo)

@@ -20,7 +20,7 @@ from ...configtools import check_min_int, check_positive, check_probability, pla
 from ...errors import ConfigError
 from ...geometry import reflect_points
 from .mapping_kernels import (edge_radii_kernel, ftrl_kernel, image_points_kernel,
-                              reflecting_elements_kernel, unique_small)
+                              plane_frame_kernel, reflecting_elements_kernel, unique_small)
 
 __all__ = ["MappingConfig", "reflecting_elements", "plane_normal", "Reflector",
            "point_in_polygon_2d", "reflective_probabilities", "learn_many", "image_points"]
@@ -399,9 +399,9 @@ class Reflector:
         self._edge_key = key
         self._basis_cache = self._make_basis()
         n, u, v = self._basis_cache
-        proj = self.points - (self.points @ n + self.offset)[:, None] * n  # onto the plane
-        centre = proj.mean(axis=0)
-        rel = proj - centre
+        points = self.points
+        # onto the plane, relative to the elements' centre (one compiled pass)
+        rel, centre = plane_frame_kernel(points, points @ n, self.offset, n)
         th = -np.pi + (np.arange(cfg.edge_directions) + 0.5) * (2 * np.pi / cfg.edge_directions)
         # in each direction, the elements of a narrow cone around it (half the sector) keep
         # the corners of the sector from pushing the edge outwards; the edge is where their
