@@ -3,6 +3,8 @@
     python benchmarks/bench_profile.py [--scenarios paper_road,urban_grid,city]
         [--seconds paper_road=120,urban_grid=60,city=20] [--methods coop-slam,tcse] [--seed 1]
         [--set gnss.until_s=150]     # scenario overrides (e.g. newcomers without GNSS: wake-up)
+        [--set estimator.tcse.wakeup.decoding=window]   # estimator options, as pipeline.estimate
+        [--windows 0,300,1000,3000]  # also per time window of each run: growth with run time
     python benchmarks/bench_profile.py --growth
         [--lengths 120,240,480,960,1920] [--measure-s 30]
         [--figure benchmarks/results/bench_profile_growth.png] [--profile-json bench_profile.json]
@@ -19,10 +21,15 @@ the role timer's clock here), less inflated by a shared machine's load than wall
 reported beside it (``wall_over_cpu``). Per method: ms per step of every role of the filter
 (:mod:`tcse_sumo.estimation.filter.timing`: ``Estimator.role_seconds()``), their total and the
 time of ``Estimator.step`` itself (the roles' coverage of it), mean vehicles and CVTs per step,
-and the ratio to the simulator side. For tcse the mapping role is split further
-(``mapping_detail``, measured by wrapping the reflector map's methods in this process only:
-reflector association, FTRL learning of reflecting elements, edges, sampling strategy) and the
-reflective probability, which runs inside the association, is timed on its own.
+and the ratio to the simulator side. The scenario's ``[estimator.<method>]`` options (and
+``--set estimator.<method>.KEY=VALUE``) are the estimator's, as in ``pipeline.estimate``. For
+tcse the mapping role is split further (``mapping_detail``, measured by wrapping the reflector
+map's methods in this process only, :data:`MAP_PARTS`: reflector association, the map view,
+reflecting elements, FTRL learning, edges, the image-point misfit, sampling strategy; each part
+counted at its outermost call within the role, so that they and ``rest``, the role's own array
+work outside them, add up to the role) and the reflective probability, which runs inside the
+association, is timed on its own. ``--windows`` adds the same summary per time window of each
+run (one process, one warm-up, one machine load: whether the cost per step grows with run time).
 
 Growth mode: straight two-way streets of the street generator (:mod:`tcse_sumo.layouts`) with
 paper_road's traffic density (one vehicle per 25.5 m and direction at 10 m/s, one lane each way), five facades per
