@@ -6,7 +6,7 @@
         [--set estimator.tcse.wakeup.decoding=window]   # estimator options, as pipeline.estimate
         [--windows 0,300,1000,3000]  # also per time window of each run: growth with run time
     python benchmarks/bench_profile.py --growth
-        [--lengths 120,240,480,960,1920] [--measure-s 30]
+        [--lengths 120,200,400,850,1780] [--measure-s 60]
         [--figure benchmarks/results/bench_profile_growth.png] [--profile-json bench_profile.json]
     python benchmarks/bench_profile.py --replot benchmarks/results/bench_profile_growth.json \
         --profile-json benchmarks/results/bench_profile.json     # redraw the figure only
@@ -34,7 +34,7 @@ run (one process, one warm-up, one machine load: whether the cost per step grows
 Growth mode: straight two-way streets of the street generator (:mod:`tcse_sumo.layouts`) with
 paper_road's traffic density (one vehicle per 25.5 m and direction at 10 m/s, one lane each way), five facades per
 side and 100 m, one base station, the ground reflection on: the road length sets the vehicles
-present (120 m: ~8 on average, 1920 m: ~128). Each street is simulated for the fill time (length
+present (120 m: 8 on average, 200 m: 15, 400 m: 34, 850 m: 64, 1780 m: 135). Each street is simulated for the fill time (length
 / 10 m/s) plus ``--measure-s``, and ms per step is measured over the last ``--measure-s`` (the
 road full, the map formed) against the vehicles and the CVTs present. A log-log slope of 1
 against the vehicles is linear; the cost per vehicle and step against the CVTs says what the
@@ -515,8 +515,9 @@ def main() -> None:
                     help="profile mode: also the summary per time window of each run, e.g. "
                          "0,300,1000,3000 (seconds; the last window runs to the end)")
     ap.add_argument("--growth", action="store_true")
-    ap.add_argument("--lengths", default="120,240,480,960,1920")
-    ap.add_argument("--measure-s", type=float, default=30.0)
+    ap.add_argument("--lengths", default="120,200,400,850,1780",
+                    help="growth mode: street lengths [m] (~8, 16, 32, 64, 128 vehicles)")
+    ap.add_argument("--measure-s", type=float, default=60.0)
     ap.add_argument("--layout-seed", type=int, default=3)
     ap.add_argument("--figure", default="")
     ap.add_argument("--profile-json", default="",
