@@ -8,6 +8,7 @@ What the simulator hands the estimator, whether in lockstep or through a run dir
 - one step of odometry and measurements: :class:`StepInput` (:class:`OdometryStep`,
   :class:`MeasurementStep`), built from contract table columns by :func:`build_step_input`,
   with the world-frame view of its measurements (:meth:`StepInput.world_measurements`);
+  :func:`build_step_inputs` makes those of consecutive steps at once;
 - the vocabularies of the format: :data:`SOURCES` (``estimates.source``) and
   :data:`PATH_KINDS` (``truth/paths.kind``).
 
@@ -21,9 +22,8 @@ from __future__ import annotations
 import dataclasses
 import logging
 import math
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
-from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -52,6 +52,8 @@ __all__ = [
     "WorldMeasurements",
     "StepInput",
     "build_step_input",
+    "build_step_inputs",
+    "world_z",
     "parse_base_stations",
     "readonly_array",
 ]
@@ -420,8 +422,13 @@ def readonly_array(values: Any, dtype: Any, shape_tail: tuple[int, ...] = ()) ->
 
     Returns
     -------
-    (R, *shape_tail) array of ``dtype``, not writeable (no copy when ``values`` already is one)
+    (R, *shape_tail) array of ``dtype``, not writeable (no copy when ``values`` already is
+    one; ``values`` itself when it is a read-only array of that dtype and shape)
     """
+    if (type(values) is np.ndarray and not values.flags.writeable
+            and values.ndim == len(shape_tail) + 1 and values.shape[1:] == shape_tail
+            and values.dtype == dtype):
+        return values  # already one (e.g. a slice of a read-only chunk column)
     arr = np.asarray(values, dtype=dtype)
     if arr.ndim == 0 or arr.shape[1:] != shape_tail:
         arr = arr.reshape((-1, *shape_tail))
@@ -560,12 +567,18 @@ class StepInput:
     time_s : float [s], k * slot_s
     odometry : OdometryStep, one row per vehicle present
     measurements : MeasurementStep, every measurement row of the step
+    world : WorldMeasurements or None, the world-frame view of ``measurements`` (with the
+        headings of ``odometry``) when the producer computed it for a whole chunk of steps
+        (:func:`build_step_inputs`); None: :meth:`world_measurements` computes it on its
+        first call. A copy made with ``dataclasses.replace`` keeps it, so replace only what
+        it does not depend on (e.g. the GNSS fixes).
     """
 
     step: int
     time_s: float
     odometry: OdometryStep
     measurements: MeasurementStep
+    world: WorldMeasurements | None = field(default=None, repr=False)
 
     def world_measurements(self) -> WorldMeasurements:
         """The measurements with the azimuth in the world frame (computed once per step).
@@ -579,10 +592,12 @@ class StepInput:
         RunFormatError
             a measurement's vehicle has no odometry row at this step
         """
-        return self._world_measurements
+        if self.world is None:
+            object.__setattr__(self, "world", self._world_of_rows())
+        return self.world
 
-    @cached_property
-    def _world_measurements(self) -> WorldMeasurements:
+    def _world_of_rows(self) -> WorldMeasurements:
+        """:attr:`world` from the vehicle ids of the step's rows."""
         odo, meas = self.odometry, self.measurements
         row_of = {v: i for i, v in enumerate(odo.vehicles.tolist())}
         try:
@@ -591,10 +606,94 @@ class StepInput:
             raise RunFormatError(
                 f"step {self.step}: vehicle {exc.args[0]!r} has measurements but no odometry row"
             ) from None
-        z = np.stack([meas.toa_m,
-                      wrap_angle(meas.azimuth_rad + odo.heading_rad[odometry_row]),
-                      meas.polar_rad], axis=1)
-        return WorldMeasurements(odometry_row, z, meas.base_station)
+        return WorldMeasurements(odometry_row, world_z(meas.toa_m, meas.azimuth_rad,
+                                                       meas.polar_rad,
+                                                       odo.heading_rad[odometry_row]),
+                                 meas.base_station)
+
+
+def world_z(toa_m: np.ndarray, azimuth_rad: np.ndarray, polar_rad: np.ndarray,
+            heading_rad: np.ndarray) -> np.ndarray:
+    """:attr:`WorldMeasurements.z` of measurement rows.
+
+    Parameters
+    ----------
+    toa_m, azimuth_rad, polar_rad : (P,) float, the rows' ToA [m] and body-frame angles [rad]
+    heading_rad : (P,) float [rad], the measured heading of each row's vehicle
+
+    Returns
+    -------
+    (P, 3) float, ``[toa_m, wrap(azimuth_rad + heading_rad), polar_rad]``
+    """
+    return np.stack([toa_m, wrap_angle(azimuth_rad + heading_rad), polar_rad], axis=1)
+
+
+def build_step_inputs(
+    steps: Any,
+    times_s: Any,
+    odometry: Mapping[str, np.ndarray],
+    measurements: Mapping[str, np.ndarray],
+    odometry_offsets: Any,
+    measurement_offsets: Any,
+    measurement_station: np.ndarray | None = None,
+    odometry_row: np.ndarray | None = None,
+) -> Iterator[StepInput]:
+    """The estimator inputs of consecutive steps from the columns of the contract tables.
+
+    The one builder of :class:`StepInput` for every producer (the measurement model in
+    lockstep, :meth:`tcse_sumo.rundir.RunData.iter_steps` offline, :func:`build_step_input`).
+    The columns are converted to read-only arrays (and the GNSS fix stacked) once for all the
+    steps; every step gets read-only slices of them.
+
+    Parameters
+    ----------
+    steps : (S,) int, step indices k; times_s : (S,) float [s], their times
+    odometry : column -> (R,) array with at least the ``odometry`` columns ``vehicle``,
+        ``speed_mps`` [m/s], ``heading_rad`` [rad], ``gnss_x``, ``gnss_y`` [m] (NaN: no fix)
+    measurements : column -> (M,) array with at least the ``measurements`` columns
+        ``vehicle``, ``toa_m`` [m], ``azimuth_rad``, ``polar_rad`` [rad]
+    odometry_offsets : (S + 1,) int, odometry rows ``[offsets[s], offsets[s + 1])`` are step s
+    measurement_offsets : (S + 1,) int, the same for the measurement rows
+    measurement_station : (M,) int, index into ``RunInfo.base_stations`` of every
+        measurement row (the ``base_station`` column decoded); None: all rows from the first
+    odometry_row : (M,) int, the odometry row (into the columns) of every measurement row's
+        vehicle, when the producer knows it: the world-frame view (:attr:`StepInput.world`)
+        is then computed for all the steps at once; None: per step, on demand
+
+    Yields
+    ------
+    StepInput, one per step, in order
+    """
+    veh = readonly_array(odometry["vehicle"], object)
+    speed = readonly_array(odometry["speed_mps"], np.float64)
+    heading = readonly_array(odometry["heading_rad"], np.float64)
+    gnss = readonly_array(np.stack([odometry["gnss_x"], odometry["gnss_y"]], axis=1),
+                          np.float64, (2,))
+    m_veh = readonly_array(measurements["vehicle"], object)
+    toa = readonly_array(measurements["toa_m"], np.float64)
+    azimuth = readonly_array(measurements["azimuth_rad"], np.float64)
+    polar = readonly_array(measurements["polar_rad"], np.float64)
+    station = readonly_array(np.zeros(len(m_veh), np.int64) if measurement_station is None
+                             else measurement_station, np.int64)
+    o_off = np.asarray(odometry_offsets, dtype=np.int64).tolist()
+    m_off = np.asarray(measurement_offsets, dtype=np.int64).tolist()
+    z = local_row = None
+    if odometry_row is not None:
+        rows = np.asarray(odometry_row, dtype=np.int64)
+        z = readonly_array(world_z(toa, azimuth, polar, heading[rows]), np.float64, (3,))
+        # the row within its step's odometry
+        local_row = readonly_array(rows - np.repeat(o_off[:-1], np.diff(m_off)), np.int64)
+    for s, (step, time_s) in enumerate(zip(np.asarray(steps).tolist(),
+                                           np.asarray(times_s, dtype=np.float64).tolist())):
+        o, m = slice(o_off[s], o_off[s + 1]), slice(m_off[s], m_off[s + 1])
+        meas = MeasurementStep(m_veh[m], toa[m], azimuth[m], polar[m], station[m])
+        yield StepInput(
+            step=int(step),
+            time_s=float(time_s),
+            odometry=OdometryStep(veh[o], speed[o], heading[o], gnss[o]),
+            measurements=meas,
+            world=None if z is None else WorldMeasurements(local_row[m], z[m], station[m]),
+        )
 
 
 def build_step_input(
@@ -606,42 +705,30 @@ def build_step_input(
     measurement_rows: slice = slice(None),
     measurement_station: np.ndarray | None = None,
 ) -> StepInput:
-    """One step's estimator input from the columns of the contract tables.
-
-    The one builder of :class:`StepInput` for every producer (the measurement model in
-    lockstep, :meth:`tcse_sumo.rundir.RunData.iter_steps` offline).
+    """One step's estimator input from the columns of the contract tables
+    (:func:`build_step_inputs` of one step).
 
     Parameters
     ----------
     step : int, step index k
     time_s : float [s]
-    odometry : column -> (R,) array with at least the ``odometry`` columns ``vehicle``,
-        ``speed_mps`` [m/s], ``heading_rad`` [rad], ``gnss_x``, ``gnss_y`` [m] (NaN: no fix)
-    measurements : column -> (M,) array with at least the ``measurements`` columns
-        ``vehicle``, ``toa_m`` [m], ``azimuth_rad``, ``polar_rad`` [rad]
+    odometry, measurements : column -> array, as :func:`build_step_inputs`
     odometry_rows, measurement_rows : slice, the rows of the step (default: all)
-    measurement_station : (M,) int, index into ``RunInfo.base_stations`` of every
-        measurement row (the ``base_station`` column decoded); None: all rows from the first
+    measurement_station : (M,) int, as :func:`build_step_inputs` (over all M rows)
 
     Returns
     -------
     StepInput, with read-only views of the given rows (the GNSS fix stacked to (N, 2))
     """
     o, m = odometry_rows, measurement_rows
-    return StepInput(
-        step=int(step),
-        time_s=float(time_s),
-        odometry=OdometryStep(
-            vehicles=odometry["vehicle"][o],
-            speed_mps=odometry["speed_mps"][o],
-            heading_rad=odometry["heading_rad"][o],
-            gnss_xy=np.stack([odometry["gnss_x"][o], odometry["gnss_y"][o]], axis=1),
-        ),
-        measurements=MeasurementStep(
-            vehicles=measurements["vehicle"][m],
-            toa_m=measurements["toa_m"][m],
-            azimuth_rad=measurements["azimuth_rad"][m],
-            polar_rad=measurements["polar_rad"][m],
-            base_station=None if measurement_station is None else measurement_station[m],
-        ),
-    )
+    odo = {k: odometry[k][o] for k in _STEP_ODOMETRY}
+    meas = {k: measurements[k][m] for k in _STEP_MEASUREMENTS}
+    station = None if measurement_station is None else measurement_station[m]
+    (inp,) = build_step_inputs([step], [time_s], odo, meas, [0, len(odo["vehicle"])],
+                               [0, len(meas["vehicle"])], station)
+    return inp
+
+
+#: The columns a StepInput is made of.
+_STEP_ODOMETRY = ("vehicle", "speed_mps", "heading_rad", "gnss_x", "gnss_y")
+_STEP_MEASUREMENTS = ("vehicle", "toa_m", "azimuth_rad", "polar_rad")

@@ -223,11 +223,17 @@ def build_scene(config: ScenarioConfig, cache: bool = False) -> Scene:
 
 class _EstimatorSink:
     """Runs an estimator step by step, writes its estimates and, every ``map_every_steps``
-    steps, a snapshot of its map (``map_history.jsonl``; 0: none)."""
+    steps, a snapshot of its map (``map_history.jsonl``; 0: none).
+
+    The estimates of ``batch_steps`` steps are appended to the table at once (one validation
+    and one conversion per batch instead of per step; the file is the same, see
+    :meth:`~tcse_sumo.rundir.TableWriter.append`), so a :class:`StepEstimate` is kept until
+    its batch is written: an estimator returns fresh arrays every step.
+    """
 
     def __init__(self, estimator: Estimator, out_dir: Path, fmt: str, flush_rows: int,
                  map_every_steps: int = 0, seed: int | None = None,
-                 run_identity: str | None = None) -> None:
+                 run_identity: str | None = None, batch_steps: int = 100) -> None:
         self.estimator = estimator
         self.out_dir = Path(out_dir)
         self.out_dir.mkdir(parents=True, exist_ok=True)
@@ -238,6 +244,8 @@ class _EstimatorSink:
                      "run_identity": run_identity}
         self.record_identity(run_identity)
         self.writer = EstimatesWriter(self.out_dir, fmt, flush_rows=flush_rows)
+        self.batch_steps = batch_steps
+        self._pending: list[StepEstimate] = []
         self.steps = 0
         self.map_every_steps = map_every_steps if estimator.has_map else 0
         (self.out_dir / MAP_HISTORY_FILE).unlink(missing_ok=True)
@@ -245,7 +253,9 @@ class _EstimatorSink:
 
     def __call__(self, inp) -> StepEstimate:
         est = self.estimator.step(inp)
-        self.writer.append(est.columns())
+        self._pending.append(est)
+        if len(self._pending) >= self.batch_steps:
+            self.write()
         self.steps += 1
         if self.map_every_steps:
             self._seen.update(inp.odometry.vehicles.tolist())
@@ -255,6 +265,17 @@ class _EstimatorSink:
                                     snap.cvts, snap.surfaces)
         return est
 
+    def write(self) -> None:
+        """Append the estimates of the steps not written yet (one batch, the steps' ends as
+        its breaks)."""
+        if not self._pending:
+            return
+        cols = [est.columns() for est in self._pending]
+        ends = np.cumsum([len(est.vehicles) for est in self._pending])
+        self._pending = []
+        self.writer.append({k: np.concatenate([c[k] for c in cols]) for k in cols[0]},
+                           breaks=ends)
+
     def record_identity(self, run_identity: str | None) -> None:
         """(Re)write ``estimator.json`` with the identity of the run the estimates are of."""
         self._doc["run_identity"] = run_identity
@@ -263,7 +284,10 @@ class _EstimatorSink:
     def close(self, complete: bool = True) -> None:
         """Close the estimates and write the map; ``complete``: all steps were seen (the
         incomplete marker is removed)."""
-        self.writer.close()
+        try:
+            self.write()
+        finally:
+            self.writer.close()
         if not complete:
             return
         result = self.estimator.finish()

@@ -50,7 +50,7 @@ from ..contract import (
     NoiseConfig,
     RunInfo,
     StepInput,
-    build_step_input,
+    build_step_inputs,
 )
 from ..raytrace.paths import PathTable
 from ..traffic.states import VehicleStates
@@ -447,6 +447,7 @@ class MeasurementModel:
             truth_vehicles=truth_vehicles,
             truth_paths=truth_paths,
             measurement_station=m_bs,
+            measurement_rows=m_rx,
             row_offsets=row_offsets,
             measurement_offsets=np.searchsorted(m_step, steps, side="left").tolist() + [len(m_step)],
             truth_path_offsets=np.searchsorted(row_step[t_rx], steps, side="left").tolist()
@@ -469,6 +470,8 @@ class ChunkRecords:
     measurements, odometry, truth_vehicles, truth_paths : column dicts as in
         :class:`StepRecords`, over the whole chunk, rows of step ``steps[s]`` contiguous
     measurement_station : (M,) int, base-station index of every measurement row
+    measurement_rows : (M,) int, the odometry row (within the chunk) of every measurement
+        row's vehicle
     row_offsets : (S + 1,) int, rows of step s in odometry / truth_vehicles
     measurement_offsets, truth_path_offsets : (S + 1,) int, rows of step s in those tables
     """
@@ -480,6 +483,7 @@ class ChunkRecords:
     truth_vehicles: dict[str, np.ndarray]
     truth_paths: dict[str, np.ndarray]
     measurement_station: np.ndarray
+    measurement_rows: np.ndarray
     row_offsets: np.ndarray
     measurement_offsets: list[int]
     truth_path_offsets: list[int]
@@ -489,16 +493,26 @@ class ChunkRecords:
 
     def step_input(self, s: int) -> StepInput:
         """The estimator input of the chunk's step number ``s`` (0-based within the chunk)."""
-        a, b = int(self.row_offsets[s]), int(self.row_offsets[s + 1])
-        c, d = self.measurement_offsets[s], self.measurement_offsets[s + 1]
-        return build_step_input(self.steps[s], self.steps[s] * self.slot_s, self.odometry,
-                                self.measurements, slice(a, b), slice(c, d),
-                                self.measurement_station)
+        return next(self._step_inputs(slice(s, s + 1)))
 
     def step_inputs(self) -> Iterator[StepInput]:
-        """One :class:`StepInput` per step, in order."""
-        for s in range(len(self.steps)):
-            yield self.step_input(s)
+        """One :class:`StepInput` per step, in order (their world-frame measurements
+        computed for the whole chunk at once)."""
+        return self._step_inputs(slice(None))
+
+    def _step_inputs(self, steps: slice) -> Iterator[StepInput]:
+        """The :class:`StepInput` of the chunk's steps ``steps`` (a slice)."""
+        s0, s1, _ = steps.indices(len(self.steps))
+        a, b = int(self.row_offsets[s0]), int(self.row_offsets[s1])
+        c, d = self.measurement_offsets[s0], self.measurement_offsets[s1]
+        cut = slice(c, d)
+        return build_step_inputs(
+            self.steps[s0:s1], self.steps[s0:s1] * self.slot_s,
+            {k: v[a:b] for k, v in self.odometry.items()},
+            {k: v[cut] for k, v in self.measurements.items()},
+            np.asarray(self.row_offsets[s0:s1 + 1]) - a,
+            np.asarray(self.measurement_offsets[s0:s1 + 1]) - c,
+            self.measurement_station[cut], self.measurement_rows[cut] - a)
 
     def step_records(self, s: int) -> StepRecords:
         """The records of the chunk's step number ``s`` alone."""

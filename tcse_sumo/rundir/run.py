@@ -20,7 +20,7 @@ import numpy as np
 import tomli_w
 
 from ..configtools import load_json, load_toml, to_mapping
-from ..contract import PATH_KINDS, RunInfo, StepInput, build_step_input, readonly_array
+from ..contract import PATH_KINDS, RunInfo, StepInput, build_step_inputs, readonly_array
 from ..errors import ConfigError, RunFormatError
 from .identity import IdentityStream, tables_identity
 from .jsonfields import entry_id, points
@@ -253,12 +253,10 @@ class RunData:
         Within a step the rows keep their file order (so a run written from the lockstep
         simulator yields exactly the simulator's StepInput objects).
         """
-        odo, meas = self.odometry, self.measurements
-        for s, step in enumerate(self.steps):
-            a, b = int(self.odometry_offsets[s]), int(self.odometry_offsets[s + 1])
-            c, d = int(self.measurement_offsets[s]), int(self.measurement_offsets[s + 1])
-            yield build_step_input(step, odo["time_s"][a], odo, meas, slice(a, b), slice(c, d),
-                                   self.measurement_station)
+        odo = self.odometry
+        return build_step_inputs(self.steps, odo["time_s"][self.odometry_offsets[:-1]], odo,
+                                 self.measurements, self.odometry_offsets,
+                                 self.measurement_offsets, self.measurement_station)
 
 
 def _check_steps(table: Mapping[str, np.ndarray], path: Path, slot_s: float) -> None:

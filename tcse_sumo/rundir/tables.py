@@ -149,13 +149,17 @@ class TableWriter:
             col = pa.array(col.to_numpy(), type=pa.float64(), from_pandas=True)
         return col
 
-    def append(self, columns: Mapping[str, Any]) -> None:
+    def append(self, columns: Mapping[str, Any], breaks: Sequence[int] | None = None) -> None:
         """Append rows.
 
         Parameters
         ----------
         columns : column name -> (R,) array; all schema (and declared extra) columns, equal
             lengths. Undeclared extra columns are written as well.
+        breaks : increasing row offsets (the last one R) that end the pieces the rows are
+            made of, e.g. the ends of the steps of a batch of several steps; the file is then
+            flushed where it would be had every piece been appended alone (the same row
+            groups, the same bytes). None: one piece.
         """
         if self._closed:
             raise RunFormatError(f"{self.path}: append after close")
@@ -183,11 +187,23 @@ class TableWriter:
             return
         if self.on_batch is not None:
             self.on_batch(dict(zip(self._kinds, arrays)))
-        self._buffer.append(pa.RecordBatch.from_arrays(arrays, schema=self.arrow_schema))
-        self._buffered_rows += n
+        batch = pa.RecordBatch.from_arrays(arrays, schema=self.arrow_schema)
         self.n_rows += n
-        if self._buffered_rows >= self._flush_rows:
+        start = 0
+        while self._buffered_rows + n - start >= self._flush_rows:
+            # the first piece end at which the buffer reaches flush_rows
+            need = start + self._flush_rows - self._buffered_rows
+            ends = (n,) if breaks is None else breaks
+            at = int(np.searchsorted(ends, need))
+            end = int(ends[at]) if at < len(ends) else n
+            self._buffer.append(batch.slice(start, end - start))
+            self._buffered_rows += end - start
             self._flush()
+            start = end
+            if start == n:
+                return
+        self._buffer.append(batch.slice(start) if start else batch)
+        self._buffered_rows += n - start
 
     def _open(self) -> None:
         if self._writer is None:
