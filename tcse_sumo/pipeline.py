@@ -13,6 +13,7 @@ functions are the library API behind the command line:
 from __future__ import annotations
 
 import dataclasses
+import functools
 import json
 import logging
 import math
@@ -36,7 +37,7 @@ from .evaluation import (
     write_errors,
     write_metrics,
 )
-from .evaluation.map_metrics import map_metrics
+from .evaluation.map_metrics import MapJudge, true_vts
 from .measurements import MeasurementModel
 from .raytrace import KIND_NAMES, StationTracers, coverage_shares, receiver_counts
 from .rundir import (
@@ -145,6 +146,8 @@ class SimulationResult:
     paths_by_kind : {kind: traced paths}
     covered_by_station : {base-station id: vehicle-steps with at least one path from it}
     stage_s : seconds per stage (sumo, raytrace, measurements, estimator, io)
+    run_identity : the run's identity (:func:`~tcse_sumo.rundir.run_identity`), as
+        ``simulation.json`` records it
     """
 
     run_dir: Path
@@ -157,6 +160,7 @@ class SimulationResult:
     paths_by_kind: dict[str, int]
     covered_by_station: dict[str, int]
     stage_s: dict[str, float]
+    run_identity: str | None = None
 
     @property
     def real_time_factor(self) -> float:
@@ -532,6 +536,7 @@ class _SimulationRun:
             paths_by_kind=dict(stats.by_kind),
             covered_by_station=dict(zip(info.station_ids, stats.per_station.tolist())),
             stage_s=dict(timer.seconds),
+            run_identity=identity,
         )
         doc = {**result.to_dict(), "run_identity": identity}
         (work / SIMULATION_FILE).write_text(json.dumps(clean_json(doc), indent=2) + "\n")
@@ -604,7 +609,8 @@ def estimate(
     return EstimateResult(out_dir, method, sink.steps, time.perf_counter() - wall0)
 
 
-def evaluate(run_dir: str | Path, est_dir: str | Path, skip_vehicles: int = 0) -> Metrics:
+def evaluate(run_dir: str | Path, est_dir: str | Path, skip_vehicles: int = 0,
+             identity: str | None = None) -> Metrics:
     """Compare ``est_dir/estimates.*`` with ``run_dir/truth/``.
 
     Writes ``est_dir/metrics.json`` (the summary) and ``est_dir/errors.*`` (the error of every
@@ -615,13 +621,15 @@ def evaluate(run_dir: str | Path, est_dir: str | Path, skip_vehicles: int = 0) -
     Refused, before anything is written: an incomplete run or estimate, an estimate whose
     recorded run identity is another run's (:func:`~tcse_sumo.rundir.check_estimate_of`),
     and estimates that match no (step, vehicle) of the truth. No vehicle left after
-    ``skip_vehicles`` is a warning (logged).
+    ``skip_vehicles`` is a warning (logged). ``identity``: the run's identity when the caller
+    has it (:func:`run_scenario`: the one :func:`simulate` took while writing); else it is
+    taken from the run's tables.
     """
     check_skip_vehicles(skip_vehicles)
     run_dir, est_dir = Path(run_dir), Path(est_dir)
     check_complete(run_dir)
     check_complete(est_dir, "estimator output", "estimate it again")
-    check_estimate_of(run_dir, est_dir)
+    check_estimate_of(run_dir, est_dir, identity)
     truth_vehicles = read_truth_vehicles(run_dir)
     est = read_estimates(est_dir)
     info = read_run_info(run_dir)
@@ -677,11 +685,13 @@ def _map_judge(run_dir: Path, info, paths: dict[str, np.ndarray] | None):
     """A function map document -> map metrics, or None when the run lacks the truth to judge."""
     if paths is None or not (run_dir / "truth" / "surfaces.json").is_file():
         return None
-    sel = (paths["kind"] != "los") & (paths["kind"] != "clutter") & (paths["detected"] == 1)
-    vts = np.unique(np.round(np.c_[paths["vt_x"], paths["vt_y"], paths["vt_z"]][sel], 6), axis=0)
-    surfaces = read_surfaces_json(run_dir)
-    stations = np.asarray(info.station_positions)
-    return lambda doc: map_metrics(doc, surfaces, vts, stations)
+
+    @functools.cache
+    def judge() -> MapJudge:  # at the first map judged (none: the truth is not read)
+        return MapJudge(read_surfaces_json(run_dir), true_vts(paths),
+                        np.asarray(info.station_positions))
+
+    return lambda doc: judge()(doc)
 
 
 def run_scenario(
@@ -711,5 +721,6 @@ def run_scenario(
         estimate_dir=out_dir / "estimate", progress=progress, overwrite=overwrite,
         staged=staged, cache=cache,
     )
-    metrics = evaluate(out_dir, out_dir / "estimate", skip_vehicles=skip_vehicles)
+    metrics = evaluate(out_dir, out_dir / "estimate", skip_vehicles=skip_vehicles,
+                       identity=sim.run_identity)
     return RunResult(sim, est, metrics)

@@ -10,7 +10,7 @@ import numpy as np
 
 from ..configtools import clean_json
 from ..errors import RunFormatError
-from ..rundir import TableWriter, read_table, resolve_table
+from ..rundir import TableWriter, read_table, resolve_table, vehicle_codes
 
 __all__ = [
     "ErrorStats", "Metrics", "match_estimates", "compute_metrics", "wakeup_summary", "write_metrics",
@@ -88,21 +88,25 @@ class Metrics:
         return asdict(self)
 
 
-def _step_vehicle_keys(a: dict, b: dict):
-    """One int64 key per (step, vehicle) row of two tables, comparable across them.
+def _step_vehicle_keys(*tables: dict, sort: bool = False):
+    """One int64 key per (step, vehicle) row of several tables, comparable across them.
+
+    Parameters
+    ----------
+    *tables : column dicts with ``step`` and ``vehicle``
+    sort : the vehicle codes are the index into the sorted union of the ids (else any
+        shared codes: :func:`~tcse_sumo.rundir.vehicle_codes`)
 
     Returns
     -------
-    (key_a, key_b) : (Ra,), (Rb,) int64, step * n_names + vehicle code
-    (code_a, code_b) : the vehicle codes (index into the sorted union of the ids)
+    keys : one (R_i,) int64 per table, step * n_names + vehicle code
+    codes : the vehicle codes of each table
     n_names : number of distinct vehicle ids (at least 1)
     """
-    va, vb = np.asarray(a["vehicle"]).astype(str), np.asarray(b["vehicle"]).astype(str)
-    names, codes = np.unique(np.concatenate([va, vb]), return_inverse=True)
-    code_a, code_b = codes[: va.size], codes[va.size:]
-    n = max(names.size, 1)
-    return ((np.asarray(a["step"], np.int64) * n + code_a,
-             np.asarray(b["step"], np.int64) * n + code_b), (code_a, code_b), n)
+    codes = vehicle_codes(*(t["vehicle"] for t in tables), sort=sort)
+    n = max((int(c.max()) + 1 for c in codes if c.size), default=1)
+    return ([np.asarray(t["step"], np.int64) * n + c for t, c in zip(tables, codes)],
+            codes, n)
 
 
 def common_rows(tables: list[dict]) -> list[np.ndarray]:
@@ -122,10 +126,7 @@ def common_rows(tables: list[dict]) -> list[np.ndarray]:
     """
     if not tables:
         return []
-    names = np.unique(np.concatenate([np.asarray(t["vehicle"]).astype(str) for t in tables]))
-    n = max(names.size, 1)
-    keys = [np.asarray(t["step"], np.int64) * n
-            + np.searchsorted(names, np.asarray(t["vehicle"]).astype(str)) for t in tables]
+    keys, _, _ = _step_vehicle_keys(*tables)
     finite = [np.isfinite(np.asarray(t["error_m"], float)) for t in tables]
     shared = keys[0][finite[0]]
     for k, f in zip(keys[1:], finite[1:]):
@@ -149,7 +150,7 @@ def match_estimates(truth: dict, est: dict) -> dict[str, np.ndarray]:
     t_step = np.asarray(truth["step"], dtype=np.int64)
     t_vehicle = np.asarray(truth["vehicle"]).astype(str)
     e_vehicle = np.asarray(est["vehicle"]).astype(str)
-    (t_key, e_key), (t_code, _), n_names = _step_vehicle_keys(truth, est)
+    (t_key, e_key), (t_code, _), n_names = _step_vehicle_keys(truth, est, sort=True)
     order = np.argsort(e_key, kind="stable")
     e_sorted = e_key[order]
     dup = np.flatnonzero(e_sorted[1:] == e_sorted[:-1])
@@ -193,11 +194,14 @@ def wakeup_summary(m: dict[str, np.ndarray], keep: np.ndarray) -> dict:
 
     Parameters
     ----------
-    m : output of :func:`match_estimates`; keep : (R,) bool rows to consider
+    m : output of :func:`match_estimates` (``vehicle_index``, ``step``, ``source``,
+        ``time_s``); keep : (R,) bool rows to consider
     """
-    order = np.lexsort((m["step"], m["vehicle"]))
+    # each vehicle's rows in step order (the vehicle index stands for the id: the summary
+    # does not depend on the order of the vehicles)
+    order = np.lexsort((m["step"], m["vehicle_index"]))
     order = order[keep[order]]
-    veh, src, t = m["vehicle"][order], m["source"][order], m["time_s"][order]
+    veh, src, t = m["vehicle_index"][order], m["source"][order], m["time_s"][order]
     if veh.size == 0:
         return {"newcomers_without_fix": 0}
     starts = np.flatnonzero(np.r_[True, veh[1:] != veh[:-1]])
@@ -238,12 +242,35 @@ def path_coverage(truth: dict, paths: dict, station_ids: tuple[str, ...]
     by_station : {id: (R,) bool}, at least one detected traced path from that base station
     """
     (t_key, p_key), _, _ = _step_vehicle_keys(truth, paths)
-    real = (np.asarray(paths["detected"]) == 1) & (np.asarray(paths["kind"]).astype(str) != "clutter")
-    station = (np.asarray(paths["base_station"]).astype(str) if "base_station" in paths
+    real = (np.asarray(paths["detected"]) == 1) & (_text(paths["kind"]) != "clutter")
+    # the truth row of every real path (-1: none): one search instead of np.isin per station
+    order = np.argsort(t_key, kind="stable")
+    sorted_keys = t_key[order]
+    pos = np.searchsorted(sorted_keys, p_key[real])
+    hit = pos < len(sorted_keys)
+    hit[hit] = sorted_keys[pos[hit]] == p_key[real][hit]
+    row = np.full(len(p_key), -1, dtype=np.int64)
+    row[np.flatnonzero(real)[hit]] = order[pos[hit]]
+
+    def heard(mask: np.ndarray | None) -> np.ndarray:
+        out = np.zeros(len(t_key), dtype=bool)
+        rows = row if mask is None else row[mask]
+        out[rows[rows >= 0]] = True
+        return out
+
+    covered = heard(None)
+    if "base_station" not in paths and len(station_ids) == 1:  # every path from the one
+        return covered, {station_ids[0]: covered.copy()}
+    station = (_text(paths["base_station"]) if "base_station" in paths
                else np.full(p_key.size, station_ids[0]))
-    covered = np.isin(t_key, p_key[real])
-    by_station = {b: np.isin(t_key, p_key[real & (station == b)]) for b in station_ids}
-    return covered, by_station
+    return covered, {b: heard(station == b) for b in station_ids}
+
+
+def _text(values) -> np.ndarray:
+    """A column of strings as an array whose ``==`` compares them (object arrays of str as
+    they are: converting a million of them to fixed-width text costs more than comparing)."""
+    arr = np.asarray(values)
+    return arr if arr.dtype.kind in "OU" else arr.astype(str)
 
 
 def compute_metrics(truth: dict, est: dict, skip_vehicles: int = 0,
@@ -275,7 +302,10 @@ def compute_metrics(truth: dict, est: dict, skip_vehicles: int = 0,
     bias = m["bias_error_m"][keep]
     source = m["source"][keep]
     estimated = np.isfinite(err)
-    sources, counts = np.unique(source[source != ""], return_counts=True)
+    named = source[source != ""]
+    (codes,) = vehicle_codes(named, sort=True)  # hashed: np.unique sorts every row
+    sources = named[np.unique(codes, return_index=True)[1]]  # in code order: sorted
+    counts = np.bincount(codes, minlength=len(sources))
     return Metrics(
         position_error_m=ErrorStats.of(err),
         clock_bias_error_m=ErrorStats.of(bias),
@@ -289,7 +319,7 @@ def compute_metrics(truth: dict, est: dict, skip_vehicles: int = 0,
         },
         wakeup=wakeup_summary(m, keep),
         skip_vehicles=int(skip_vehicles),
-        vehicles=int(np.unique(m["vehicle"][keep]).size),
+        vehicles=int(np.unique(m["vehicle_index"][keep]).size),  # one index per vehicle
         radio_coverage=radio,
         position_error_covered_m=err_cov,
         clock_bias_error_covered_m=bias_cov,

@@ -80,7 +80,7 @@ from .schema import (
     TRUTH_VEHICLES,
     TRUTH_VEHICLES_STEM,
 )
-from .tables import TableWriter, read_table, resolve_table, table_columns
+from .tables import TableWriter, read_table, resolve_table, table_columns, vehicle_codes
 
 __all__ = [
     # file names
@@ -108,6 +108,7 @@ __all__ = [
     "resolve_table",
     "table_columns",
     "read_table",
+    "vehicle_codes",
     # scenario.toml
     "read_run_info",
     "write_scenario_toml",

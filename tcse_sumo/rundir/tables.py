@@ -404,23 +404,35 @@ def read_table(
 # ---------------------------------------------------------------------------------------------
 
 
-def vehicle_codes(*arrays: np.ndarray) -> list[np.ndarray]:
+def vehicle_codes(*arrays: np.ndarray, sort: bool = False) -> list[np.ndarray]:
     """Integer codes of the vehicle ids of several arrays, shared (hash-based, C speed).
 
     Parameters
     ----------
-    *arrays : (R_i,) object (str) vehicle ids
+    *arrays : (R_i,) object (str) or str vehicle ids (other values are taken as their text)
+    sort : the codes are the ids' ranks among the distinct ids sorted (the inverse of
+        ``np.unique`` of all the ids; only the few distinct ids are sorted); else in order of
+        first appearance
 
     Returns
     -------
-    list of (R_i,) int64, equal ids get equal codes across all arrays
+    list of (R_i,) int64, equal ids get equal codes across all arrays, codes 0 .. D-1 for
+    D distinct ids
     """
     lengths = [len(a) for a in arrays]
-    joined = np.concatenate(arrays) if arrays else np.zeros(0, dtype=object)
+    joined = (np.concatenate([np.asarray(a) for a in arrays]) if arrays
+              else np.zeros(0, dtype=object))
     if len(joined) == 0:
         return [np.zeros(n, dtype=np.int64) for n in lengths]
-    codes = pc.dictionary_encode(pa.array(joined, type=pa.string())).indices
-    codes = np.asarray(codes.to_numpy(zero_copy_only=False), dtype=np.int64)
+    if joined.dtype.kind not in "OU":
+        joined = joined.astype(str)
+    encoded = pc.dictionary_encode(pa.array(joined, type=pa.string()))
+    codes = np.asarray(encoded.indices.to_numpy(zero_copy_only=False), dtype=np.int64)
+    if sort:
+        names = np.asarray(encoded.dictionary.to_numpy(zero_copy_only=False)).astype(str)
+        rank = np.empty(len(names), dtype=np.int64)
+        rank[np.argsort(names)] = np.arange(len(names))
+        codes = rank[codes]
     return np.split(codes, np.cumsum(lengths)[:-1])
 
 
