@@ -675,6 +675,10 @@ def build_step_inputs(
     polar = readonly_array(measurements["polar_rad"], np.float64)
     station = readonly_array(np.zeros(len(m_veh), np.int64) if measurement_station is None
                              else measurement_station, np.int64)
+    if not (len(speed) == len(heading) == len(gnss) == len(veh)):
+        raise ValueError("OdometryStep arrays must all have N rows")
+    if not (len(toa) == len(azimuth) == len(polar) == len(station) == len(m_veh)):
+        raise ValueError("MeasurementStep arrays must all have P rows")
     o_off = np.asarray(odometry_offsets, dtype=np.int64).tolist()
     m_off = np.asarray(measurement_offsets, dtype=np.int64).tolist()
     z = local_row = None
@@ -683,17 +687,29 @@ def build_step_inputs(
         z = readonly_array(world_z(toa, azimuth, polar, heading[rows]), np.float64, (3,))
         # the row within its step's odometry
         local_row = readonly_array(rows - np.repeat(o_off[:-1], np.diff(m_off)), np.int64)
+    # the columns are converted and checked: every step gets slices of them (read-only, of
+    # equal lengths) without the per-object checks
     for s, (step, time_s) in enumerate(zip(np.asarray(steps).tolist(),
                                            np.asarray(times_s, dtype=np.float64).tolist())):
         o, m = slice(o_off[s], o_off[s + 1]), slice(m_off[s], m_off[s + 1])
-        meas = MeasurementStep(m_veh[m], toa[m], azimuth[m], polar[m], station[m])
-        yield StepInput(
-            step=int(step),
-            time_s=float(time_s),
-            odometry=OdometryStep(veh[o], speed[o], heading[o], gnss[o]),
-            measurements=meas,
-            world=None if z is None else WorldMeasurements(local_row[m], z[m], station[m]),
-        )
+        world = None if z is None else _checked(
+            WorldMeasurements, odometry_row=local_row[m], z=z[m], base_station=station[m])
+        yield _checked(
+            StepInput, step=int(step), time_s=float(time_s),
+            odometry=_checked(OdometryStep, vehicles=veh[o], speed_mps=speed[o],
+                              heading_rad=heading[o], gnss_xy=gnss[o]),
+            measurements=_checked(MeasurementStep, vehicles=m_veh[m], toa_m=toa[m],
+                                  azimuth_rad=azimuth[m], polar_rad=polar[m],
+                                  base_station=station[m]),
+            world=world)
+
+
+def _checked(cls: type, **fields: Any) -> Any:
+    """An instance of the frozen dataclass ``cls`` from field values that already are what
+    its ``__post_init__`` would make of them (every field given; the checks are skipped)."""
+    obj = object.__new__(cls)
+    obj.__dict__.update(fields)
+    return obj
 
 
 def build_step_input(

@@ -92,6 +92,9 @@ __all__ = [
 log = logging.getLogger(__name__)
 
 STAGES = ("sumo", "raytrace", "measurements", "estimator", "io")
+#: rows of a run's tables gathered before they are validated and converted (one step or
+#: chunk at a time, the per-append costs would be paid 50000 times in a 5000 s run)
+GATHER_ROWS = 10_000
 
 
 def seed_generators(seed: int) -> tuple[np.random.Generator, np.random.Generator]:
@@ -229,15 +232,14 @@ class _EstimatorSink:
     """Runs an estimator step by step, writes its estimates and, every ``map_every_steps``
     steps, a snapshot of its map (``map_history.jsonl``; 0: none).
 
-    The estimates of ``batch_steps`` steps are appended to the table at once (one validation
-    and one conversion per batch instead of per step; the file is the same, see
-    :meth:`~tcse_sumo.rundir.TableWriter.append`), so a :class:`StepEstimate` is kept until
-    its batch is written: an estimator returns fresh arrays every step.
+    The estimates are gathered over :data:`GATHER_ROWS` rows before they are validated and
+    converted (``TableWriter`` ``gather_rows``: the same file), so a :class:`StepEstimate`'s
+    arrays are kept until then: an estimator returns fresh arrays every step.
     """
 
     def __init__(self, estimator: Estimator, out_dir: Path, fmt: str, flush_rows: int,
                  map_every_steps: int = 0, seed: int | None = None,
-                 run_identity: str | None = None, batch_steps: int = 100) -> None:
+                 run_identity: str | None = None) -> None:
         self.estimator = estimator
         self.out_dir = Path(out_dir)
         self.out_dir.mkdir(parents=True, exist_ok=True)
@@ -247,9 +249,8 @@ class _EstimatorSink:
                      "options": to_mapping(options) if dataclasses.is_dataclass(options) else {},
                      "run_identity": run_identity}
         self.record_identity(run_identity)
-        self.writer = EstimatesWriter(self.out_dir, fmt, flush_rows=flush_rows)
-        self.batch_steps = batch_steps
-        self._pending: list[StepEstimate] = []
+        self.writer = EstimatesWriter(self.out_dir, fmt, flush_rows=flush_rows,
+                                      gather_rows=GATHER_ROWS)
         self.steps = 0
         self.map_every_steps = map_every_steps if estimator.has_map else 0
         (self.out_dir / MAP_HISTORY_FILE).unlink(missing_ok=True)
@@ -257,9 +258,7 @@ class _EstimatorSink:
 
     def __call__(self, inp) -> StepEstimate:
         est = self.estimator.step(inp)
-        self._pending.append(est)
-        if len(self._pending) >= self.batch_steps:
-            self.write()
+        self.writer.append(est.columns())
         self.steps += 1
         if self.map_every_steps:
             self._seen.update(inp.odometry.vehicles.tolist())
@@ -269,17 +268,6 @@ class _EstimatorSink:
                                     snap.cvts, snap.surfaces)
         return est
 
-    def write(self) -> None:
-        """Append the estimates of the steps not written yet (one batch, the steps' ends as
-        its breaks)."""
-        if not self._pending:
-            return
-        cols = [est.columns() for est in self._pending]
-        ends = np.cumsum([len(est.vehicles) for est in self._pending])
-        self._pending = []
-        self.writer.append({k: np.concatenate([c[k] for c in cols]) for k in cols[0]},
-                           breaks=ends)
-
     def record_identity(self, run_identity: str | None) -> None:
         """(Re)write ``estimator.json`` with the identity of the run the estimates are of."""
         self._doc["run_identity"] = run_identity
@@ -288,10 +276,7 @@ class _EstimatorSink:
     def close(self, complete: bool = True) -> None:
         """Close the estimates and write the map; ``complete``: all steps were seen (the
         incomplete marker is removed)."""
-        try:
-            self.write()
-        finally:
-            self.writer.close()
+        self.writer.close()
         if not complete:
             return
         result = self.estimator.finish()
@@ -445,7 +430,8 @@ class _SimulationRun:
         # Parquet keeps the values exactly: the identity can be taken as they are written
         stream = IdentityStream() if self.fmt == "parquet" else None
         tables = RunTablesWriter(work, self.fmt, flush_rows=rows,
-                                 several_stations=len(info.base_stations) > 1, identity=stream)
+                                 several_stations=len(info.base_stations) > 1, identity=stream,
+                                 gather_rows=GATHER_ROWS)
         sink = None
         if self.method is not None:
             estimator = make_estimator(self.method, info, self.est_rng,

@@ -72,10 +72,9 @@ class EstimatesWriter(TableWriter):
     def __init__(self, out_dir: str | Path, fmt: str = "parquet", **kwargs: Any) -> None:
         super().__init__(Path(out_dir) / ESTIMATES_STEM, ESTIMATES, fmt, **kwargs)
 
-    def append(self, columns: Mapping[str, Any], breaks: Sequence[int] | None = None) -> None:
+    def _check(self, columns: Mapping[str, Any]) -> None:
         if "source" in columns and all(c in columns for c in ("x", "y", "clock_bias_m")):
             check_estimates(columns, self.path, self.n_rows)
-        super().append(columns, breaks)
 
 
 def write_estimates(out_dir: str | Path, columns: Mapping[str, Any],

@@ -160,6 +160,8 @@ class RunTablesWriter:
         ``truth/paths`` batch must then carry a ``base_station`` column)
     identity : given, it receives the contract columns of every ``measurements`` and
         ``odometry`` batch (the run identity without reading the tables back; Parquet only)
+    gather_rows : as :class:`~tcse_sumo.rundir.TableWriter` (appends gathered before they
+        are converted; the same files)
 
     Examples
     --------
@@ -170,17 +172,17 @@ class RunTablesWriter:
 
     def __init__(self, run_dir: str | Path, fmt: str = "parquet",
                  flush_rows: int = 100_000, several_stations: bool = False,
-                 identity: IdentityStream | None = None) -> None:
+                 identity: IdentityStream | None = None, gather_rows: int = 1) -> None:
         run_dir = Path(run_dir)
         pid = {**({BASE_STATION_COLUMN: "str"} if several_stations else {}), "path_id": "int"}
+        rows = {"flush_rows": flush_rows, "gather_rows": gather_rows}
         self.measurements = TableWriter(run_dir / MEASUREMENTS_STEM, MEASUREMENTS, fmt,
-                                        extra_schema=pid, flush_rows=flush_rows)
-        self.odometry = TableWriter(run_dir / ODOMETRY_STEM, ODOMETRY, fmt,
-                                    flush_rows=flush_rows)
+                                        extra_schema=pid, **rows)
+        self.odometry = TableWriter(run_dir / ODOMETRY_STEM, ODOMETRY, fmt, **rows)
         self.truth_vehicles = TableWriter(run_dir / TRUTH_VEHICLES_STEM, TRUTH_VEHICLES, fmt,
-                                          flush_rows=flush_rows)
+                                          **rows)
         self.truth_paths = TableWriter(run_dir / TRUTH_PATHS_STEM, TRUTH_PATHS, fmt,
-                                       extra_schema=pid, flush_rows=flush_rows)
+                                       extra_schema=pid, **rows)
         if identity is not None:  # the contract columns of what read_contract will read
             meas_cols = (*MEASUREMENTS, *((BASE_STATION_COLUMN,) if several_stations else ()))
             identity.declare("measurements", meas_cols)

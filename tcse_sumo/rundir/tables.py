@@ -72,6 +72,11 @@ class TableWriter:
     extra_schema : declared extra columns (e.g. ``{"path_id": "int"}``): required in every
         append and present in the file even when it is empty
     flush_rows : buffered rows that trigger a flush
+    gather_rows : appends of 1-D numpy columns are gathered until they hold this many rows,
+        then validated and converted as one batch (per-append costs paid once: a run appends
+        every step or chunk); the file is the same as with every append converted alone
+        (flushed after the same appends, the same row groups and bytes). The gathered arrays
+        are kept as given until then: do not modify them after appending. 1: no gathering.
 
     Notes
     -----
@@ -91,6 +96,7 @@ class TableWriter:
         *,
         extra_schema: Mapping[str, str] | None = None,
         flush_rows: int = 100_000,
+        gather_rows: int = 1,
     ) -> None:
         if fmt not in TABLE_FORMATS:
             raise ConfigError(f"table format must be one of {list(TABLE_FORMATS)}, got {fmt!r}")
@@ -115,7 +121,11 @@ class TableWriter:
         self._buffered_rows = 0
         self._writer: pq.ParquetWriter | pacsv.CSVWriter | None = None
         self._flush_rows = int(flush_rows)
+        self._gather_rows = int(gather_rows)
+        self._gathered: list[Mapping[str, Any]] = []  # appends not converted yet
+        self._gathered_rows = 0
         self._closed = False
+        #: rows validated and converted (gathered ones count once converted)
         self.n_rows = 0
         #: called with every non-empty batch as written (column -> validated Arrow array)
         self.on_batch: Callable[[dict[str, pa.Array]], None] | None = None
@@ -149,17 +159,13 @@ class TableWriter:
             col = pa.array(col.to_numpy(), type=pa.float64(), from_pandas=True)
         return col
 
-    def append(self, columns: Mapping[str, Any], breaks: Sequence[int] | None = None) -> None:
+    def append(self, columns: Mapping[str, Any]) -> None:
         """Append rows.
 
         Parameters
         ----------
         columns : column name -> (R,) array; all schema (and declared extra) columns, equal
             lengths. Undeclared extra columns are written as well.
-        breaks : increasing row offsets (the last one R) that end the pieces the rows are
-            made of, e.g. the ends of the steps of a batch of several steps; the file is then
-            flushed where it would be had every piece been appended alone (the same row
-            groups, the same bytes). None: one piece.
         """
         if self._closed:
             raise RunFormatError(f"{self.path}: append after close")
@@ -177,6 +183,38 @@ class TableWriter:
             for c in new:
                 self._kinds[c] = EXTRA_COLUMN_KINDS.get(c) or _infer_kind(np.asarray(columns[c]))
         self._fixed = True
+        if self._gather_rows > 1:
+            n = _gatherable_rows(columns)
+            if n is not None:
+                self._gathered.append(columns)
+                self._gathered_rows += n
+                if self._gathered_rows >= self._gather_rows:
+                    self._convert_gathered()
+                return
+        self._convert_gathered()
+        self._convert(columns)
+
+    def _convert_gathered(self) -> None:
+        """Validate and convert the gathered appends as one batch, flushed after the same
+        appends as they would have been alone."""
+        if not self._gathered:
+            return
+        pieces, self._gathered, self._gathered_rows = self._gathered, [], 0
+        if len(pieces) == 1:
+            self._convert(pieces[0])
+            return
+        ends = np.cumsum([len(next(iter(p.values()))) for p in pieces])
+        self._convert({k: np.concatenate([p[k] for p in pieces]) for k in pieces[0]}, ends)
+
+    def _check(self, columns: Mapping[str, Any]) -> None:
+        """Rules beyond the schema of a batch about to be converted (rows from
+        :attr:`n_rows`); none here."""
+
+    def _convert(self, columns: Mapping[str, Any], breaks: np.ndarray | None = None) -> None:
+        """Validate, convert and buffer one batch; ``breaks``: the row offsets that end the
+        appends it was gathered from (the buffer is flushed where it would have been after
+        each of them; None: one append)."""
+        self._check(columns)
         arrays = [self._column(columns[name], kind, name) for name, kind in self._kinds.items()]
         lengths = {len(a) for a in arrays}
         if len(lengths) > 1:
@@ -191,7 +229,7 @@ class TableWriter:
         self.n_rows += n
         start = 0
         while self._buffered_rows + n - start >= self._flush_rows:
-            # the first piece end at which the buffer reaches flush_rows
+            # the first append's end at which the buffer reaches flush_rows
             need = start + self._flush_rows - self._buffered_rows
             ends = (n,) if breaks is None else breaks
             at = int(np.searchsorted(ends, need))
@@ -225,8 +263,13 @@ class TableWriter:
         self._buffered_rows = 0
 
     def close(self) -> Path:
-        """Flush and close; writes an empty table if nothing was appended. Returns the path."""
+        """Convert what is gathered, flush and close; writes an empty table if nothing was
+        appended. Returns the path."""
         if not self._closed:
+            try:
+                self._convert_gathered()
+            finally:
+                self._gathered, self._gathered_rows = [], 0
             self._fixed = True
             if self._writer is None and not self._buffer:
                 self._open()
@@ -236,6 +279,21 @@ class TableWriter:
             self._writer.close()
             self._closed = True
         return self.path
+
+
+def _gatherable_rows(columns: Mapping[str, Any]) -> int | None:
+    """The rows of an append whose columns are all 1-D numpy arrays of one length (it can be
+    gathered: concatenated with others, any problem reported as when converted alone);
+    None for anything else (converted at once, with its own messages)."""
+    n = None
+    for values in columns.values():
+        if type(values) is not np.ndarray or values.ndim != 1:
+            return None
+        if n is None:
+            n = len(values)
+        elif len(values) != n:
+            return None
+    return n
 
 
 # ---------------------------------------------------------------------------------------------
