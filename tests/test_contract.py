@@ -113,6 +113,38 @@ def test_iter_steps_uses_the_builder(tmp_path):
                 np.testing.assert_array_equal(got, exp)
 
 
+def test_build_step_inputs_of_a_chunk_are_build_step_input_of_each_step():
+    """The chunk builder gives every step what the one-step builder gives it; with the
+    odometry row of every measurement, the world-frame view is computed for the chunk at
+    once, bit for bit the per-step one."""
+    from tcse_sumo.contract import build_step_inputs
+
+    odo, meas = odometry_columns(), measurement_columns()
+    station = np.array([0, 1, 0, 1, 1, 0, 0], dtype=np.int64)
+    odometry_row = np.array([1, 0, 1, 4, 2, 4, 4])  # a, b, a at step 0; c, a, c, c at step 1
+    for rows in (None, odometry_row):
+        inputs = list(build_step_inputs([0, 1], [0.0, 0.1], odo, meas, [0, 2, 5], [0, 3, 7],
+                                        station, rows))
+        assert len(inputs) == 2
+        for inp, (a, b, c, d) in zip(inputs, [(0, 2, 0, 3), (2, 5, 3, 7)]):
+            want = build_step_input(inp.step, odo["time_s"][a], odo, meas, slice(a, b),
+                                    slice(c, d), station)
+            assert (inp.world is None) == (rows is None)
+            for part in ("odometry", "measurements"):
+                for name in getattr(want, part).__dataclass_fields__:
+                    got, exp = getattr(getattr(inp, part), name), getattr(getattr(want, part), name)
+                    assert got.dtype == exp.dtype and not got.flags.writeable, name
+                    if got.dtype == object:
+                        assert got.tolist() == exp.tolist(), name
+                    else:
+                        assert got.tobytes() == exp.tobytes(), name
+            world, expected = inp.world_measurements(), want.world_measurements()
+            assert world.z.tobytes() == expected.z.tobytes()
+            np.testing.assert_array_equal(world.odometry_row, expected.odometry_row)
+            np.testing.assert_array_equal(world.base_station, expected.base_station)
+            assert not world.z.flags.writeable and not world.odometry_row.flags.writeable
+
+
 # -- the world-frame measurements --------------------------------------------------------------
 
 

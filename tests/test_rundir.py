@@ -208,6 +208,58 @@ def test_writer_rejects_bad_batches(tmp_path):
         TableWriter(tmp_path / "m", MEASUREMENTS, "csv")
 
 
+@pytest.mark.parametrize("fmt", ["parquet", "csv"])
+def test_gathered_appends_write_the_same_file(tmp_path, fmt):
+    """gather_rows converts many appends as one batch: the same bytes (flushed after the same
+    appends, so the same row groups), also when a flush falls inside a gathered batch."""
+    odo = odometry_columns(steps=range(300), vehicles=("a", "12", "veh 3"))
+    pieces = [{k: v[lo:lo + 3 * k_] for k, v in odo.items()}
+              for lo, k_ in zip(range(0, 900, 6), [2] * 150)]  # 150 appends of 6 rows
+    files = []
+    for gather in (1, 50, 10_000):
+        with TableWriter(tmp_path / f"g{gather}" / "odometry", ODOMETRY, fmt, flush_rows=97,
+                         gather_rows=gather) as w:
+            for piece in pieces:
+                w.append(piece)
+            assert w.n_rows <= 900
+        assert w.n_rows == 900
+        files.append(w.path.read_bytes())
+    assert files[0] == files[1] == files[2]
+    if fmt == "parquet":
+        sizes = [pq.ParquetFile(tmp_path / "g50" / "odometry.parquet").metadata.row_group(i)
+                 .num_rows for i in range(3)]
+        assert sizes == [102, 102, 102]  # every flush after a whole append (97 -> 17 x 6)
+
+
+def test_gathered_appends_report_bad_values_at_their_row(tmp_path):
+    good = measurement_columns(odometry_columns())
+    bad = dict(good, toa_m=np.where(np.arange(len(good["toa_m"])) == 4, np.nan, good["toa_m"]))
+    w = TableWriter(tmp_path / "m", MEASUREMENTS, gather_rows=100)
+    w.append(good)
+    w.append(bad)  # gathered: checked once 100 rows are gathered, or at close
+    with pytest.raises(RunFormatError, match=f"'toa_m'.*row {len(good['toa_m']) + 4} "):
+        w.close()
+    w = TableWriter(tmp_path / "n", MEASUREMENTS, gather_rows=100)
+    with pytest.raises(RunFormatError, match="lacks column.*'toa_m'"):  # at once
+        w.append({k: v for k, v in good.items() if k != "toa_m"})
+    with pytest.raises(RunFormatError, match="differ in length"):  # not gathered: at once
+        w.append(dict(good, polar_rad=good["polar_rad"][:-1]))
+
+
+def test_vehicle_codes_sorted_are_the_unique_inverse():
+    from tcse_sumo.rundir import vehicle_codes
+
+    a = np.array(["b", "10", "a", "b", "9"], dtype=object)
+    b = np.array(["zz", "a", "10"])
+    codes = vehicle_codes(a, b, sort=True)
+    _, inverse = np.unique(np.concatenate([a.astype(str), b]), return_inverse=True)
+    np.testing.assert_array_equal(np.concatenate(codes), inverse)
+    first = vehicle_codes(a, b)  # order of first appearance
+    np.testing.assert_array_equal(first[0], [0, 1, 2, 0, 3])
+    np.testing.assert_array_equal(first[1], [4, 2, 1])
+    assert [c.tolist() for c in vehicle_codes(a[:0], sort=True)] == [[]]
+
+
 def test_missing_table_names_both_candidates(tmp_path):
     with pytest.raises(RunFormatError) as exc:
         read_table(tmp_path / "odometry", ODOMETRY)
