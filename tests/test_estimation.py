@@ -379,3 +379,59 @@ def test_common_rows_keeps_the_vehicle_steps_every_method_estimated():
     assert mb.tolist() == [True, False, False, True]
     assert common_rows([a])[0].tolist() == [True, False, True, True]
     assert common_rows([]) == []
+
+
+def test_path_coverage_is_membership_of_the_detected_paths():
+    """The one search of path_coverage is np.isin of the (step, vehicle) keys, per station."""
+    from tcse_sumo.evaluation import path_coverage
+
+    rng = np.random.default_rng(3)
+    truth = {"step": np.repeat(np.arange(40), 3),
+             "vehicle": np.array(["a", "b", "10"] * 40, dtype=object)}
+    p = 300
+    paths = {"step": rng.integers(0, 45, p), "vehicle": rng.choice(["a", "b", "10", "x"], p)
+             .astype(object), "detected": rng.integers(0, 2, p),
+             "kind": rng.choice(["los", "reflection", "clutter"], p).astype(object),
+             "base_station": rng.choice(["s0", "s1"], p).astype(object)}
+    key = lambda t: [f"{s}/{v}" for s, v in zip(t["step"], t["vehicle"])]  # noqa: E731
+    real = (paths["detected"] == 1) & (paths["kind"] != "clutter")
+    covered, by_station = path_coverage(truth, paths, ("s0", "s1"))
+    np.testing.assert_array_equal(covered, np.isin(key(truth), np.array(key(paths))[real]))
+    for b in ("s0", "s1"):
+        sel = real & (paths["base_station"] == b)
+        np.testing.assert_array_equal(by_station[b],
+                                      np.isin(key(truth), np.array(key(paths))[sel]))
+    one = {k: v for k, v in paths.items() if k != "base_station"}
+    covered1, by1 = path_coverage(truth, one, ("bs0",))
+    np.testing.assert_array_equal(covered1, covered)
+    np.testing.assert_array_equal(by1["bs0"], covered)
+
+
+def test_true_vts_and_the_prepared_map_judge():
+    """true_vts is np.unique of the rounded VT rows; MapJudge judges maps as map_metrics."""
+    from tcse_sumo.evaluation.map_metrics import MapJudge, map_metrics, true_vts
+
+    rng = np.random.default_rng(5)
+    vts = rng.uniform(-50, 50, (6, 3))
+    pick = rng.integers(0, 6, 500)
+    kind = rng.choice(["los", "ground", "reflection", "clutter"], 500).astype(object)
+    paths = {"kind": kind, "detected": rng.integers(0, 2, 500),
+             "vt_x": vts[pick, 0] + 1e-9 * rng.random(500), "vt_y": vts[pick, 1],
+             "vt_z": vts[pick, 2]}
+    sel = (kind != "los") & (kind != "clutter") & (paths["detected"] == 1)
+    want = np.unique(np.round(np.c_[paths["vt_x"], paths["vt_y"], paths["vt_z"]][sel], 6),
+                     axis=0)
+    assert true_vts(paths).tobytes() == want.tobytes()
+    assert true_vts({k: v[:0] for k, v in paths.items()}).shape == (0, 3)
+    wall = [[0.0, 10.0, 0.0], [20.0, 10.0, 0.0], [20.0, 10.0, 8.0], [0.0, 10.0, 8.0]]
+    surfaces = [{"id": "w", "polygon": wall},
+                {"id": "v", "polygon": [[p[1] + 5, -p[0], p[2]] for p in wall]}]
+    docs = [{"cvts": [{"id": "c", "position": list(vts[0] + 0.1)}],
+             "surfaces": [{"id": "r", "normal": [0.0, s, 0.0], "offset": -s * (10.0 + e),
+                           "edge": [[2.0, 10.0 + e, 1.0], [30.0, 10.0, 9.0]]},
+                          {"id": "q", "normal": [1.0, 0.0, 0.0], "offset": -15.0, "edge": []}]}
+            for s, e in ((1.0, 0.3), (-1.0, -0.2), (1.0, 0.0))]
+    judge = MapJudge(surfaces, want, np.array([5.0, 0.0, 8.0]))
+    for doc in docs + docs:
+        got, exp = judge(doc), map_metrics(doc, surfaces, want, np.array([5.0, 0.0, 8.0]))
+        assert json.dumps(got, sort_keys=True) == json.dumps(exp, sort_keys=True)  # NaN too
