@@ -12,6 +12,12 @@ estimator), plus the batch's per-run overhead (evaluation, process start) measur
 batch's CPU time beyond the runs' own. The target (issue 14): at most 24 h on this 2-core
 machine, i.e. 2 workers.
 
+On a shared machine the walls also count the waits for a core (and the overhead, CPU beyond
+the walls, then vanishes), so ``full_cpu`` extrapolates the same way from CPU time: each run
+process's own (``run.json`` ``cpu_s``: start, imports, simulation, estimation, evaluation),
+plus the batch's CPU beyond them per run (process spawn), as if the two workers kept both
+cores busy. Without ``cpu_s`` (a tree older than the field) it is left out.
+
 ``--out`` keeps the batch directory (resumable: a complete one is only read again).
 """
 
@@ -87,9 +93,11 @@ def main(argv=None) -> int:
         runs = []
         for spec in sweep.runs:
             sim = json.loads((out / "runs" / spec.run_id / "simulation.json").read_text())
+            record = json.loads((out / "runs" / spec.run_id / "run.json").read_text())
             runs.append({"run": spec.run_id, "experiment": spec.experiment,
                          "method": spec.method, "weight": weights[spec.experiment],
-                         "wall_s": sim["wall_s"], "stage_s": sim["stage_s"]})
+                         "wall_s": sim["wall_s"], "stage_s": sim["stage_s"],
+                         "process_cpu_s": record.get("cpu_s")})
     cpu = (c1.ru_utime + c1.ru_stime) - (c0.ru_utime + c0.ru_stime)
     run_s = sum(r["wall_s"] for r in runs)
     # the batch's own cost per run beyond the runs' walls (only when it ran them all here)
@@ -98,6 +106,14 @@ def main(argv=None) -> int:
     n_full = sum(r["weight"] for r in runs)
     total = sum(r["weight"] * (r["wall_s"] + overhead) for r in runs)
     hours_2 = total / 2 / 3600
+    full_cpu = None
+    if runs and all(r["process_cpu_s"] is not None for r in runs) \
+            and int(result.executed) == len(runs):
+        spawn = max(cpu - sum(r["process_cpu_s"] for r in runs), 0.0) / len(runs)
+        cpu_total = sum(r["weight"] * (r["process_cpu_s"] + spawn) for r in runs)
+        full_cpu = {"runs": n_full, "cpu_s": cpu_total, "hours_on_2_cores": cpu_total / 2 / 3600,
+                    "speed_up_needed_for_24h": cpu_total / 2 / 3600 / 24.0,
+                    "spawn_cpu_s_per_run": spawn}
     emit({
         "benchmark": "full_protocol_slice", "machine": machine_info(),
         "settings": {"sweep": str(FULL.relative_to(ROOT)), "seed": args.seed,
@@ -106,6 +122,7 @@ def main(argv=None) -> int:
                   "per_run_overhead_s": overhead},
         "full": {"runs": n_full, "cpu_s": total, "hours_on_2_cores": hours_2,
                  "speed_up_needed_for_24h": hours_2 / 24.0},
+        "full_cpu": full_cpu,
         "targets": {"full_protocol_le_24h_on_2_cores": math.isfinite(hours_2) and hours_2 <= 24},
     })
     return 0

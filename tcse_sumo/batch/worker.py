@@ -66,9 +66,11 @@ def _identity(spec: RunSpec, status: str) -> dict[str, Any]:
 
 
 def _provenance(started: str, wall_s: float) -> dict[str, Any]:
-    """Where and when a record was made (``wall_s`` in s)."""
-    return {"started_utc": started, "wall_s": wall_s, "host": socket.gethostname(),
-            "pid": os.getpid(), "tcse_sumo_version": __version__}
+    """Where and when a record was made (``wall_s`` in s; ``cpu_s``: the CPU seconds of this
+    process so far, its start and imports included: what the run cost on a shared machine,
+    where ``wall_s`` also counts the waits for a core)."""
+    return {"started_utc": started, "wall_s": wall_s, "cpu_s": time.process_time(),
+            "host": socket.gethostname(), "pid": os.getpid(), "tcse_sumo_version": __version__}
 
 
 def failure_record(spec: RunSpec, error: str, tb: str = "", log_tail: str = "",
