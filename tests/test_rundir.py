@@ -258,6 +258,8 @@ def test_vehicle_codes_sorted_are_the_unique_inverse():
     np.testing.assert_array_equal(first[0], [0, 1, 2, 0, 3])
     np.testing.assert_array_equal(first[1], [4, 2, 1])
     assert [c.tolist() for c in vehicle_codes(a[:0], sort=True)] == [[]]
+    mixed = vehicle_codes(np.array([12, "a", "12"], dtype=object), sort=True)  # as their text
+    assert mixed[0].tolist() == [0, 1, 0]
 
 
 def test_missing_table_names_both_candidates(tmp_path):

@@ -47,6 +47,13 @@ THREAD_ENV = {var: "1" for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "M
 INTERRUPTED = "interrupted"
 _INTERRUPTED = (-signal.SIGINT, -signal.SIGTERM)
 
+def _code_path() -> str:
+    """The run process's PYTHONPATH: this tcse_sumo's tree first, so that it runs the code the
+    batch runs (whatever the current directory or the installed package)."""
+    rest = os.environ.get("PYTHONPATH")
+    return os.pathsep.join([str(Path(__file__).resolve().parents[2]), *([rest] if rest else [])])
+
+
 #: tables dropped from a run folder when the sweep says ``keep_tables = false``
 _BULKY = ("measurements", "odometry", "truth/paths")
 
@@ -209,11 +216,13 @@ def run_isolated(spec_doc: dict[str, Any], batch_dir: str) -> dict[str, Any]:
     """
     spec = RunSpec.from_json(spec_doc)
     store = BatchStore(batch_dir)
-    env = {**os.environ, **THREAD_ENV}
+    env = {**os.environ, **THREAD_ENV, "PYTHONPATH": _code_path()}
     started, t0 = _now(), time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="tcse-run-") as tmp:
         record_path = Path(tmp) / "record.json"
-        cmd = [sys.executable, "-m", "tcse_sumo.batch.worker", "--record", str(record_path)]
+        # -P: not the current directory first (a tcse_sumo folder there would run instead)
+        cmd = [sys.executable, "-P", "-m", "tcse_sumo.batch.worker", "--record",
+               str(record_path)]
         payload = json.dumps({"spec": spec_doc, "batch_dir": str(batch_dir)})
         try:
             returncode, stdout, stderr = _run_process(cmd, payload, env, spec.timeout_s or None,

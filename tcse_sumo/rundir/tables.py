@@ -482,9 +482,12 @@ def vehicle_codes(*arrays: np.ndarray, sort: bool = False) -> list[np.ndarray]:
               else np.zeros(0, dtype=object))
     if len(joined) == 0:
         return [np.zeros(n, dtype=np.int64) for n in lengths]
-    if joined.dtype.kind not in "OU":
-        joined = joined.astype(str)
-    encoded = pc.dictionary_encode(pa.array(joined, type=pa.string()))
+    try:
+        strings = pa.array(joined if joined.dtype.kind in "OU" else joined.astype(str),
+                           type=pa.string())
+    except (pa.ArrowTypeError, pa.ArrowInvalid):  # objects other than str: their text
+        strings = pa.array(joined.astype(str), type=pa.string())
+    encoded = pc.dictionary_encode(strings)
     codes = np.asarray(encoded.indices.to_numpy(zero_copy_only=False), dtype=np.int64)
     if sort:
         names = np.asarray(encoded.dictionary.to_numpy(zero_copy_only=False)).astype(str)
