@@ -72,6 +72,11 @@ class TableWriter:
     extra_schema : declared extra columns (e.g. ``{"path_id": "int"}``): required in every
         append and present in the file even when it is empty
     flush_rows : buffered rows that trigger a flush
+    gather_rows : appends of 1-D numpy columns are gathered until they hold this many rows,
+        then validated and converted as one batch (per-append costs paid once: a run appends
+        every step or chunk); the file is the same as with every append converted alone
+        (flushed after the same appends, the same row groups and bytes). The gathered arrays
+        are kept as given until then: do not modify them after appending. 1: no gathering.
 
     Notes
     -----
@@ -91,6 +96,7 @@ class TableWriter:
         *,
         extra_schema: Mapping[str, str] | None = None,
         flush_rows: int = 100_000,
+        gather_rows: int = 1,
     ) -> None:
         if fmt not in TABLE_FORMATS:
             raise ConfigError(f"table format must be one of {list(TABLE_FORMATS)}, got {fmt!r}")
@@ -115,7 +121,11 @@ class TableWriter:
         self._buffered_rows = 0
         self._writer: pq.ParquetWriter | pacsv.CSVWriter | None = None
         self._flush_rows = int(flush_rows)
+        self._gather_rows = int(gather_rows)
+        self._gathered: list[Mapping[str, Any]] = []  # appends not converted yet
+        self._gathered_rows = 0
         self._closed = False
+        #: rows validated and converted (gathered ones count once converted)
         self.n_rows = 0
         #: called with every non-empty batch as written (column -> validated Arrow array)
         self.on_batch: Callable[[dict[str, pa.Array]], None] | None = None
@@ -173,6 +183,38 @@ class TableWriter:
             for c in new:
                 self._kinds[c] = EXTRA_COLUMN_KINDS.get(c) or _infer_kind(np.asarray(columns[c]))
         self._fixed = True
+        if self._gather_rows > 1:
+            n = _gatherable_rows(columns)
+            if n is not None:
+                self._gathered.append(columns)
+                self._gathered_rows += n
+                if self._gathered_rows >= self._gather_rows:
+                    self._convert_gathered()
+                return
+        self._convert_gathered()
+        self._convert(columns)
+
+    def _convert_gathered(self) -> None:
+        """Validate and convert the gathered appends as one batch, flushed after the same
+        appends as they would have been alone."""
+        if not self._gathered:
+            return
+        pieces, self._gathered, self._gathered_rows = self._gathered, [], 0
+        if len(pieces) == 1:
+            self._convert(pieces[0])
+            return
+        ends = np.cumsum([len(next(iter(p.values()))) for p in pieces])
+        self._convert({k: np.concatenate([p[k] for p in pieces]) for k in pieces[0]}, ends)
+
+    def _check(self, columns: Mapping[str, Any]) -> None:
+        """Rules beyond the schema of a batch about to be converted (rows from
+        :attr:`n_rows`); none here."""
+
+    def _convert(self, columns: Mapping[str, Any], breaks: np.ndarray | None = None) -> None:
+        """Validate, convert and buffer one batch; ``breaks``: the row offsets that end the
+        appends it was gathered from (the buffer is flushed where it would have been after
+        each of them; None: one append)."""
+        self._check(columns)
         arrays = [self._column(columns[name], kind, name) for name, kind in self._kinds.items()]
         lengths = {len(a) for a in arrays}
         if len(lengths) > 1:
@@ -183,11 +225,23 @@ class TableWriter:
             return
         if self.on_batch is not None:
             self.on_batch(dict(zip(self._kinds, arrays)))
-        self._buffer.append(pa.RecordBatch.from_arrays(arrays, schema=self.arrow_schema))
-        self._buffered_rows += n
+        batch = pa.RecordBatch.from_arrays(arrays, schema=self.arrow_schema)
         self.n_rows += n
-        if self._buffered_rows >= self._flush_rows:
+        start = 0
+        while self._buffered_rows + n - start >= self._flush_rows:
+            # the first append's end at which the buffer reaches flush_rows
+            need = start + self._flush_rows - self._buffered_rows
+            ends = (n,) if breaks is None else breaks
+            at = int(np.searchsorted(ends, need))
+            end = int(ends[at]) if at < len(ends) else n
+            self._buffer.append(batch.slice(start, end - start))
+            self._buffered_rows += end - start
             self._flush()
+            start = end
+            if start == n:
+                return
+        self._buffer.append(batch.slice(start) if start else batch)
+        self._buffered_rows += n - start
 
     def _open(self) -> None:
         if self._writer is None:
@@ -209,8 +263,13 @@ class TableWriter:
         self._buffered_rows = 0
 
     def close(self) -> Path:
-        """Flush and close; writes an empty table if nothing was appended. Returns the path."""
+        """Convert what is gathered, flush and close; writes an empty table if nothing was
+        appended. Returns the path."""
         if not self._closed:
+            try:
+                self._convert_gathered()
+            finally:
+                self._gathered, self._gathered_rows = [], 0
             self._fixed = True
             if self._writer is None and not self._buffer:
                 self._open()
@@ -220,6 +279,21 @@ class TableWriter:
             self._writer.close()
             self._closed = True
         return self.path
+
+
+def _gatherable_rows(columns: Mapping[str, Any]) -> int | None:
+    """The rows of an append whose columns are all 1-D numpy arrays of one length (it can be
+    gathered: concatenated with others, any problem reported as when converted alone);
+    None for anything else (converted at once, with its own messages)."""
+    n = None
+    for values in columns.values():
+        if type(values) is not np.ndarray or values.ndim != 1:
+            return None
+        if n is None:
+            n = len(values)
+        elif len(values) != n:
+            return None
+    return n
 
 
 # ---------------------------------------------------------------------------------------------
@@ -388,23 +462,38 @@ def read_table(
 # ---------------------------------------------------------------------------------------------
 
 
-def vehicle_codes(*arrays: np.ndarray) -> list[np.ndarray]:
+def vehicle_codes(*arrays: np.ndarray, sort: bool = False) -> list[np.ndarray]:
     """Integer codes of the vehicle ids of several arrays, shared (hash-based, C speed).
 
     Parameters
     ----------
-    *arrays : (R_i,) object (str) vehicle ids
+    *arrays : (R_i,) object (str) or str vehicle ids (other values are taken as their text)
+    sort : the codes are the ids' ranks among the distinct ids sorted (the inverse of
+        ``np.unique`` of all the ids; only the few distinct ids are sorted); else in order of
+        first appearance
 
     Returns
     -------
-    list of (R_i,) int64, equal ids get equal codes across all arrays
+    list of (R_i,) int64, equal ids get equal codes across all arrays, codes 0 .. D-1 for
+    D distinct ids
     """
     lengths = [len(a) for a in arrays]
-    joined = np.concatenate(arrays) if arrays else np.zeros(0, dtype=object)
+    joined = (np.concatenate([np.asarray(a) for a in arrays]) if arrays
+              else np.zeros(0, dtype=object))
     if len(joined) == 0:
         return [np.zeros(n, dtype=np.int64) for n in lengths]
-    codes = pc.dictionary_encode(pa.array(joined, type=pa.string())).indices
-    codes = np.asarray(codes.to_numpy(zero_copy_only=False), dtype=np.int64)
+    try:
+        strings = pa.array(joined if joined.dtype.kind in "OU" else joined.astype(str),
+                           type=pa.string())
+    except (pa.ArrowTypeError, pa.ArrowInvalid):  # objects other than str: their text
+        strings = pa.array(joined.astype(str), type=pa.string())
+    encoded = pc.dictionary_encode(strings)
+    codes = np.asarray(encoded.indices.to_numpy(zero_copy_only=False), dtype=np.int64)
+    if sort:
+        names = np.asarray(encoded.dictionary.to_numpy(zero_copy_only=False)).astype(str)
+        rank = np.empty(len(names), dtype=np.int64)
+        rank[np.argsort(names)] = np.arange(len(names))
+        codes = rank[codes]
     return np.split(codes, np.cumsum(lengths)[:-1])
 
 
