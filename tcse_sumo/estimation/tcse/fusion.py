@@ -17,6 +17,7 @@ R_l still carries the plane's information.
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 
 from ..filter.kernels import RadioGeometry, gauss_newton, pad_groups
@@ -45,23 +46,31 @@ def consistent_variance(d: np.ndarray, cov: np.ndarray, dof: float = 3.0,
     lam, vec = np.linalg.eigh(0.5 * (cov + np.swapaxes(cov, -1, -2)))
     lam = np.maximum(lam, 1e-12)
     c = np.einsum("kji,kj->ki", vec, d) ** 2  # (K, 3): (e_i . d)^2
+    return _bisect_variance(np.ascontiguousarray(c), np.ascontiguousarray(lam), float(dof),
+                            int(iterations))
 
-    def nees(v):
-        return np.sum(c / (lam + v[:, None]), axis=1)
 
-    k = len(d)
+@numba.njit(cache=True, nogil=True)
+def _bisect_variance(c: np.ndarray, lam: np.ndarray, dof: float, iterations: int
+                     ) -> np.ndarray:
+    """(K,) the smallest v >= 0 with sum_i c_i / (lam_i + v) <= dof, per row of c, lam (K, 3):
+    bisection on log v between e^-30 and sum_i c_i / dof (where every term is already at most
+    c_i / v), ``iterations`` halvings, the upper end returned."""
+    k = c.shape[0]
     out = np.zeros(k)
-    need = nees(out) > dof
-    if not need.any():
-        return out
-    # v = |d|^2 / dof already satisfies NEES <= dof (every term <= (e_i.d)^2 / v)
-    lo = np.full(k, -30.0)
-    hi = np.log(np.maximum(np.sum(c, axis=1) / dof, 1e-12))
-    for _ in range(iterations):
-        mid = 0.5 * (lo + hi)
-        over = nees(np.exp(mid)) > dof
-        lo, hi = np.where(over, mid, lo), np.where(over, hi, mid)
-    out[need] = np.exp(hi[need])
+    for r in range(k):
+        if c[r, 0] / lam[r, 0] + c[r, 1] / lam[r, 1] + c[r, 2] / lam[r, 2] <= dof:
+            continue  # consistent as it is: v = 0
+        lo = -30.0
+        hi = np.log(max((c[r, 0] + c[r, 1] + c[r, 2]) / dof, 1e-12))
+        for _ in range(iterations):
+            mid = 0.5 * (lo + hi)
+            v = np.exp(mid)
+            if c[r, 0] / (lam[r, 0] + v) + c[r, 1] / (lam[r, 1] + v) + c[r, 2] / (lam[r, 2] + v) > dof:
+                lo = mid
+            else:
+                hi = mid
+        out[r] = np.exp(hi)
     return out
 
 
