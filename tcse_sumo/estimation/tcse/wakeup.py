@@ -29,13 +29,14 @@ from scipy.optimize import linear_sum_assignment
 from ...contract import OdometryStep, StepInput
 from ...errors import GeometryError
 from ..filter.kernels import gauss_newton
-from ..gaussian import inv3, predict_measurement, vehicle_jacobian, wrap_residual
+from ..gaussian import inv3, predict_measurement, wrap_residual
 from ..particles import weighted_mean_cov
 from .config import RelockConfig, WakeupConfig
 from .geometrization import (
     WakeupResult, cwls_position, horizontal_std, recast_states, reflection_side, viterbi_decode,
 )
 from .shared_errors import shared_error_fit
+from .wakeup_kernels import chi2_matrix, gn_fit, path_chi2
 
 __all__ = ["Snapshot", "RadioFix", "MappedPoints", "Hypothesis", "RadioPositioner", "WakeupInitiator", "RelockCheck"]
 
@@ -177,6 +178,21 @@ def carry_snapshots(stored: dict[str, list[Snapshot]], odo: OdometryStep, slot_s
         for snap in snaps:
             snap.offset_m += move
     return stored
+
+
+def _fit_rows(geo, est: np.ndarray, z: np.ndarray, pts: np.ndarray, cov: np.ndarray,
+              keep: np.ndarray, iterations: int) -> tuple[np.ndarray, np.ndarray]:
+    """Gauss-Newton on eq. (8) of (x, y, b) from ``est`` (3,) over the paths ``keep`` (K,)
+    bool of ``z`` (K, 3) to points ``pts`` (K, 3) [m] (covariances ``cov`` (K, 3, 3)) with a
+    vague prior (variance 1e4 m^2): mean (3,) and covariance (3, 3) (compiled,
+    :func:`~.wakeup_kernels.gn_fit`; the numpy form is :func:`~..filter.kernels.gauss_newton`)."""
+    mean, post = gn_fit(np.asarray(est, dtype=float).reshape(1, 3),
+                        np.ascontiguousarray(z, dtype=float)[None],
+                        np.ascontiguousarray(pts, dtype=float)[None],
+                        np.ascontiguousarray(cov, dtype=float)[None],
+                        np.asarray(keep, dtype=np.bool_)[None], geo.R, geo.antenna_height_m,
+                        1e4, iterations)
+    return mean[0], post[0]
 
 
 def _largest_std(cov: np.ndarray) -> float:
@@ -486,10 +502,7 @@ class RadioPositioner:
         """Gauss-Newton on eq. (8) of (x, y, b) now over paths ``z`` (K, 3) to the points
         ``pts`` (K, 3) (shifted to now), from ``est`` with a vague prior: mean and the
         covariance (the inverse Fisher information of the paths)."""
-        lin = geo.vehicle_lin(pts[None], cov[None])
-        mean, post, _, _ = gauss_newton(est[None], np.eye(3)[None] * 1e4, z[None],
-                                        np.ones((1, len(z)), dtype=bool), lin, iterations)
-        return mean[0], post[0]
+        return _fit_rows(geo, est, z, pts, cov, np.ones(len(z), dtype=bool), iterations)
 
     def _chi2(self, geo, mp: MappedPoints, z, station, offset, est, P):
         """(K, L) chi^2 of every window path against every mapped point from (x, y, b)
@@ -497,21 +510,10 @@ class RadioPositioner:
         (eq. 8 with the point's and the state's uncertainty); :data:`IMPOSSIBLE` for a point
         of another station or one whose reflection cannot reach the antenna
         (:func:`~.geometrization.reflection_side`)."""
-        pts = mp.points[None] + np.concatenate([offset, np.zeros((len(z), 1))], axis=1)[:, None]
-        ant = np.array([est[0], est[1], geo.antenna_height_m])
-        hz, jac = predict_measurement(pts - ant)
-        hz[..., 0] += est[2]
-        hv = vehicle_jacobian(jac)
-        S = (geo.R + jac @ mp.cov[None] @ np.swapaxes(jac, -1, -2)
-             + hv @ P @ np.swapaxes(hv, -1, -2))
-        s_inv, _ = inv3(S)
-        r = wrap_residual(z[:, None, :] - hz)
-        chi2 = np.einsum("kli,klij,klj->kl", r, s_inv, r)  # the Gaussians of eq. (8)
-        stn = geo.stations[mp.station]  # (L, 3) the station of each point
-        shift = pts - mp.points[None]
-        ok = (station[:, None] == mp.station[None]) & reflection_side(
-            pts, stn[None] + shift, ant, SIDE_TOL_M)
-        return np.where(ok, chi2, IMPOSSIBLE)
+        return chi2_matrix(np.asarray(est, dtype=float), np.ascontiguousarray(P, dtype=float),
+                           z, station, np.ascontiguousarray(offset, dtype=float), mp.points,
+                           mp.cov, mp.station, geo.stations, geo.R, geo.antenna_height_m,
+                           SIDE_TOL_M, IMPOSSIBLE)  # compiled (wakeup_kernels)
 
     @staticmethod
     def _assign(chi2: np.ndarray, sid: np.ndarray) -> np.ndarray:
@@ -577,9 +579,9 @@ class RadioPositioner:
         pts, cov = mp.points[hyps] + shift, mp.cov[hyps]
         lin = geo.vehicle_lin(pts, cov)
         n = len(hyps)
-        zz = np.broadcast_to(z, (n,) + z.shape)
-        mean, _, _, _ = gauss_newton(starts, np.eye(3)[None].repeat(n, 0) * 1e4, zz,
-                                     np.ones((n, len(z)), dtype=bool), lin, 5)
+        zz = np.ascontiguousarray(np.broadcast_to(z, (n,) + z.shape))
+        mean, _ = gn_fit(starts, zz, np.ascontiguousarray(pts), np.ascontiguousarray(cov),
+                         np.ones((n, len(z)), dtype=bool), geo.R, geo.antenna_height_m, 1e4, 5)
         h, _, S = lin(mean[:, None])
         r = wrap_residual(zz - h[:, 0])
         s_inv, _ = inv3(S[:, 0])
@@ -621,11 +623,8 @@ class RadioPositioner:
         if not np.all(np.isfinite(est)):
             return None
         use = np.flatnonzero(idx >= 0)
-        lin = geo.vehicle_lin(pts_all[use, idx[use]][None], mp.cov[idx[use]][None])
-        h, _, S = lin(est[None, None])
-        r = wrap_residual(z[use] - h[0, 0])
-        s_inv, _ = inv3(S[0, 0])
-        chi2 = np.einsum("ki,kij,kj->k", r, s_inv, r)
+        chi2, r = path_chi2(est, z[use], pts_all[use, idx[use]], mp.cov[idx[use]], geo.R,
+                            geo.antenna_height_m)
         rms = float(np.sqrt(np.mean((r / np.sqrt(np.diag(geo.R))) ** 2)))
         loglik = -0.5 * float(np.sum(np.minimum(chi2, OUTLIER_CHI2))
                               + OUTLIER_CHI2 * (len(z) - len(use)))
@@ -647,12 +646,9 @@ class RadioPositioner:
                 _, post = self._solve(filt, hyp.est, hyp.fit, used != point, 1)
                 std = max(std, float(horizontal_std(post)))
             return std
-        lin = filt.geometry.vehicle_lin(pts[None], cov[None])
         for point in cvts:
-            keep = (used != point)[None]
-            _, post, _, _ = gauss_newton(hyp.est[None], np.eye(3)[None] * 1e4, z[None], keep,
-                                         lin, iterations=1)
-            std = max(std, float(horizontal_std(post[0])))
+            _, post = _fit_rows(filt.geometry, hyp.est, z, pts, cov, used != point, 1)
+            std = max(std, float(horizontal_std(post)))
         return std
 
     def decide_window(self, filt, snaps: list[Snapshot]) -> np.ndarray | None:

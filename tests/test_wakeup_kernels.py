@@ -1,0 +1,125 @@
+"""The compiled kernels of the radio geometrization (``tcse/wakeup_kernels.py``) against their
+numpy forms: the CWLS (``oracles.cwls_position_numpy``), the Gauss-Newton fit
+(``filter.kernels.gauss_newton``) and the window's chi^2 gating (the numpy ``_chi2``)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from oracles import cwls_position_numpy
+
+from tcse_sumo.contract import BaseStation, NoiseConfig, RunInfo
+from tcse_sumo.errors import GeometryError
+from tcse_sumo.estimation.filter.kernels import RadioGeometry, gauss_newton
+from tcse_sumo.estimation.gaussian import inv3, predict_measurement, vehicle_jacobian, wrap_residual
+from tcse_sumo.estimation.likelihood import NoiseModel
+from tcse_sumo.estimation.tcse.geometrization import cwls_position, reflection_side
+from tcse_sumo.estimation.tcse.wakeup_kernels import chi2_matrix, gn_fit, path_chi2
+
+HEIGHT = 1.5
+NOISE = NoiseModel.from_noise(NoiseConfig())
+
+
+def _measure(points, rx, bias, rng, scale=1.0):
+    d = points - rx
+    rho = np.linalg.norm(d, axis=1)
+    z = np.c_[rho + bias, np.arctan2(d[:, 1], d[:, 0]), np.arccos(d[:, 2] / rho)]
+    return z + scale * rng.standard_normal(z.shape) * [NOISE.sigma_toa_m, NOISE.sigma_azimuth_rad,
+                                                        NOISE.sigma_polar_rad]
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_cwls_kernel_matches_the_numpy_form(seed):
+    rng = np.random.default_rng(seed)
+    p = int(rng.integers(3, 6))
+    vts = np.c_[rng.uniform(-60, 60, (p, 2)), rng.uniform(-10, 12, p)]
+    rx = np.r_[rng.uniform(-30, 30, 2), HEIGHT]
+    z = _measure(vts, rx, rng.normal(0, 2), rng, scale=rng.choice([0.0, 1.0, 20.0]))
+    order = np.argsort(z[:, 0], kind="stable")
+    for height in (HEIGHT, None):
+        try:
+            ref = cwls_position_numpy(z[order], vts[order], NOISE, antenna_height_m=height)
+        except GeometryError:
+            with pytest.raises(GeometryError):
+                cwls_position(z[order], vts[order], NOISE, antenna_height_m=height)
+            continue
+        got = cwls_position(z[order], vts[order], NOISE, antenna_height_m=height)
+        np.testing.assert_allclose(got.position, ref.position, rtol=1e-7, atol=1e-7)
+        assert got.bias_m == pytest.approx(ref.bias_m, rel=1e-7, abs=1e-7)
+        assert got.residual_rms == pytest.approx(ref.residual_rms, rel=1e-6, abs=1e-9)
+        assert got.iterations == ref.iterations
+
+
+def _geometry():
+    return RadioGeometry(RunInfo((0.0, 0.0, 8.0), 0.1, HEIGHT))
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_gn_fit_matches_gauss_newton(seed):
+    rng = np.random.default_rng(seed)
+    geo = _geometry()
+    n_h, k = 3, int(rng.integers(2, 8))
+    pts = np.concatenate([rng.uniform(-60, 60, (n_h, k, 2)), rng.uniform(-10, 12, (n_h, k, 1))],
+                         axis=2)
+    a = rng.normal(0, 0.1, (n_h, k, 3, 3))
+    cov = a @ np.swapaxes(a, -1, -2)
+    rx = np.r_[rng.uniform(-30, 30, 2), HEIGHT]
+    z = np.stack([_measure(pts[h], rx, 1.0, rng) for h in range(n_h)])
+    mask = rng.random((n_h, k)) < 0.8
+    mask[:, :2] = True
+    start = np.c_[rx[:2] + rng.normal(0, 2, (n_h, 2)), rng.normal(1, 2, n_h)]
+    for it in (1, 3, 5):
+        ref_m, ref_p, _, _ = gauss_newton(start, np.eye(3)[None].repeat(n_h, 0) * 1e4, z, mask,
+                                          geo.vehicle_lin(pts, cov), it)
+        got_m, got_p = gn_fit(start, z, pts, cov, mask, geo.R, HEIGHT, 1e4, it)
+        np.testing.assert_allclose(got_m, ref_m, rtol=1e-9, atol=1e-9)
+        np.testing.assert_allclose(got_p, ref_p, rtol=1e-7, atol=1e-12)
+    chi2, res = path_chi2(start[0], z[0], pts[0], cov[0], geo.R, HEIGHT)
+    h, _, S = geo.vehicle_lin(pts[:1], cov[:1])(start[:1, None])
+    r = wrap_residual(z[0] - h[0, 0])
+    np.testing.assert_allclose(res, r, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(chi2, np.einsum("ki,kij,kj->k", r, inv3(S[0, 0])[0], r),
+                               rtol=1e-9)
+
+
+def _chi2_numpy(geo, points, pcov, pstation, z, station, offset, est, P, tol, impossible):
+    """The numpy form of the window's gating (``RadioPositioner._chi2`` before compiling)."""
+    pts = points[None] + np.concatenate([offset, np.zeros((len(z), 1))], axis=1)[:, None]
+    ant = np.array([est[0], est[1], geo.antenna_height_m])
+    hz, jac = predict_measurement(pts - ant)
+    hz[..., 0] += est[2]
+    hv = vehicle_jacobian(jac)
+    S = geo.R + jac @ pcov[None] @ np.swapaxes(jac, -1, -2) + hv @ P @ np.swapaxes(hv, -1, -2)
+    s_inv, _ = inv3(S)
+    r = wrap_residual(z[:, None, :] - hz)
+    chi2 = np.einsum("kli,klij,klj->kl", r, s_inv, r)
+    stn = geo.stations[pstation]
+    ok = (station[:, None] == pstation[None]) & reflection_side(
+        pts, stn[None] + (pts - points[None]), ant, tol)
+    return np.where(ok, chi2, impossible)
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_chi2_matrix_matches_the_numpy_form(seed):
+    rng = np.random.default_rng(seed)
+    geo = RadioGeometry(RunInfo(None, 0.1, HEIGHT, base_stations=(
+        BaseStation("a", (0.0, 0.0, 8.0)), BaseStation("b", (50.0, 20.0, 9.0)))))
+    n_l, k = int(rng.integers(2, 9)), int(rng.integers(1, 12))
+    pstation = rng.integers(0, 2, n_l)
+    points = np.c_[rng.uniform(-60, 60, (n_l, 2)), rng.uniform(-10, 12, n_l)]
+    points[:2] = geo.stations[:2]
+    pstation[:2] = [0, 1]
+    a = rng.normal(0, 0.1, (n_l, 3, 3))
+    pcov = a @ np.swapaxes(a, -1, -2)
+    pcov[:2] = 0.0
+    z = np.c_[rng.uniform(20, 80, k), rng.uniform(-np.pi, np.pi, k), rng.uniform(0.5, 2.5, k)]
+    station = rng.integers(0, 2, k)
+    offset = rng.normal(0, 5, (k, 2))
+    est = np.r_[rng.uniform(-30, 30, 2), rng.normal(0, 2)]
+    b = rng.normal(0, 0.5, (3, 3))
+    P = b @ b.T
+    ref = _chi2_numpy(geo, points, pcov, pstation, z, station, offset, est, P, 1.0, 1e12)
+    got = chi2_matrix(est, P, z, station, offset, points, pcov, pstation, geo.stations, geo.R,
+                      HEIGHT, 1.0, 1e12)
+    np.testing.assert_array_equal(got >= 1e12, ref >= 1e12)
+    np.testing.assert_allclose(got, ref, rtol=1e-9)
