@@ -36,7 +36,7 @@ from .geometrization import (
     WakeupResult, cwls_position, horizontal_std, recast_states, reflection_side, viterbi_decode,
 )
 from .shared_errors import shared_error_fit
-from .wakeup_kernels import chi2_matrix, gn_fit, path_chi2
+from .wakeup_kernels import follow_window, gn_fit, path_chi2
 
 __all__ = ["Snapshot", "RadioFix", "MappedPoints", "Hypothesis", "RadioPositioner", "WakeupInitiator", "RelockCheck"]
 
@@ -491,10 +491,11 @@ class RadioPositioner:
     def _window(self, snaps: list[Snapshot]):
         """The window's paths stacked: z (K, 3), station (K,), offset (K, 2) (odometry from
         each path's time to now), snapshot index (K,)."""
-        z = np.concatenate([s.z for s in snaps])
-        station = np.concatenate([s.station for s in snaps])
-        offset = np.concatenate([np.broadcast_to(s.offset_m, (len(s.z), 2)) for s in snaps])
-        sid = np.concatenate([np.full(len(s.z), i) for i, s in enumerate(snaps)])
+        sizes = [len(s.z) for s in snaps]
+        z = np.ascontiguousarray(np.concatenate([s.z for s in snaps]), dtype=float)
+        station = np.concatenate([s.station for s in snaps]).astype(np.int64)
+        offset = np.repeat(np.array([s.offset_m for s in snaps], dtype=float), sizes, axis=0)
+        sid = np.repeat(np.arange(len(snaps), dtype=np.int64), sizes)
         return z, station, offset, sid
 
     def _fit(self, geo, est: np.ndarray, z: np.ndarray, pts: np.ndarray, cov: np.ndarray,
@@ -503,31 +504,6 @@ class RadioPositioner:
         ``pts`` (K, 3) (shifted to now), from ``est`` with a vague prior: mean and the
         covariance (the inverse Fisher information of the paths)."""
         return _fit_rows(geo, est, z, pts, cov, np.ones(len(z), dtype=bool), iterations)
-
-    def _chi2(self, geo, mp: MappedPoints, z, station, offset, est, P):
-        """(K, L) chi^2 of every window path against every mapped point from (x, y, b)
-        ``est`` now with covariance ``P``: innovation covariance R + J_p C_p J_p^T + H P H^T
-        (eq. 8 with the point's and the state's uncertainty); :data:`IMPOSSIBLE` for a point
-        of another station or one whose reflection cannot reach the antenna
-        (:func:`~.geometrization.reflection_side`)."""
-        return chi2_matrix(np.asarray(est, dtype=float), np.ascontiguousarray(P, dtype=float),
-                           z, station, np.ascontiguousarray(offset, dtype=float), mp.points,
-                           mp.cov, mp.station, geo.stations, geo.R, geo.antenna_height_m,
-                           SIDE_TOL_M, IMPOSSIBLE)  # compiled (wakeup_kernels)
-
-    @staticmethod
-    def _assign(chi2: np.ndarray, sid: np.ndarray) -> np.ndarray:
-        """(K,) the point of each path (-1: none within :data:`GATE_CHI2`), one to one within
-        each snapshot (the nearest point, an optimal assignment where two paths want one)."""
-        idx = np.argmin(chi2, axis=1)
-        for i in np.unique(sid):
-            rows = np.flatnonzero(sid == i)
-            if len(rows) > 1 and len(np.unique(idx[rows])) < len(rows):
-                r, c = linear_sum_assignment(chi2[rows])
-                idx[rows] = -1
-                idx[rows[r]] = c
-        best = chi2[np.arange(len(idx)), np.maximum(idx, 0)]
-        return np.where((idx >= 0) & (best < GATE_CHI2), idx, -1)
 
     def _reference_hypotheses(self, filt, mp: MappedPoints, z: np.ndarray, station: np.ndarray,
                               offset: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -596,41 +572,37 @@ class RadioPositioner:
         return out
 
     def score_window(self, filt, snaps: list[Snapshot], mp: MappedPoints, ref: int,
-                     assignment: np.ndarray, start: np.ndarray) -> Hypothesis | None:
+                     assignment: np.ndarray, start: np.ndarray, window: tuple | None = None
+                     ) -> Hypothesis | None:
         """One hypothesis of the window: the reference snapshot ``ref``'s paths on the points
         ``assignment``, (x, y, b) now fitted to them from ``start``, then :data:`ROUNDS` times
         every other path of the window associated from that solution (its covariance in the
         gate) and the fit repeated over all associated paths; scored like :meth:`score` (the
-        truncated log-likelihood of every path of the window at the solution)."""
+        truncated log-likelihood of every path of the window at the solution). ``window``:
+        :meth:`_window` of ``snaps`` (computed once for all the hypotheses of a decision).
+        Compiled: :func:`~.wakeup_kernels.follow_window` (its numpy form, the test oracle, is
+        in ``tests/test_wakeup_kernels.py``)."""
         geo = filt.geometry
-        z, station, offset, sid = self._window(snaps)
-        pts_all = mp.points[None] + np.concatenate([offset, np.zeros((len(z), 1))],
-                                                   axis=1)[:, None]  # (K, L, 3)
+        z, station, offset, sid = self._window(snaps) if window is None else window
         rows = np.flatnonzero(sid == ref)
         rows, assignment = rows[assignment >= 0], assignment[assignment >= 0]  # the decoded ones
-        idx = np.full(len(z), -1)
-        idx[rows] = assignment
-        est, P = self._fit(geo, start, z[rows], pts_all[rows, assignment], mp.cov[assignment], 5)
-        for _ in range(ROUNDS):
-            chi2 = self._chi2(geo, mp, z, station, offset, est, P)
-            if np.any(chi2[rows, assignment] >= IMPOSSIBLE):
-                return None  # the reference's own reflections cannot reach the solution
-            chi2[rows] = IMPOSSIBLE  # the decoded paths keep their points
-            chi2[rows, assignment] = 0.0
-            idx = self._assign(chi2, sid)
-            use = np.flatnonzero(idx >= 0)
-            est, P = self._fit(geo, est, z[use], pts_all[use, idx[use]], mp.cov[idx[use]], 3)
+        ok, est, P, idx = follow_window(
+            np.asarray(start, dtype=float), z, station, offset, sid, rows,
+            np.ascontiguousarray(assignment, dtype=np.int64), mp.points, mp.cov, mp.station,
+            geo.stations, geo.R, geo.antenna_height_m, SIDE_TOL_M, IMPOSSIBLE, GATE_CHI2, ROUNDS)
+        if not ok:
+            return None  # the reference's own reflections cannot reach the solution
         if not np.all(np.isfinite(est)):
             return None
         use = np.flatnonzero(idx >= 0)
-        chi2, r = path_chi2(est, z[use], pts_all[use, idx[use]], mp.cov[idx[use]], geo.R,
-                            geo.antenna_height_m)
+        pts = mp.points[idx[use]] + np.concatenate([offset[use], np.zeros((len(use), 1))], axis=1)
+        chi2, r = path_chi2(est, z[use], pts, mp.cov[idx[use]], geo.R, geo.antenna_height_m)
         rms = float(np.sqrt(np.mean((r / np.sqrt(np.diag(geo.R))) ** 2)))
         loglik = -0.5 * float(np.sum(np.minimum(chi2, OUTLIER_CHI2))
                               + OUTLIER_CHI2 * (len(z) - len(use)))
         cvt = np.where(mp.station_point(idx[use]), -1, idx[use])  # -1: a station (exact)
         return Hypothesis(loglik, est, tuple(idx.tolist()), rms, float(horizontal_std(P)),
-                          (z[use], pts_all[use, idx[use]], mp.cov[idx[use]], cvt, sid[use]), P)
+                          (z[use], pts, mp.cov[idx[use]], cvt, sid[use]), P)
 
     def _loo_std(self, filt, hyp: Hypothesis) -> float:
         """The largest horizontal std of ``hyp``'s solution and of its solutions without each
@@ -671,8 +643,9 @@ class RadioPositioner:
             snap.hypotheses = (mp.key, [(a, start - shift) for a, start in hyps])
         scored: dict[tuple, Hypothesis] = {}
         self.last_std = np.inf
+        window = self._window(snaps)
         for a, start in snap.hypotheses[1]:
-            hyp = self.score_window(filt, snaps, mp, ref, a, start + shift)
+            hyp = self.score_window(filt, snaps, mp, ref, a, start + shift, window)
             if hyp is not None and (hyp.key not in scored or hyp.loglik > scored[hyp.key].loglik):
                 scored[hyp.key] = hyp
         if scored:

@@ -49,12 +49,10 @@ def _predict(dx, dy, dz, h, jac):
 
 
 @numba.njit(inline="always", cache=True, nogil=True, error_model="numpy")
-def _innovation(x, y, b, h_ant, pt, pcov, R, z, hv, s, r):
+def _innovation(x, y, b, h_ant, pt, pcov, R, z, hv, s, r, h, jac):
     """One path towards point ``pt`` (3,) (covariance ``pcov`` (3, 3)) from (x, y, b): the
     vehicle Jacobian into ``hv`` (3, 3), S = R + J C J^T into ``s`` and the wrapped residual
-    z - h into ``r`` (eq. 8)."""
-    h = np.empty(3)
-    jac = np.empty((3, 3))
+    z - h into ``r`` (eq. 8); ``h`` (3,) and ``jac`` (3, 3) are scratch."""
     _predict(pt[0] - x, pt[1] - y, pt[2] - h_ant, h, jac)
     h[0] += b
     for i in range(3):
@@ -90,6 +88,8 @@ def gn_fit(start, z, pts, cov, mask, R, h_ant, prior_var, iterations):
         prior[i, i] = prior_var + 1e-9
     _inv3(prior, prior_inv)
     hv = np.empty((3, 3))
+    h3 = np.empty(3)
+    jac3 = np.empty((3, 3))
     s = np.empty((3, 3))
     s_inv = np.empty((3, 3))
     r = np.empty(3)
@@ -110,7 +110,7 @@ def gn_fit(start, z, pts, cov, mask, R, h_ant, prior_var, iterations):
             for k in range(n_k):
                 if not mask[q, k]:
                     continue
-                _innovation(x0, x1, x2, h_ant, pts[q, k], cov[q, k], R, z[q, k], hv, s, r)
+                _innovation(x0, x1, x2, h_ant, pts[q, k], cov[q, k], R, z[q, k], hv, s, r, h3, jac3)
                 for i in range(3):  # the residual about the prior mean
                     r[i] += hv[i, 0] * d0 + hv[i, 1] * d1 + hv[i, 2] * d2
                 _inv3(s, s_inv)
@@ -143,11 +143,13 @@ def path_chi2(est, z, pts, cov, R, h_ant):
     chi2 = np.empty(n_k)
     res = np.empty((n_k, 3))
     hv = np.empty((3, 3))
+    h3 = np.empty(3)
+    jac3 = np.empty((3, 3))
     s = np.empty((3, 3))
     s_inv = np.empty((3, 3))
     r = np.empty(3)
     for k in range(n_k):
-        _innovation(est[0], est[1], est[2], h_ant, pts[k], cov[k], R, z[k], hv, s, r)
+        _innovation(est[0], est[1], est[2], h_ant, pts[k], cov[k], R, z[k], hv, s, r, h3, jac3)
         _inv3(s, s_inv)
         acc = 0.0
         for i in range(3):
@@ -170,6 +172,8 @@ def chi2_matrix(est, P, z, station, offset, points, pcov, pstation, stations, R,
     n_k, n_l = z.shape[0], points.shape[0]
     out = np.empty((n_k, n_l))
     hv = np.empty((3, 3))
+    h3 = np.empty(3)
+    jac3 = np.empty((3, 3))
     s = np.empty((3, 3))
     s_inv = np.empty((3, 3))
     r = np.empty(3)
@@ -195,7 +199,7 @@ def chi2_matrix(est, P, z, station, offset, points, pcov, pstation, stations, R,
                 if not side > -side_tol:
                     out[k, l_] = impossible
                     continue
-            _innovation(est[0], est[1], est[2], h_ant, pt, pcov[l_], R, z[k], hv, s, r)
+            _innovation(est[0], est[1], est[2], h_ant, pt, pcov[l_], R, z[k], hv, s, r, h3, jac3)
             for i in range(3):  # + H P H^T
                 for j in range(3):
                     hp[i, j] = hv[i, 0] * P[0, j] + hv[i, 1] * P[1, j] + hv[i, 2] * P[2, j]
@@ -392,3 +396,172 @@ def cwls_kernel(z, vts, sig_toa, sig_az, sig_pol, h_ant, with_height, height_sig
         e2 = (z[i, 2] - pol) / sig_pol
         acc += e0 * e0 + e1 * e1 + e2 * e2
     return theta, _cost(a, q, w, theta), it, math.sqrt(acc / (3 * p)), bias
+
+
+# -- the window's association and refit (RadioPositioner.score_window) -------------------------
+
+@numba.njit(cache=True, nogil=True)
+def _augmenting_path(cost, u, v, path, row4col, spc, i, sr, sc, remaining):
+    """One shortest augmenting path of :func:`lsap` from row ``i`` (Crouse's algorithm as
+    scipy's ``rectangular_lsap.cpp``): the sink column (-1: infeasible) and its cost."""
+    nc = cost.shape[1]
+    min_val = 0.0
+    num_remaining = nc
+    for it in range(nc):
+        remaining[it] = nc - it - 1
+    sr[:] = False
+    sc[:] = False
+    spc[:] = np.inf
+    sink = -1
+    while sink == -1:
+        index = -1
+        lowest = np.inf
+        sr[i] = True
+        for it in range(num_remaining):
+            j = remaining[it]
+            r = min_val + cost[i, j] - u[i] - v[j]
+            if r < spc[j]:
+                path[j] = i
+                spc[j] = r
+            if spc[j] < lowest or (spc[j] == lowest and row4col[j] == -1):
+                lowest = spc[j]
+                index = it
+        min_val = lowest
+        if min_val == np.inf:
+            return -1, min_val
+        j = remaining[index]
+        if row4col[j] == -1:
+            sink = j
+        else:
+            i = row4col[j]
+        sc[j] = True
+        num_remaining -= 1
+        remaining[index] = remaining[num_remaining]
+    return sink, min_val
+
+
+@numba.njit(cache=True, nogil=True)
+def lsap(cost):
+    """(R,) the column of every row of the optimal one-to-one assignment of ``cost`` (R, C)
+    (-1: a row left without one when R > C): ``scipy.optimize.linear_sum_assignment``'s
+    algorithm and tie-breaking (the shortest augmenting path of its ``rectangular_lsap.cpp``),
+    so the same assignment."""
+    nr0, nc0 = cost.shape
+    out = np.full(nr0, -1, dtype=np.int64)
+    if nr0 == 0 or nc0 == 0:
+        return out
+    transpose = nc0 < nr0
+    c = np.ascontiguousarray(cost.T) if transpose else cost
+    nr, nc = c.shape
+    u = np.zeros(nr)
+    v = np.zeros(nc)
+    spc = np.empty(nc)
+    path = np.full(nc, -1, dtype=np.int64)
+    col4row = np.full(nr, -1, dtype=np.int64)
+    row4col = np.full(nc, -1, dtype=np.int64)
+    sr = np.zeros(nr, dtype=np.bool_)
+    sc = np.zeros(nc, dtype=np.bool_)
+    remaining = np.empty(nc, dtype=np.int64)
+    for cur in range(nr):
+        sink, min_val = _augmenting_path(c, u, v, path, row4col, spc, cur, sr, sc, remaining)
+        if sink < 0:
+            return out
+        u[cur] += min_val
+        for i in range(nr):
+            if sr[i] and i != cur:
+                u[i] += min_val - spc[col4row[i]]
+        for j in range(nc):
+            if sc[j]:
+                v[j] -= min_val - spc[j]
+        j = sink
+        while True:
+            i = path[j]
+            row4col[j] = i
+            col4row[i], j = j, col4row[i]
+            if i == cur:
+                break
+    if transpose:
+        for j in range(nr):  # rows of the transposed matrix are the columns
+            out[col4row[j]] = j
+    else:
+        out[:] = col4row
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
+def assign_window(chi2, sid, gate):
+    """(K,) the point of each window path (-1: none within chi^2 ``gate``), one to one within
+    each snapshot ``sid`` (K,) (sorted): the nearest point, an optimal assignment
+    (:func:`lsap`) where two paths of a snapshot want one."""
+    n_k = chi2.shape[0]
+    idx = np.empty(n_k, dtype=np.int64)
+    for k in range(n_k):
+        idx[k] = np.argmin(chi2[k])
+    start = 0
+    while start < n_k:
+        end = start
+        while end < n_k and sid[end] == sid[start]:
+            end += 1
+        clash = False
+        for a in range(start, end):
+            for b in range(a + 1, end):
+                clash = clash or idx[a] == idx[b]
+        if clash:
+            cols = lsap(np.ascontiguousarray(chi2[start:end]))
+            for a in range(start, end):
+                idx[a] = cols[a - start]
+        start = end
+    for k in range(n_k):
+        if idx[k] >= 0 and not chi2[k, idx[k]] < gate:
+            idx[k] = -1
+    return idx
+
+
+@numba.njit(cache=True, nogil=True)
+def _refit(est, z, offset, points, pcov, idx, R, h_ant, iterations):
+    """:func:`gn_fit` of (x, y, b) from ``est`` over the paths with a point (``idx`` >= 0)."""
+    use = np.flatnonzero(idx >= 0)
+    n = use.shape[0]
+    zz = np.empty((1, n, 3))
+    pts = np.empty((1, n, 3))
+    cov = np.empty((1, n, 3, 3))
+    for j in range(n):
+        k, l_ = use[j], idx[use[j]]
+        zz[0, j] = z[k]
+        pts[0, j, 0] = points[l_, 0] + offset[k, 0]
+        pts[0, j, 1] = points[l_, 1] + offset[k, 1]
+        pts[0, j, 2] = points[l_, 2] + 0.0
+        cov[0, j] = pcov[l_]
+    mean, post = gn_fit(est.reshape(1, 3), zz, pts, cov, np.ones((1, n), dtype=np.bool_), R,
+                        h_ant, 1e4, iterations)
+    return mean[0], post[0]
+
+
+@numba.njit(cache=True, nogil=True)
+def follow_window(start, z, station, offset, sid, ref_rows, ref_points, points, pcov, pstation,
+                  stations, R, h_ant, side_tol, impossible, gate, rounds):
+    """One hypothesis followed through the window (``RadioPositioner.score_window``): the
+    reference paths ``ref_rows`` (R,) on points ``ref_points`` (R,), (x, y, b) fitted to them
+    from ``start`` (5 iterations), then ``rounds`` times every other path associated
+    (:func:`chi2_matrix` with the solution's covariance, :func:`assign_window`) and the fit
+    repeated over all associated paths (3 iterations). Returns whether the reference's own
+    reflections can reach the solutions, (x, y, b) (3,), its covariance (3, 3) and the point
+    of every path (K,) (-1: none)."""
+    n_k = z.shape[0]
+    idx = np.full(n_k, -1, dtype=np.int64)
+    for j in range(ref_rows.shape[0]):
+        idx[ref_rows[j]] = ref_points[j]
+    est, P = _refit(start, z, offset, points, pcov, idx, R, h_ant, 5)
+    for _ in range(rounds):
+        chi2 = chi2_matrix(est, P, z, station, offset, points, pcov, pstation, stations, R,
+                           h_ant, side_tol, impossible)
+        for j in range(ref_rows.shape[0]):
+            if chi2[ref_rows[j], ref_points[j]] >= impossible:
+                return False, est, P, idx
+        for j in range(ref_rows.shape[0]):  # the decoded paths keep their points
+            chi2[ref_rows[j]] = impossible
+        for j in range(ref_rows.shape[0]):
+            chi2[ref_rows[j], ref_points[j]] = 0.0
+        idx = assign_window(chi2, sid, gate)
+        est, P = _refit(est, z, offset, points, pcov, idx, R, h_ant, 3)
+    return True, est, P, idx
