@@ -14,7 +14,9 @@ from tcse_sumo.estimation.filter.kernels import RadioGeometry, gauss_newton
 from tcse_sumo.estimation.gaussian import inv3, predict_measurement, vehicle_jacobian, wrap_residual
 from tcse_sumo.estimation.likelihood import NoiseModel
 from tcse_sumo.estimation.tcse.geometrization import cwls_position, reflection_side
-from tcse_sumo.estimation.tcse.wakeup_kernels import chi2_matrix, gn_fit, path_chi2
+from tcse_sumo.estimation.tcse.wakeup_kernels import (
+    chi2_matrix, follow_window, gn_fit, lsap, path_chi2,
+)
 
 HEIGHT = 1.5
 NOISE = NoiseModel.from_noise(NoiseConfig())
@@ -123,3 +125,106 @@ def test_chi2_matrix_matches_the_numpy_form(seed):
                       HEIGHT, 1.0, 1e12)
     np.testing.assert_array_equal(got >= 1e12, ref >= 1e12)
     np.testing.assert_allclose(got, ref, rtol=1e-9)
+
+
+@pytest.mark.parametrize("seed", range(60))
+def test_lsap_matches_scipy(seed):
+    """The same assignment as scipy's, ties and impossible pairs included."""
+    from scipy.optimize import linear_sum_assignment
+
+    rng = np.random.default_rng(seed)
+    r, c = int(rng.integers(1, 7)), int(rng.integers(1, 7))
+    cost = (rng.integers(0, 4, (r, c)).astype(float) if seed % 3 == 0
+            else rng.exponential(5.0, (r, c)))
+    cost[rng.random((r, c)) < 0.3] = 1e12
+    rows, cols = linear_sum_assignment(cost)
+    ref = np.full(r, -1)
+    ref[rows] = cols
+    np.testing.assert_array_equal(lsap(cost), ref)
+
+
+def _assign_numpy(chi2, sid, gate):
+    """The numpy form of :func:`assign_window` (``RadioPositioner._assign`` before compiling)."""
+    from scipy.optimize import linear_sum_assignment
+
+    idx = np.argmin(chi2, axis=1)
+    for i in np.unique(sid):
+        rows = np.flatnonzero(sid == i)
+        if len(rows) > 1 and len(np.unique(idx[rows])) < len(rows):
+            r, c = linear_sum_assignment(chi2[rows])
+            idx[rows] = -1
+            idx[rows[r]] = c
+    best = chi2[np.arange(len(idx)), np.maximum(idx, 0)]
+    return np.where((idx >= 0) & (best < gate), idx, -1)
+
+
+def _follow_numpy(geo, points, pcov, pstation, z, station, offset, sid, rows, assignment, start,
+                  rounds=2, gate=16.3, tol=1.0, impossible=1e12):
+    """The numpy form of :func:`follow_window` (``RadioPositioner.score_window`` before
+    compiling): gauss_newton fits, :func:`_chi2_numpy`, :func:`_assign_numpy`."""
+    pts_all = points[None] + np.concatenate([offset, np.zeros((len(z), 1))], axis=1)[:, None]
+
+    def fit(est, zz, pts, cov, iterations):
+        lin = geo.vehicle_lin(pts[None], cov[None])
+        mean, post, _, _ = gauss_newton(est[None], np.eye(3)[None] * 1e4, zz[None],
+                                        np.ones((1, len(zz)), dtype=bool), lin, iterations)
+        return mean[0], post[0]
+
+    est, P = fit(start, z[rows], pts_all[rows, assignment], pcov[assignment], 5)
+    idx = np.full(len(z), -1)
+    idx[rows] = assignment
+    for _ in range(rounds):
+        chi2 = _chi2_numpy(geo, points, pcov, pstation, z, station, offset, est, P, tol,
+                           impossible)
+        if np.any(chi2[rows, assignment] >= impossible):
+            return False, est, P, idx
+        chi2[rows] = impossible
+        chi2[rows, assignment] = 0.0
+        idx = _assign_numpy(chi2, sid, gate)
+        use = np.flatnonzero(idx >= 0)
+        est, P = fit(est, z[use], pts_all[use, idx[use]], pcov[idx[use]], 3)
+    return True, est, P, idx
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_follow_window_matches_the_numpy_form(seed):
+    """A vehicle driving past a station and its images, paths of several steps (some
+    unmapped, some clutter), a reference snapshot's decoded paths: the same association, and
+    the same solution to rounding."""
+    rng = np.random.default_rng(seed)
+    geo = _geometry()
+    n_l = int(rng.integers(3, 8))
+    points = np.c_[rng.uniform(-60, 60, (n_l, 2)), rng.uniform(-8, 10, n_l)]
+    points[0] = geo.stations[0]
+    pstation = np.zeros(n_l, dtype=np.int64)
+    pcov = np.tile(np.eye(3) * 0.05, (n_l, 1, 1))
+    pcov[0] = 0.0
+    steps = int(rng.integers(2, 12))
+    move = np.array([1.0, 0.2])
+    rx0 = np.r_[rng.uniform(-20, 20, 2), HEIGHT]
+    zs, sids, offs = [], [], []
+    for k in range(steps):
+        seen = rng.choice(n_l, size=int(rng.integers(1, min(n_l, 4) + 1)), replace=False)
+        z = _measure(points[seen], rx0 + np.r_[move * k, 0.0], 0.7, rng)
+        if rng.random() < 0.2:  # a path of no mapped point
+            z = np.r_[z, [[rng.uniform(20, 80), rng.uniform(-3, 3), rng.uniform(0.5, 2.5)]]]
+        zs.append(z)
+        sids.append(np.full(len(z), k))
+        offs.append(np.tile(move * (steps - 1 - k), (len(z), 1)))
+    z, sid, offset = np.concatenate(zs), np.concatenate(sids), np.concatenate(offs)
+    station = np.zeros(len(z), dtype=np.int64)
+    ref = int(rng.integers(0, steps))
+    rows = np.flatnonzero(sid == ref)[:1]
+    assignment = np.array([0])
+    start = np.r_[rx0[:2] + move * (steps - 1) + rng.normal(0, 0.5, 2), 0.7]
+    ref_out = _follow_numpy(geo, points, pcov, pstation, z, station, offset, sid, rows,
+                            assignment, start)
+    got = follow_window(start, z, station, offset, sid, rows, assignment, points, pcov,
+                        pstation, geo.stations, geo.R, HEIGHT, 1.0, 1e12, 16.3, 2)
+    assert got[0] == ref_out[0]
+    if got[0]:
+        np.testing.assert_array_equal(got[3], ref_out[3])
+        # to rounding, amplified by the conditioning (a vague solution moves more)
+        scale = np.sqrt(np.max(np.diag(ref_out[2])))
+        np.testing.assert_allclose(got[1], ref_out[1], rtol=0, atol=1e-8 * (1 + scale**2))
+        np.testing.assert_allclose(got[2], ref_out[2], rtol=1e-6, atol=1e-12)
