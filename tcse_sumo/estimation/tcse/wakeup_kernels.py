@@ -293,6 +293,69 @@ def _cost(a, q, w, t):
 
 
 @numba.njit(cache=True, nogil=True)
+def _cholesky_inv(m):
+    """The inverse L^-1 of the lower Cholesky factor of the symmetric positive-definite ``m``
+    (n, n) (LinAlgError when it is not positive definite, as LAPACK's)."""
+    n = m.shape[0]
+    low = np.zeros((n, n))
+    for j in range(n):
+        d = m[j, j]
+        for k in range(j):
+            d -= low[j, k] * low[j, k]
+        if not d > 0:
+            raise np.linalg.LinAlgError("Matrix is not positive definite.")
+        low[j, j] = math.sqrt(d)
+        for i in range(j + 1, n):
+            v = m[i, j]
+            for k in range(j):
+                v -= low[i, k] * low[j, k]
+            low[i, j] = v / low[j, j]
+    inv = np.zeros((n, n))
+    for c in range(n):  # forward substitution of L X = I, column by column
+        for i in range(c, n):
+            v = 1.0 if i == c else 0.0
+            for k in range(c, i):
+                v -= low[i, k] * inv[k, c]
+            inv[i, c] = v / low[i, i]
+    return inv
+
+
+@numba.njit(cache=True, nogil=True)
+def _lu_solve(mat, rhs):
+    """x = mat^-1 rhs and det(mat) by Gaussian elimination with partial pivoting (LAPACK's
+    getrf pivot choice); x is NaN when a pivot is 0 (det 0)."""
+    n = mat.shape[0]
+    a = mat.copy()
+    x = rhs.copy()
+    det = 1.0
+    for k in range(n):
+        p, big = k, abs(a[k, k])
+        for i in range(k + 1, n):
+            if abs(a[i, k]) > big:
+                p, big = i, abs(a[i, k])
+        if p != k:
+            for j in range(n):
+                a[k, j], a[p, j] = a[p, j], a[k, j]
+            x[k], x[p] = x[p], x[k]
+            det = -det
+        det *= a[k, k]
+        if a[k, k] == 0.0:
+            x[:] = np.nan
+            return x, 0.0
+        for i in range(k + 1, n):
+            f = a[i, k] / a[k, k]
+            for j in range(k + 1, n):
+                a[i, j] -= f * a[k, j]
+            x[i] -= f * x[k]
+    for i in range(n - 1, -1, -1):
+        v = x[i]
+        for j in range(i + 1, n):
+            v -= a[i, j] * x[j]
+        x[i] = v / a[i, i]
+    return x, det
+
+
+@numba.njit(cache=True, nogil=True)
 def _constrained_solve(a, q, w):
     """min (A t - q)^T W (A t - q) s.t. t^T Sigma t = 0, Sigma = diag(1, 1, 1, -1) (eq. 50),
     through the Lagrange multiplier (the real roots of a polynomial of degree <= 6; see
@@ -301,8 +364,7 @@ def _constrained_solve(a, q, w):
     aw = np.ascontiguousarray(a.T) @ w
     m = aw @ a + 1e-12 * np.eye(4)
     rhs = aw @ q
-    low = np.linalg.cholesky(m)
-    linv = np.linalg.inv(low)
+    linv = _cholesky_inv(m)
     linv_t = np.ascontiguousarray(linv.T)
     lam, qmat = np.linalg.eigh(linv @ sigma @ linv_t)
     qmat = np.ascontiguousarray(qmat)
@@ -335,18 +397,17 @@ def _constrained_solve(a, q, w):
         for i in range(4):
             if 0 <= t - i < 4:
                 poly[t] += outer[i, t - i]
-    best = np.linalg.solve(m, rhs)  # the unconstrained solution as a fallback
+    best, det_m = _lu_solve(m, rhs)  # the unconstrained solution as a fallback
+    det_m = abs(det_m)
     best_rank, best_cost = _rank(best), _cost(a, q, w, best)
     if np.any(np.abs(poly) > 0):
         roots = np.roots(poly.astype(np.complex128))
-        det_m = abs(np.linalg.det(m))
         for root in roots:
             if not abs(root.imag) < 1e-6 * max(1.0, abs(root.real)):
                 continue
-            mat = m + root.real * sigma
-            if abs(np.linalg.det(mat)) < 1e-12 * det_m:
+            t, det = _lu_solve(m + root.real * sigma, rhs)
+            if abs(det) < 1e-12 * det_m:
                 continue
-            t = np.linalg.solve(mat, rhs)
             rank, cost = _rank(t), _cost(a, q, w, t)
             if rank < best_rank or (rank == best_rank and cost < best_cost):
                 best, best_rank, best_cost = t, rank, cost
