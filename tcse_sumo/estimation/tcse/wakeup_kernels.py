@@ -18,6 +18,8 @@ import math
 
 import numba
 import numpy as np
+from numba import types
+from numba.np.linalg import _LAPACK, get_blas_kind
 
 from ..gaussian import inv3_into as _inv3
 
@@ -286,6 +288,42 @@ def _weights(z, theta, sig_toa, sig_az, sig_pol, with_height, height_sigma):
     return np.ascontiguousarray(np.linalg.inv(cov))
 
 
+#: LAPACK's dgeev as numba's own ``np.linalg.eigvals`` calls it (an external function, so the
+#: kernels calling it stay cacheable; a ctypes pointer would not be)
+_RGEEV = _LAPACK().numba_ez_rgeev(types.float64)
+_KIND = ord(get_blas_kind(types.float64))
+_NO_VECTORS = ord("N")
+
+
+@numba.njit(cache=True, nogil=True)
+def _roots(p):
+    """The roots of the real polynomial ``p`` (highest power first) as ``np.roots`` computes
+    them (leading and trailing zeros stripped, the eigenvalues of the companion matrix by
+    LAPACK's dgeev), as real (R,) and imaginary (R,) parts: numba's ``np.roots`` of a real
+    polynomial takes the complex path (zgeev, ~3 times the cost)."""
+    nz = np.flatnonzero(p)
+    if nz.size == 0:
+        return np.zeros(0), np.zeros(0)
+    trailing = p.size - nz[-1] - 1
+    p = p[nz[0]:nz[-1] + 1]
+    n = p.size - 1
+    wr = np.zeros(n + trailing)
+    wi = np.zeros(n + trailing)
+    if n >= 1:
+        a = np.zeros((n, n))  # in C order the transpose of the (Fortran) companion matrix
+        for j in range(n):
+            a[j, 0] = -p[j + 1] / p[0]
+        for i in range(1, n):
+            a[i - 1, i] = 1.0
+        vl = np.empty(1)
+        vr = np.empty(1)
+        info = _RGEEV(_KIND, _NO_VECTORS, _NO_VECTORS, n, a.ctypes, n, wr.ctypes, wi.ctypes,
+                      vl.ctypes, 1, vr.ctypes, 1)
+        if info != 0:
+            raise np.linalg.LinAlgError("Eigenvalues did not converge")
+    return wr, wi
+
+
 @numba.njit(cache=True, nogil=True)
 def _cost(a, q, w, t):
     r = a @ t - q
@@ -401,11 +439,11 @@ def _constrained_solve(a, q, w):
     det_m = abs(det_m)
     best_rank, best_cost = _rank(best), _cost(a, q, w, best)
     if np.any(np.abs(poly) > 0):
-        roots = np.roots(poly.astype(np.complex128))
-        for root in roots:
-            if not abs(root.imag) < 1e-6 * max(1.0, abs(root.real)):
+        re, im = _roots(poly)
+        for e in range(re.shape[0]):
+            if not abs(im[e]) < 1e-6 * max(1.0, abs(re[e])):
                 continue
-            t, det = _lu_solve(m + root.real * sigma, rhs)
+            t, det = _lu_solve(m + re[e] * sigma, rhs)
             if abs(det) < 1e-12 * det_m:
                 continue
             rank, cost = _rank(t), _cost(a, q, w, t)
