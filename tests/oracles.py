@@ -1,7 +1,7 @@
 """Brute-force oracles the tests compare the estimators' fast algorithms against.
 
-Exhaustive enumerations, only usable on tiny instances; they live with the tests, not in the
-package. Import them as ``from oracles import ...`` (the tests directory is on ``sys.path``).
+Exhaustive enumerations, only usable on tiny instances, and the numpy forms of compiled kernels
+(the CWLS); they live with the tests, not in the package. Import them as ``from oracles import ...`` (the tests directory is on ``sys.path``).
 """
 
 from __future__ import annotations
@@ -202,10 +202,12 @@ def _constrained_solve(a: np.ndarray, q: np.ndarray, w: np.ndarray) -> np.ndarra
 
 
 def cwls_position_numpy(
-    z: np.ndarray, vts: np.ndarray, noise: NoiseModel, antenna_height_m: float | None = None,
+    z: np.ndarray, vts: np.ndarray, noise, antenna_height_m: float | None = None,
     max_iter: int = 10, tol_m: float = 1e-4, height_sigma_m: float = 0.01,
 ) -> WakeupResult:
-    """Wake-up positioning and synchronisation by separate constrained WLS (eqs. 44-51).
+    """Wake-up positioning and synchronisation by separate constrained WLS (eqs. 44-51): the
+    numpy form of :func:`tcse_sumo.estimation.tcse.geometrization.cwls_position` (which runs
+    compiled, ``wakeup_kernels.cwls_kernel``), kept as its test oracle.
 
     Parameters
     ----------

@@ -118,10 +118,12 @@ def gn_fit(start, z, pts, cov, mask, R, h_ant, prior_var, iterations):
                 _inv3(s, s_inv)
                 for i in range(3):  # H^T S^-1
                     for j in range(3):
-                        hts[i, j] = hv[0, i] * s_inv[0, j] + hv[1, i] * s_inv[1, j] + hv[2, i] * s_inv[2, j]
+                        hts[i, j] = (hv[0, i] * s_inv[0, j] + hv[1, i] * s_inv[1, j]
+                                     + hv[2, i] * s_inv[2, j])
                 for i in range(3):  # information and gradient add
                     for j in range(3):
-                        info[i, j] += hts[i, 0] * hv[0, j] + hts[i, 1] * hv[1, j] + hts[i, 2] * hv[2, j]
+                        info[i, j] += (hts[i, 0] * hv[0, j] + hts[i, 1] * hv[1, j]
+                                       + hts[i, 2] * hv[2, j])
                     grad[i] += hts[i, 0] * r[0] + hts[i, 1] * r[1] + hts[i, 2] * r[2]
             _inv3(info, post)
             for i in range(3):
