@@ -101,14 +101,12 @@ def test_the_shadow_learns_the_vt_from_its_paths(monkeypatch):
 
 
 def test_consistency_needs_the_shadow():
-    with pytest.raises(ConfigError, match="consistency.*misfit"):
-        from_mapping(TcseConfig, {"feedback": {"cvt_reference": "particles"}},
+    with pytest.raises(ConfigError, match="consistency"):
+        from_mapping(TcseConfig, {"feedback": {"image_point_variance": "consistency"}},
                      "[estimator.tcse]")
-    cfg = from_mapping(TcseConfig, {"feedback": {"cvt_reference": "particles",
-                                                 "image_point_variance": "misfit"}},
-                       "[estimator.tcse]")
-    assert cfg.feedback.cvt_reference == "particles"
-    assert TcseConfig().feedback.cvt_reference == "shadow"  # the default
+    cfg = from_mapping(TcseConfig, {"feedback": {"image_point_variance": "consistency",
+                                                 "cvt_reference": "shadow"}}, "[estimator.tcse]")
+    assert cfg.feedback.cvt_reference == "shadow"
 
 
 def test_shadow_fusion_in_a_run_is_deterministic_and_acts(paper_run):

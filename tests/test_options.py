@@ -99,7 +99,7 @@ NON_DEFAULT = {
     "feedback.image_point_std_m": 1.0,
     "feedback.image_point_misfit_rate": 1.0,
     "feedback.image_point_variance": "innovation",
-    "feedback.cvt_reference": "particles",
+    "feedback.cvt_reference": "shadow",
     "wakeup.min_paths": 5,
     "wakeup.min_points": 15,
     "wakeup.min_observations": 400,
@@ -136,8 +136,6 @@ NEEDS = {
     "resampling.vehicle_jitter_m": {"resampling.ess_threshold": 0.99},
     "resampling.cvt_jitter_m": {"resampling.ess_threshold": 0.99},
     "mapping.f0": {"feedback.reflective_probability": True},
-    # the consistency variance (the default) is measured against the shadow
-    "feedback.cvt_reference": {"feedback.image_point_variance": "misfit"},
     "feedback.edge_softness_m": {"feedback.reflective_probability": True},
     "feedback.reflective_floor": {"feedback.reflective_probability": True},
     # the first decoding has no covariance for the posterior particles (the default)

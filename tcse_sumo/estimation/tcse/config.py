@@ -82,8 +82,8 @@ class FeedbackConfig:
     image_point_fusion: Literal["adaptive", "replace"] = "adaptive"
     image_point_std_m: float = 0.1
     image_point_misfit_rate: float = 0.01
-    image_point_variance: Literal["misfit", "innovation", "consistency"] = "consistency"
-    cvt_reference: Literal["particles", "shadow"] = "shadow"
+    image_point_variance: Literal["misfit", "innovation", "consistency"] = "misfit"
+    cvt_reference: Literal["particles", "shadow"] = "particles"
 
     def __post_init__(self) -> None:
         check_nonnegative(self, "edge_softness_m")
@@ -92,10 +92,8 @@ class FeedbackConfig:
         check_choice(self, "image_point_variance", ("misfit", "innovation", "consistency"))
         check_choice(self, "cvt_reference", ("particles", "shadow"))
         if self.image_point_variance == "consistency" and self.cvt_reference != "shadow":
-            raise ConfigError('image_point_variance = "consistency" (the default) needs '
-                              'cvt_reference = "shadow" (the variance is measured against the '
-                              'shadow): with cvt_reference = "particles" set '
-                              'image_point_variance = "misfit" or "innovation"')
+            raise ConfigError('image_point_variance = "consistency" needs cvt_reference = '
+                              '"shadow" (the variance is measured against the shadow)')
         check_choice(self, "sampling_method", ("paper", "importance"))
         check_positive(self, "image_point_std_m")
         if not 0.0 < self.image_point_misfit_rate <= 1.0:
