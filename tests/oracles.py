@@ -13,7 +13,7 @@ import numpy as np
 __all__ = ["brute_force_association", "viterbi_brute_force", "cwls_position_numpy"]
 
 from tcse_sumo.errors import GeometryError
-from tcse_sumo.estimation.tcse.geometrization import WakeupResult
+from tcse_sumo.estimation.tcse.geometrization import WakeupResult, cwls_input
 
 
 def brute_force_association(beta: np.ndarray, beta0: np.ndarray) -> np.ndarray:
@@ -227,12 +227,7 @@ def cwls_position_numpy(
     GeometryError
         fewer than 3 paths, non-finite input, or a singular system
     """
-    z = np.asarray(z, dtype=float)
-    vts = np.asarray(vts, dtype=float)
-    if z.shape[0] < 3 or vts.shape != (z.shape[0], 3):
-        raise GeometryError(f"wake-up needs >= 3 paths with a VT each, got {z.shape[0]}")
-    if not (np.all(np.isfinite(z)) and np.all(np.isfinite(vts))):
-        raise GeometryError("wake-up got non-finite measurements or VTs")
+    z, vts = cwls_input(z, vts)
     a, q = _equations(z, vts, antenna_height_m)
     hs = height_sigma_m if antenna_height_m is not None else None
     w = np.eye(len(q))  # step 0: W = I

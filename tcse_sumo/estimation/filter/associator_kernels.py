@@ -110,11 +110,11 @@ def _inv3(a: np.ndarray, out: np.ndarray) -> float:
     return det
 
 
-@numba.njit(cache=True, nogil=True)
-def _measure(d0: float, d1: float, d2: float, h: np.ndarray, jac: np.ndarray,
-             hv: np.ndarray) -> None:
-    """``gaussian.predict_measurement`` of one offset d = VT - antenna into ``h`` (3,) and
-    ``jac`` (3, 3), and ``vehicle_jacobian`` (dh / d(x, y, b)) into ``hv`` (3, 3)."""
+@numba.njit(inline="always", cache=True, nogil=True)
+def predict_offset(d0: float, d1: float, d2: float, h: np.ndarray, jac: np.ndarray) -> None:
+    """(range, azimuth, polar) of one offset d = VT - antenna into ``h`` (3,) and dh / dd into
+    ``jac`` (3, 3) (:func:`~..gaussian.predict_measurement` for one offset; shared by the
+    compiled association and wake-up)."""
     rho_h2 = max(d0 * d0 + d1 * d1, 1e-12)
     rho_h = math.sqrt(rho_h2)
     rho2 = rho_h2 + d2 * d2
@@ -125,6 +125,14 @@ def _measure(d0: float, d1: float, d2: float, h: np.ndarray, jac: np.ndarray,
     jac[2, 0] = d2 * d0 / (rho_h * rho2)
     jac[2, 1] = d2 * d1 / (rho_h * rho2)
     jac[2, 2] = -rho_h / rho2
+
+
+@numba.njit(cache=True, nogil=True)
+def _measure(d0: float, d1: float, d2: float, h: np.ndarray, jac: np.ndarray,
+             hv: np.ndarray) -> None:
+    """:func:`predict_offset` of one offset d = VT - antenna into ``h`` (3,) and ``jac``
+    (3, 3), and ``vehicle_jacobian`` (dh / d(x, y, b)) into ``hv`` (3, 3)."""
+    predict_offset(d0, d1, d2, h, jac)
     for i in range(3):
         hv[i, 0], hv[i, 1], hv[i, 2] = -jac[i, 0], -jac[i, 1], 0.0
     hv[0, 2] = 1.0

@@ -309,6 +309,18 @@ def _viterbi(toa: np.ndarray, u: np.ndarray, points: np.ndarray, ok: np.ndarray,
     return best_g, path, best
 
 
+def cwls_input(z: np.ndarray, vts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The CWLS's paths (P, 3) and VTs (P, 3) as contiguous float arrays, or GeometryError
+    naming what is wrong (fewer than 3 paths, a VT per path missing, non-finite values)."""
+    z = np.ascontiguousarray(z, dtype=float)
+    vts = np.ascontiguousarray(vts, dtype=float)
+    if z.ndim != 2 or z.shape[0] < 3 or vts.shape != (z.shape[0], 3):
+        raise GeometryError(f"wake-up needs >= 3 paths with a VT each, got {len(z)}")
+    if not (np.all(np.isfinite(z)) and np.all(np.isfinite(vts))):
+        raise GeometryError("wake-up got non-finite measurements or VTs")
+    return z, vts
+
+
 def cwls_position(
     z: np.ndarray, vts: np.ndarray, noise: NoiseModel, antenna_height_m: float | None = None,
     max_iter: int = 10, tol_m: float = 1e-4, height_sigma_m: float = 0.01,
@@ -339,12 +351,7 @@ def cwls_position(
     GeometryError
         fewer than 3 paths, non-finite input, or a singular system
     """
-    z = np.ascontiguousarray(z, dtype=float)
-    vts = np.ascontiguousarray(vts, dtype=float)
-    if z.shape[0] < 3 or vts.shape != (z.shape[0], 3):
-        raise GeometryError(f"wake-up needs >= 3 paths with a VT each, got {z.shape[0]}")
-    if not (np.all(np.isfinite(z)) and np.all(np.isfinite(vts))):
-        raise GeometryError("wake-up got non-finite measurements or VTs")
+    z, vts = cwls_input(z, vts)
     try:
         theta, cost, it, rms, bias = cwls_kernel(
             z, vts, noise.sigma_toa_m, noise.sigma_azimuth_rad, noise.sigma_polar_rad,

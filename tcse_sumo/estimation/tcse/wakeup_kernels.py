@@ -21,6 +21,7 @@ import numpy as np
 from numba import types
 from numba.np.linalg import _LAPACK, get_blas_kind
 
+from ..filter.associator_kernels import predict_offset as _predict
 from ..gaussian import inv3_into as _inv3
 
 __all__ = ["gn_fit", "chi2_matrix", "path_chi2", "cwls_kernel"]
@@ -32,22 +33,6 @@ _INV_TWO_PI = 1.0 / _TWO_PI  # as gaussian.wrap_small
 @numba.njit(inline="always", cache=True, nogil=True, error_model="numpy")
 def _wrap(a):
     return a - _TWO_PI * np.round(a * _INV_TWO_PI)
-
-
-@numba.njit(inline="always", cache=True, nogil=True, error_model="numpy")
-def _predict(dx, dy, dz, h, jac):
-    """(range, azimuth, polar) of the offset d = VT - antenna into ``h`` (3,) and dh/dd into
-    ``jac`` (3, 3) (:func:`~..gaussian.predict_measurement` for one offset)."""
-    rho_h2 = max(dx * dx + dy * dy, 1e-12)
-    rho_h = math.sqrt(rho_h2)
-    rho2 = rho_h2 + dz * dz
-    rho = math.sqrt(rho2)
-    h[0], h[1], h[2] = rho, math.atan2(dy, dx), math.atan2(rho_h, dz)
-    jac[0, 0], jac[0, 1], jac[0, 2] = dx / rho, dy / rho, dz / rho
-    jac[1, 0], jac[1, 1], jac[1, 2] = -dy / rho_h2, dx / rho_h2, 0.0
-    jac[2, 0] = dz * dx / (rho_h * rho2)
-    jac[2, 1] = dz * dy / (rho_h * rho2)
-    jac[2, 2] = -rho_h / rho2
 
 
 @numba.njit(inline="always", cache=True, nogil=True, error_model="numpy")
