@@ -208,24 +208,7 @@ def cwls_position_numpy(
     """Wake-up positioning and synchronisation by separate constrained WLS (eqs. 44-51): the
     numpy form of :func:`tcse_sumo.estimation.tcse.geometrization.cwls_position` (which runs
     compiled, ``wakeup_kernels.cwls_kernel``), kept as its test oracle.
-
-    Parameters
-    ----------
-    z : (P, 3) float, [toa_m, azimuth_world_rad, polar_rad], P >= 3 (the first row is the
-        reference path of eq. 44; pass the shortest ToA first for the best conditioning)
-    vts : (P, 3) float [m], the decoded virtual transmitter of each path
-    noise : NoiseModel
-    antenna_height_m : the known antenna height (adds the row chi_z = h - z_1), or None
-    max_iter, tol_m : iterations of step 3 (W rebuilt by eq. 49) and convergence on chi
-
-    Returns
-    -------
-    WakeupResult
-
-    Raises
-    ------
-    GeometryError
-        fewer than 3 paths, non-finite input, or a singular system
+    Arguments, result and errors as that function's.
     """
     z, vts = cwls_input(z, vts)
     a, q = _equations(z, vts, antenna_height_m)
