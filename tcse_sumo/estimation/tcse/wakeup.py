@@ -28,7 +28,6 @@ from scipy.optimize import linear_sum_assignment
 
 from ...contract import OdometryStep, StepInput
 from ...errors import GeometryError
-from ..filter.kernels import gauss_newton
 from ..gaussian import inv3, predict_measurement, wrap_residual
 from ..particles import weighted_mean_cov
 from .config import RelockConfig, WakeupConfig
@@ -452,23 +451,22 @@ class RadioPositioner:
         cov = np.concatenate([s.point_cov for s in chain])[None]
         lin = filt.geometry.vehicle_lin(pts, cov)
         mask = np.concatenate(usable)[None]  # paths left without a point of their station
-        mean, post, _, _ = gauss_newton(chain[0].guess_now()[None], np.eye(3)[None] * 100.0**2,
-                                        z, mask, lin, iterations=5)
-        est = mean[0] if self.config.refine else chain[0].guess_now()
+        mean, post = _fit_rows(filt.geometry, chain[0].guess_now(), z[0], pts[0], cov[0],
+                               mask[0], 5)
+        est = mean if self.config.refine else chain[0].guess_now()
         h, _, S = lin(est[None, None])
         r = wrap_residual(z - h[:, 0])[0]  # (K, 3)
         chi2 = np.einsum("ki,kij,kj->k", r, np.linalg.inv(S[0, 0]), r)
         chi2 = np.where(mask[0], chi2, OUTLIER_CHI2)
-        std = _largest_std(post[0])
+        std = _largest_std(post)
         # the solution must not hinge on one mapped point: the std without each one's paths
         used = np.concatenate([np.asarray(k) for k in key])
         if np.isfinite(self.config.max_std_m):
             for point in np.unique(used):
-                keep = ((used != point) & mask[0])[None]
+                keep = (used != point) & mask[0]
                 if keep.any():
-                    _, post_l, _, _ = gauss_newton(est[None], np.eye(3)[None] * 100.0**2, z,
-                                                   keep, lin, iterations=1)
-                    std = max(std, _largest_std(post_l[0]))
+                    _, post_l = _fit_rows(filt.geometry, est, z[0], pts[0], cov[0], keep, 1)
+                    std = max(std, _largest_std(post_l))
         return Hypothesis(-0.5 * float(np.sum(np.minimum(chi2, OUTLIER_CHI2))), est,
                           tuple(key), float(sol.residual_rms), std)
 
@@ -760,13 +758,10 @@ class RadioPositioner:
     def refine(self, filt, start: np.ndarray, snapshots: list[Snapshot]) -> np.ndarray:
         """Maximum-likelihood (x, y, b) now from one or more snapshots: iterated Gauss-Newton
         on eq. (8) from ``start`` (3,) with a vague prior."""
-        z = np.concatenate([s.z for s in snapshots])[None]
-        pts = np.concatenate([s.shifted_points() for s in snapshots])[None]
-        cov = np.concatenate([s.point_cov for s in snapshots])[None]
-        lin = filt.geometry.vehicle_lin(pts, cov)
-        mean, _, _, _ = gauss_newton(start[None], np.eye(3)[None] * 100.0**2, z,
-                                     np.ones(z.shape[:2], dtype=bool), lin, iterations=5)
-        return mean[0]
+        z = np.concatenate([s.z for s in snapshots])
+        pts = np.concatenate([s.shifted_points() for s in snapshots])
+        cov = np.concatenate([s.point_cov for s in snapshots])
+        return _fit_rows(filt.geometry, start, z, pts, cov, np.ones(len(z), dtype=bool), 5)[0]
 
     def residual_rms(self, filt, est: np.ndarray, snapshots: list[Snapshot]) -> float:
         """RMS of the snapshots' measurement residuals at (x, y, b) ``est``, in units of the
