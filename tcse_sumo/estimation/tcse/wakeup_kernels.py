@@ -35,6 +35,14 @@ def _wrap(a):
     return a - _TWO_PI * np.round(a * _INV_TWO_PI)
 
 
+@numba.njit(inline="always", cache=True, nogil=True)
+def _path_scratch():
+    """Scratch of one path's :func:`_innovation` and its inverse: hv (3, 3), h (3,), jac
+    (3, 3), S (3, 3), S^-1 (3, 3), r (3,)."""
+    return (np.empty((3, 3)), np.empty(3), np.empty((3, 3)), np.empty((3, 3)),
+            np.empty((3, 3)), np.empty(3))
+
+
 @numba.njit(inline="always", cache=True, nogil=True, error_model="numpy")
 def _innovation(x, y, b, h_ant, pt, pcov, R, z, hv, s, r, h, jac):
     """One path towards point ``pt`` (3,) (covariance ``pcov`` (3, 3)) from (x, y, b): the
@@ -74,12 +82,7 @@ def gn_fit(start, z, pts, cov, mask, R, h_ant, prior_var, iterations):
     for i in range(3):
         prior[i, i] = prior_var + 1e-9
     _inv3(prior, prior_inv)
-    hv = np.empty((3, 3))
-    h3 = np.empty(3)
-    jac3 = np.empty((3, 3))
-    s = np.empty((3, 3))
-    s_inv = np.empty((3, 3))
-    r = np.empty(3)
+    hv, h3, jac3, s, s_inv, r = _path_scratch()
     info = np.empty((3, 3))
     post = np.empty((3, 3))
     grad = np.empty(3)
@@ -131,12 +134,7 @@ def path_chi2(est, z, pts, cov, R, h_ant):
     n_k = z.shape[0]
     chi2 = np.empty(n_k)
     res = np.empty((n_k, 3))
-    hv = np.empty((3, 3))
-    h3 = np.empty(3)
-    jac3 = np.empty((3, 3))
-    s = np.empty((3, 3))
-    s_inv = np.empty((3, 3))
-    r = np.empty(3)
+    hv, h3, jac3, s, s_inv, r = _path_scratch()
     for k in range(n_k):
         _innovation(est[0], est[1], est[2], h_ant, pts[k], cov[k], R, z[k], hv, s, r, h3, jac3)
         _inv3(s, s_inv)
@@ -160,12 +158,7 @@ def chi2_matrix(est, P, z, station, offset, points, pcov, pstation, stations, R,
     the antenna (:func:`~.geometrization.reflection_side` with slack ``side_tol``)."""
     n_k, n_l = z.shape[0], points.shape[0]
     out = np.empty((n_k, n_l))
-    hv = np.empty((3, 3))
-    h3 = np.empty(3)
-    jac3 = np.empty((3, 3))
-    s = np.empty((3, 3))
-    s_inv = np.empty((3, 3))
-    r = np.empty(3)
+    hv, h3, jac3, s, s_inv, r = _path_scratch()
     pt = np.empty(3)
     hp = np.empty((3, 3))
     for l_ in range(n_l):
