@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import os
 import signal
 import socket
@@ -433,6 +434,8 @@ def test_a_raising_task_is_recorded_as_failed(tmp_path, monkeypatch):
     assert (res.executed, res.failed) == (4, 4)
     failure = json.loads((tmp_path / "b" / "failed" / f"{sweep.runs[0].run_id}.json").read_text())
     assert "OSError: cannot start the run process" in failure["error"]
+    # written by the batch, not by a run process: no CPU time of a run to report
+    assert failure["cpu_s"] is None or math.isnan(failure["cpu_s"])
 
 
 def test_dask_tasks_are_unique_per_batch_and_isolated(tmp_path, monkeypatch):

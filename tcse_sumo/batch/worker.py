@@ -47,6 +47,7 @@ THREAD_ENV = {var: "1" for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "M
 INTERRUPTED = "interrupted"
 _INTERRUPTED = (-signal.SIGINT, -signal.SIGTERM)
 
+
 def _code_path() -> str:
     """The run process's PYTHONPATH: this tcse_sumo's tree first, so that it runs the code the
     batch runs (whatever the current directory or the installed package)."""
@@ -72,19 +73,22 @@ def _identity(spec: RunSpec, status: str) -> dict[str, Any]:
     }
 
 
-def _provenance(started: str, wall_s: float) -> dict[str, Any]:
-    """Where and when a record was made (``wall_s`` in s; ``cpu_s``: the CPU seconds of this
-    process so far, its start and imports included: what the run cost on a shared machine,
-    where ``wall_s`` also counts the waits for a core)."""
-    return {"started_utc": started, "wall_s": wall_s, "cpu_s": time.process_time(),
+def _provenance(started: str, wall_s: float, cpu_s: float) -> dict[str, Any]:
+    """Where and when a record was made (``wall_s`` in s; ``cpu_s``: the CPU seconds of the run
+    process so far, its start and imports included, what the run cost on a shared machine,
+    where ``wall_s`` also counts the waits for a core; NaN in a record the batch writes for a
+    run process that failed or timed out)."""
+    return {"started_utc": started, "wall_s": wall_s, "cpu_s": cpu_s,
             "host": socket.gethostname(), "pid": os.getpid(), "tcse_sumo_version": __version__}
 
 
 def failure_record(spec: RunSpec, error: str, tb: str = "", log_tail: str = "",
-                   started: str | None = None, wall_s: float = float("nan")) -> dict[str, Any]:
-    """The ``failed/<run_id>.json`` document of a run (``wall_s``: time until it failed [s])."""
+                   started: str | None = None, wall_s: float = float("nan"),
+                   cpu_s: float = float("nan")) -> dict[str, Any]:
+    """The ``failed/<run_id>.json`` document of a run (``wall_s``: time until it failed [s];
+    ``cpu_s``: the run process's CPU seconds, NaN when the batch writes it for the process)."""
     return {**_identity(spec, "failed"), "error": error, "traceback": tb, "log_tail": log_tail,
-            **_provenance(started or _now(), wall_s)}
+            **_provenance(started or _now(), wall_s, cpu_s)}
 
 
 def execute_run(spec: RunSpec, batch_dir: str | Path) -> dict[str, Any]:
@@ -129,7 +133,7 @@ def execute_run(spec: RunSpec, batch_dir: str | Path) -> dict[str, Any]:
             **_identity(spec, "complete"), "overrides": dict(spec.overrides),
             "simulation": simulation,
             "metrics": summary_row(result.metrics.to_dict(), simulation),
-            **_provenance(started, time.perf_counter() - t0),
+            **_provenance(started, time.perf_counter() - t0, time.process_time()),
         }
         log.info("run %s complete in %.1f s", spec.run_id, record["wall_s"])
         handler.flush()
@@ -147,7 +151,7 @@ def execute_run(spec: RunSpec, batch_dir: str | Path) -> dict[str, Any]:
         except OSError:
             tail = ""
         record = failure_record(spec, f"{type(exc).__name__}: {exc}", tb, tail, started,
-                                time.perf_counter() - t0)
+                                time.perf_counter() - t0, time.process_time())
         return store.record_failure(spec.run_id, record)
     finally:
         root.removeHandler(handler)
