@@ -30,8 +30,10 @@ def _measure(points, rx, bias, rng, scale=1.0):
                                                         NOISE.sigma_polar_rad]
 
 
-@pytest.mark.parametrize("seed", range(40))
-def test_cwls_kernel_matches_the_numpy_form(seed):
+def _compare_cwls(seed: int) -> int:
+    """Compare the compiled CWLS with its numpy form on one random case (with and without the
+    known height); returns how many solutions were compared (both raising counts 0)."""
+    compared = 0
     rng = np.random.default_rng(seed)
     p = int(rng.integers(3, 6))
     vts = np.c_[rng.uniform(-60, 60, (p, 2)), rng.uniform(-10, 12, p)]
@@ -50,6 +52,18 @@ def test_cwls_kernel_matches_the_numpy_form(seed):
         assert got.bias_m == pytest.approx(ref.bias_m, rel=1e-7, abs=1e-7)
         assert got.residual_rms == pytest.approx(ref.residual_rms, rel=1e-6, abs=1e-9)
         assert got.iterations == ref.iterations
+        compared += 1
+    return compared
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_cwls_kernel_matches_the_numpy_form(seed):
+    _compare_cwls(seed)
+
+
+def test_cwls_comparisons_are_not_vacuous():
+    # most of the random cases are solvable: the comparison above is not of errors alone
+    assert sum(_compare_cwls(seed) for seed in range(40)) >= 40
 
 
 def _geometry():
@@ -186,11 +200,11 @@ def _follow_numpy(geo, points, pcov, pstation, z, station, offset, sid, rows, as
     return True, est, P, idx
 
 
-@pytest.mark.parametrize("seed", range(20))
-def test_follow_window_matches_the_numpy_form(seed):
+def _compare_follow(seed: int) -> bool:
     """A vehicle driving past a station and its images, paths of several steps (some
     unmapped, some clutter), a reference snapshot's decoded paths: the same association, and
-    the same solution to rounding."""
+    the same solution to rounding. Returns whether the hypothesis was followed (the solutions
+    compared)."""
     rng = np.random.default_rng(seed)
     geo = _geometry()
     n_l = int(rng.integers(3, 8))
@@ -228,3 +242,14 @@ def test_follow_window_matches_the_numpy_form(seed):
         scale = np.sqrt(np.max(np.diag(ref_out[2])))
         np.testing.assert_allclose(got[1], ref_out[1], rtol=0, atol=1e-8 * (1 + scale**2))
         np.testing.assert_allclose(got[2], ref_out[2], rtol=1e-6, atol=1e-12)
+    return bool(got[0])
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_follow_window_matches_the_numpy_form(seed):
+    _compare_follow(seed)
+
+
+def test_follow_window_comparisons_are_not_vacuous():
+    # most random windows keep their hypothesis: the solutions above are compared
+    assert sum(_compare_follow(seed) for seed in range(20)) >= 10

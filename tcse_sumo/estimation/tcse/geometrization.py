@@ -315,7 +315,8 @@ def cwls_input(z: np.ndarray, vts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     z = np.ascontiguousarray(z, dtype=float)
     vts = np.ascontiguousarray(vts, dtype=float)
     if z.ndim != 2 or z.shape[0] < 3 or vts.shape != (z.shape[0], 3):
-        raise GeometryError(f"wake-up needs >= 3 paths with a VT each, got {len(z)}")
+        raise GeometryError("wake-up needs >= 3 paths (P, 3) with a VT (P, 3) each, got paths "
+                            f"{z.shape} and VTs {vts.shape}")
     if not (np.all(np.isfinite(z)) and np.all(np.isfinite(vts))):
         raise GeometryError("wake-up got non-finite measurements or VTs")
     return z, vts

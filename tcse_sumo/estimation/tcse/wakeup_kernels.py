@@ -6,9 +6,10 @@ hypotheses (the numpy form spent most of its time in the overhead of a few dozen
 operations per call): the same operations in the same order, summed path by path (numpy's
 batched matmul and LAPACK calls round differently), so results agree to rounding, not bit for
 bit. The numpy forms stay the oracles: :func:`~..filter.kernels.gauss_newton` with
-``RadioGeometry.vehicle_lin`` for :func:`gn_fit`, ``RadioPositioner._chi2`` of the numpy
-code for :func:`chi2_matrix` (``tests/test_wakeup_kernels.py``), and
-:func:`~.geometrization.cwls_position_numpy` for :func:`cwls_kernel`. Compiled once per
+``RadioGeometry.vehicle_lin`` for :func:`gn_fit`, ``_chi2_numpy`` and the numpy following of
+a hypothesis (``tests/test_wakeup_kernels.py``) for :func:`chi2_matrix` and
+:func:`follow_window`, scipy's ``linear_sum_assignment`` for :func:`lsap`, and
+``cwls_position_numpy`` (``tests/oracles.py``) for :func:`cwls_kernel`. Compiled once per
 machine (``cache=True``).
 """
 
@@ -24,7 +25,8 @@ from numba.np.linalg import _LAPACK, get_blas_kind
 from ..filter.associator_kernels import predict_offset as _predict
 from ..gaussian import inv3_into as _inv3
 
-__all__ = ["gn_fit", "chi2_matrix", "path_chi2", "cwls_kernel"]
+__all__ = ["gn_fit", "chi2_matrix", "path_chi2", "cwls_kernel", "lsap", "assign_window",
+           "follow_window"]
 
 _TWO_PI = 2.0 * np.pi
 _INV_TWO_PI = 1.0 / _TWO_PI  # as gaussian.wrap_small
@@ -377,7 +379,7 @@ def _lu_solve(mat, rhs):
 def _constrained_solve(a, q, w):
     """min (A t - q)^T W (A t - q) s.t. t^T Sigma t = 0, Sigma = diag(1, 1, 1, -1) (eq. 50),
     through the Lagrange multiplier (the real roots of a polynomial of degree <= 6; see
-    :func:`~.geometrization._constrained_solve`, the numpy form)."""
+    ``_constrained_solve`` in ``tests/oracles.py``, the numpy form)."""
     sigma = np.diag(np.array([1.0, 1.0, 1.0, -1.0]))
     aw = np.ascontiguousarray(a.T) @ w
     m = aw @ a + 1e-12 * np.eye(4)
@@ -446,7 +448,8 @@ def _rank(t):
 def cwls_kernel(z, vts, sig_toa, sig_az, sig_pol, h_ant, with_height, height_sigma,
                 max_iter, tol_m):
     """The CWLS iterations of :func:`~.geometrization.cwls_position` (eqs. 44-51): theta (4,),
-    the cost at the solution, the iterations and the residual RMS in measurement stds."""
+    the cost at the solution, the iterations, the residual RMS in measurement stds and the
+    clock bias [m] (eq. 51)."""
     a, q = _equations(z, vts, h_ant, with_height)
     w = np.eye(q.shape[0])  # step 0: W = I
     theta = np.zeros(4)
