@@ -85,8 +85,8 @@ def group_vehicles(rows: np.ndarray, pred_mean: np.ndarray, pred_cov: np.ndarray
 
 
 @numba.njit(cache=True, nogil=True, inline="always")
-def _wrap(a: float) -> float:
-    """Angle wrapped to [-pi, pi] (``gaussian.wrap_small``)."""
+def wrap_angle(a: float) -> float:
+    """Angle wrapped to [-pi, pi] (``gaussian.wrap_small``; shared by the compiled wake-up)."""
     return a - _TWO_PI * np.rint(a * _INV_TWO_PI)
 
 
@@ -128,10 +128,11 @@ def predict_offset(d0: float, d1: float, d2: float, h: np.ndarray, jac: np.ndarr
 
 
 @numba.njit(cache=True, nogil=True)
-def _measure(d0: float, d1: float, d2: float, h: np.ndarray, jac: np.ndarray,
+def measure_offset(d0: float, d1: float, d2: float, h: np.ndarray, jac: np.ndarray,
              hv: np.ndarray) -> None:
     """:func:`predict_offset` of one offset d = VT - antenna into ``h`` (3,) and ``jac``
-    (3, 3), and ``vehicle_jacobian`` (dh / d(x, y, b)) into ``hv`` (3, 3)."""
+    (3, 3), and ``vehicle_jacobian`` (dh / d(x, y, b)) into ``hv`` (3, 3) (shared by the
+    compiled wake-up)."""
     predict_offset(d0, d1, d2, h, jac)
     for i in range(3):
         hv[i, 0], hv[i, 1], hv[i, 2] = -jac[i, 0], -jac[i, 1], 0.0
@@ -230,13 +231,13 @@ def associate_vehicles(vehicles, starts, order, z, station, mean, cov, stations,
             s_cov[:, :] = R
             if j < nb:  # a base station: a known anchor
                 tst = j
-                _measure(stations[j, 0] - ax, stations[j, 1] - ay,
+                measure_offset(stations[j, 0] - ax, stations[j, 1] - ay,
                          stations[j, 2] - antenna_height_m, h, jac, hv)
                 _add_sandwich(hv, cov[u], s_cov, ap)
             else:
                 c = j - nb
                 tst = vt_station[c]
-                _measure(vt_mean[c, 0] - ax, vt_mean[c, 1] - ay,
+                measure_offset(vt_mean[c, 0] - ax, vt_mean[c, 1] - ay,
                          vt_mean[c, 2] - antenna_height_m, h, jac, hv)
                 _add_sandwich(hv, cov[u], s_cov, ap)
                 _add_sandwich(jac, vt_cov[c], s_cov, ap)
@@ -247,7 +248,7 @@ def associate_vehicles(vehicles, starts, order, z, station, mean, cov, stations,
                 if tst != station[m]:
                     continue  # a row takes only its own station's LoS or CVTs
                 r0 = z[m, 0] - (h[0] + bias)
-                r1 = _wrap(z[m, 1] - h[1])
+                r1 = wrap_angle(z[m, 1] - h[1])
                 r2 = z[m, 2] - h[2]
                 if j < nb:  # any path is at least as long as its station's LoS
                     zscore_out[m] = (r0 + 3.0 * sigma_toa_m) / math.sqrt(s_cov[0, 0])
@@ -333,11 +334,11 @@ def condition_uncertain(starts, order, z, station, target, mean, cov, stations, 
                 if target[m] != _BASE_STATION:
                     continue
                 s = station[m]
-                _measure(stations[s, 0] - x[0], stations[s, 1] - x[1],
+                measure_offset(stations[s, 0] - x[0], stations[s, 1] - x[1],
                          stations[s, 2] - antenna_height_m, h, jac, hv)
                 d0, d1, d2 = x[0] - mean[v, 0], x[1] - mean[v, 1], x[2] - mean[v, 2]
                 resid[0] = z[m, 0] - (h[0] + x[2])
-                resid[1] = _wrap(z[m, 1] - h[1])
+                resid[1] = wrap_angle(z[m, 1] - h[1])
                 resid[2] = z[m, 2] - h[2]
                 for r in range(3):
                     resid[r] += hv[r, 0] * d0 + hv[r, 1] * d1 + hv[r, 2] * d2

@@ -22,19 +22,12 @@ import numpy as np
 from numba import types
 from numba.np.linalg import _LAPACK, get_blas_kind
 
-from ..filter.associator_kernels import predict_offset as _predict
+from ..filter.associator_kernels import measure_offset as _measure
+from ..filter.associator_kernels import wrap_angle as _wrap
 from ..gaussian import inv3_into as _inv3
 
 __all__ = ["gn_fit", "chi2_matrix", "path_chi2", "cwls_kernel", "lsap", "assign_window",
            "follow_window"]
-
-_TWO_PI = 2.0 * np.pi
-_INV_TWO_PI = 1.0 / _TWO_PI  # as gaussian.wrap_small
-
-
-@numba.njit(inline="always", cache=True, nogil=True, error_model="numpy")
-def _wrap(a):
-    return a - _TWO_PI * np.round(a * _INV_TWO_PI)
 
 
 @numba.njit(inline="always", cache=True, nogil=True)
@@ -50,11 +43,8 @@ def _innovation(x, y, b, h_ant, pt, pcov, R, z, hv, s, r, h, jac):
     """One path towards point ``pt`` (3,) (covariance ``pcov`` (3, 3)) from (x, y, b): the
     vehicle Jacobian into ``hv`` (3, 3), S = R + J C J^T into ``s`` and the wrapped residual
     z - h into ``r`` (eq. 8); ``h`` (3,) and ``jac`` (3, 3) are scratch."""
-    _predict(pt[0] - x, pt[1] - y, pt[2] - h_ant, h, jac)
+    _measure(pt[0] - x, pt[1] - y, pt[2] - h_ant, h, jac, hv)
     h[0] += b
-    for i in range(3):
-        hv[i, 0], hv[i, 1], hv[i, 2] = -jac[i, 0], -jac[i, 1], 0.0
-    hv[0, 2] = 1.0
     for i in range(3):
         for j in range(3):
             acc = 0.0
