@@ -570,15 +570,16 @@ class StepInput:
     world : WorldMeasurements or None, the world-frame view of ``measurements`` (with the
         headings of ``odometry``) when the producer computed it for a whole chunk of steps
         (:func:`build_step_inputs`); None: :meth:`world_measurements` computes it on its
-        first call. A copy made with ``dataclasses.replace`` keeps it, so replace only what
-        it does not depend on (e.g. the GNSS fixes).
+        first call. A cache, not an argument: ``dataclasses.replace`` drops it (the copy
+        computes its own from its own odometry).
     """
 
     step: int
     time_s: float
     odometry: OdometryStep
     measurements: MeasurementStep
-    world: WorldMeasurements | None = field(default=None, repr=False)
+    world: WorldMeasurements | None = field(default=None, init=False, repr=False,
+                                            compare=False)
 
     def world_measurements(self) -> WorldMeasurements:
         """The measurements with the azimuth in the world frame (computed once per step).

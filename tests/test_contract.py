@@ -3,6 +3,7 @@ reading (tcse_sumo.rundir.schema) and the import boundaries between the modules.
 
 from __future__ import annotations
 
+import dataclasses
 import subprocess
 import sys
 import tomllib
@@ -95,6 +96,18 @@ def test_build_step_input_is_the_explicit_construction():
     # default: every row
     whole = build_step_input(0, 0.0, odo, meas)
     assert len(whole.odometry) == 5 and len(whole.measurements) == 7
+
+
+def test_the_world_view_is_a_cache_a_replaced_copy_recomputes():
+    odo, meas = odometry_columns(), measurement_columns()
+    inp = build_step_input(1, 0.1, odo, meas, slice(2, 5), slice(3, 7))
+    world = inp.world_measurements()
+    turned = OdometryStep(inp.odometry.vehicles, inp.odometry.speed_mps,
+                          inp.odometry.heading_rad + 0.5, inp.odometry.gnss_xy)
+    copy = dataclasses.replace(inp, odometry=turned)
+    np.testing.assert_allclose(  # the copy's own headings, not the cached view of the original
+        copy.world_measurements().z[:, 1],
+        (world.z[:, 1] + 0.5 + np.pi) % (2 * np.pi) - np.pi, atol=1e-12)
 
 
 def test_iter_steps_uses_the_builder(tmp_path):

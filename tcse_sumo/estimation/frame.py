@@ -67,7 +67,10 @@ class LocalFrame:
         odo = inp.odometry
         local = OdometryStep(odo.vehicles, odo.speed_mps, odo.heading_rad,
                              odo.gnss_xy - self.origin[:2])
-        return dataclasses.replace(inp, odometry=local)
+        out = dataclasses.replace(inp, odometry=local)
+        if inp.world is not None:  # the world-frame view depends on the headings alone
+            object.__setattr__(out, "world", inp.world)
+        return out
 
     def estimate(self, est: StepEstimate) -> StepEstimate:
         """A step's estimates back in the world frame."""
