@@ -680,11 +680,17 @@ def build_step_inputs(
         raise ValueError("OdometryStep arrays must all have N rows")
     if not (len(toa) == len(azimuth) == len(polar) == len(station) == len(m_veh)):
         raise ValueError("MeasurementStep arrays must all have P rows")
-    o_off = np.asarray(odometry_offsets, dtype=np.int64).tolist()
-    m_off = np.asarray(measurement_offsets, dtype=np.int64).tolist()
+    n_steps = len(np.asarray(steps))
+    o_off = _checked_offsets("odometry", odometry_offsets, n_steps, len(veh))
+    m_off = _checked_offsets("measurement", measurement_offsets, n_steps, len(m_veh))
     z = local_row = None
     if odometry_row is not None:
         rows = np.asarray(odometry_row, dtype=np.int64)
+        step_of = np.repeat(np.arange(n_steps), np.diff(m_off))
+        first, end = np.asarray(o_off[:-1])[step_of], np.asarray(o_off[1:])[step_of]
+        if rows.shape != (len(m_veh),) or np.any((rows < first) | (rows >= end)):
+            raise ValueError("odometry_row must give every measurement row an odometry row of "
+                             "its own step")
         z = readonly_array(world_z(toa, azimuth, polar, heading[rows]), np.float64, (3,))
         # the row within its step's odometry
         local_row = readonly_array(rows - np.repeat(o_off[:-1], np.diff(m_off)), np.int64)
@@ -703,6 +709,20 @@ def build_step_inputs(
                                   azimuth_rad=azimuth[m], polar_rad=polar[m],
                                   base_station=station[m]),
             world=world)
+
+
+def _checked_offsets(what: str, offsets, n_steps: int, n_rows: int) -> list[int]:
+    """The (S + 1,) row offsets of S steps as a list, or ValueError naming what is wrong: they
+    must rise (a step may be empty) and stay within the ``n_rows`` rows of the columns."""
+    off = np.asarray(offsets, dtype=np.int64)
+    if off.shape != (n_steps + 1,):
+        raise ValueError(f"{what} offsets must have {n_steps + 1} entries (steps + 1), got "
+                         f"{off.shape}")
+    if n_steps and (off[0] < 0 or off[-1] > n_rows or np.any(np.diff(off) < 0)):
+        raise ValueError(f"{what} offsets must rise within the {n_rows} rows, got "
+                         f"{off[0]}..{off[-1]}" + (" (falling)" if np.any(np.diff(off) < 0)
+                                                  else ""))
+    return off.tolist()
 
 
 def _checked(cls: type, **fields: Any) -> Any:

@@ -24,6 +24,7 @@ from tcse_sumo.contract import (
     StepInput,
     WorldMeasurements,
     build_step_input,
+    build_step_inputs,
 )
 from tcse_sumo.errors import ConfigError, RunFormatError
 from tcse_sumo.estimation import make_estimator
@@ -96,6 +97,23 @@ def test_build_step_input_is_the_explicit_construction():
     # default: every row
     whole = build_step_input(0, 0.0, odo, meas)
     assert len(whole.odometry) == 5 and len(whole.measurements) == 7
+
+
+def test_bad_chunk_offsets_are_named():
+    odo, meas = odometry_columns(), measurement_columns()
+
+    def go(o, m, rows=None):
+        return list(build_step_inputs([0, 1], [0.0, 0.1], odo, meas, o, m, odometry_row=rows))
+
+    assert len(go([0, 2, 5], [0, 3, 7])) == 2
+    with pytest.raises(ValueError, match="odometry offsets must have 3 entries"):
+        go([0, 5], [0, 3, 7])
+    with pytest.raises(ValueError, match="measurement offsets must rise within the 7 rows"):
+        go([0, 2, 5], [0, 3, 9])
+    with pytest.raises(ValueError, match="falling"):
+        go([0, 4, 2], [0, 3, 7])
+    with pytest.raises(ValueError, match="odometry row of its own step"):
+        go([0, 2, 5], [0, 3, 7], rows=np.array([0, 1, 0, 2, 3, 4, 0]))  # the last: step 0's
 
 
 def test_the_world_view_is_a_cache_a_replaced_copy_recomputes():
