@@ -193,6 +193,7 @@ def _fit_inputs(pos, filt, snaps, point_of_path):
 def test_shared_errors_reduce_to_independent_without_them():
     # no heading noise and base-station points only: nothing is shared, the two fits agree
     from tcse_sumo.estimation.tcse.shared_errors import shared_error_fit
+    from tcse_sumo.estimation.tcse.wakeup import _fit_rows
     stations = ((0.0, 0.0, 8.0), (60.0, 10.0, 8.0), (120.0, -9.0, 8.0))
     info = RunInfo(None, 0.1, HEIGHT, NoiseConfig(sigma_heading_deg=0.0),
                    base_stations=tuple(BaseStation(f"bs{i}", p) for i, p in enumerate(stations)))
@@ -206,7 +207,7 @@ def test_shared_errors_reduce_to_independent_without_them():
     pts = seen.reshape(-1, 3) + np.c_[off, np.zeros(len(z))]
     cov = np.zeros((len(z), 3, 3))
     start = np.array([now[0] + 0.3, now[1] - 0.2, 0.5])
-    m1, c1 = pos._fit(geo, start, z, pts, cov, 5)
+    m1, c1 = _fit_rows(geo, start, z, pts, cov, np.ones(len(z), dtype=bool), 5)
     m2, c2 = shared_error_fit(geo, start, z, pts, cov, sid, np.full(len(z), -1), 5)
     np.testing.assert_allclose(m2, m1, atol=1e-6)
     np.testing.assert_allclose(c2, c1, rtol=1e-4, atol=1e-10)
@@ -214,7 +215,7 @@ def test_shared_errors_reduce_to_independent_without_them():
     # its paths' own innovation covariance, as in the independent fit
     cov[::3] = np.diag([0.04, 0.09, 0.01])
     pid = np.where(np.arange(len(z)) % 3 == 0, 5, -1)
-    m1, c1 = pos._fit(geo, start, z, pts, cov, 5)
+    m1, c1 = _fit_rows(geo, start, z, pts, cov, np.ones(len(z), dtype=bool), 5)
     m2, c2 = shared_error_fit(geo, start, z, pts, cov, sid, pid, 5, points=False)
     np.testing.assert_allclose(m2, m1, atol=1e-6)
     np.testing.assert_allclose(c2, c1, rtol=1e-4, atol=1e-10)
@@ -227,6 +228,7 @@ def test_shared_errors_std_is_honest():
     # their covariance, while the independent fit (each path's error its own) is
     # over-confident (its errors several times its variance) and less accurate
     from tcse_sumo.estimation.tcse.shared_errors import shared_error_fit
+    from tcse_sumo.estimation.tcse.wakeup import _fit_rows
     cvts = np.array([[-70.0, 14.0, 8.0], [-60.0, -12.0, 8.0]])
     filt = fake_filter(cvts)
     c_std = 0.3
@@ -249,7 +251,8 @@ def test_shared_errors_std_is_honest():
         truth = np.array([now[0], now[1], bias])
         m, covs["shared"] = shared_error_fit(geo, truth, z, pts, cov, sid, pid, 4)
         errs["shared"].append(m - truth)
-        m, covs["independent"] = pos._fit(geo, truth, z, pts, cov, 4)
+        m, covs["independent"] = _fit_rows(geo, truth, z, pts, cov,
+                                             np.ones(len(z), dtype=bool), 4)
         errs["independent"].append(m - truth)
     mse = {k: np.trace(np.cov(np.array(e).T)[:2, :2]) for k, e in errs.items()}
     ratio = {k: mse[k] / np.trace(covs[k][:2, :2]) for k in errs}

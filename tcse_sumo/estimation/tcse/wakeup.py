@@ -194,11 +194,6 @@ def _fit_rows(geo, est: np.ndarray, z: np.ndarray, pts: np.ndarray, cov: np.ndar
     return mean[0], post[0]
 
 
-def _largest_std(cov: np.ndarray) -> float:
-    """The largest horizontal std [m] of a (3, 3) covariance of (x, y, b)."""
-    return float(np.sqrt(max(np.linalg.eigvalsh(cov[:2, :2])[-1], 0.0)))
-
-
 @dataclass(frozen=True)
 class Hypothesis:
     """A reflector assignment scored on all the stored snapshots (:meth:`RadioPositioner.score`).
@@ -458,7 +453,7 @@ class RadioPositioner:
         r = wrap_residual(z - h[:, 0])[0]  # (K, 3)
         chi2 = np.einsum("ki,kij,kj->k", r, np.linalg.inv(S[0, 0]), r)
         chi2 = np.where(mask[0], chi2, OUTLIER_CHI2)
-        std = _largest_std(post)
+        std = float(horizontal_std(post))
         # the solution must not hinge on one mapped point: the std without each one's paths
         used = np.concatenate([np.asarray(k) for k in key])
         if np.isfinite(self.config.max_std_m):
@@ -466,7 +461,7 @@ class RadioPositioner:
                 keep = (used != point) & mask[0]
                 if keep.any():
                     _, post_l = _fit_rows(filt.geometry, est, z[0], pts[0], cov[0], keep, 1)
-                    std = max(std, _largest_std(post_l))
+                    std = max(std, float(horizontal_std(post_l)))
         return Hypothesis(-0.5 * float(np.sum(np.minimum(chi2, OUTLIER_CHI2))), est,
                           tuple(key), float(sol.residual_rms), std)
 
@@ -495,13 +490,6 @@ class RadioPositioner:
         offset = np.repeat(np.array([s.offset_m for s in snaps], dtype=float), sizes, axis=0)
         sid = np.repeat(np.arange(len(snaps), dtype=np.int64), sizes)
         return z, station, offset, sid
-
-    def _fit(self, geo, est: np.ndarray, z: np.ndarray, pts: np.ndarray, cov: np.ndarray,
-             iterations: int) -> tuple[np.ndarray, np.ndarray]:
-        """Gauss-Newton on eq. (8) of (x, y, b) now over paths ``z`` (K, 3) to the points
-        ``pts`` (K, 3) (shifted to now), from ``est`` with a vague prior: mean and the
-        covariance (the inverse Fisher information of the paths)."""
-        return _fit_rows(geo, est, z, pts, cov, np.ones(len(z), dtype=bool), iterations)
 
     def _reference_hypotheses(self, filt, mp: MappedPoints, z: np.ndarray, station: np.ndarray,
                               offset: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -677,13 +665,14 @@ class RadioPositioner:
                ) -> tuple[np.ndarray, np.ndarray]:
         """(3,), (3, 3): (x, y, b) now and its covariance from the paths ``keep`` (K,) bool of
         a hypothesis' ``fit``, from ``start``, under the ``errors`` model (independent:
-        :meth:`_fit`; shared: :func:`~.shared_errors.shared_error_fit`)."""
+        :func:`_fit_rows`; shared: :func:`~.shared_errors.shared_error_fit`)."""
         z, pts, cov, pid, sid = fit
         if self.config.errors != "independent":
             return shared_error_fit(filt.geometry, start, z[keep], pts[keep], cov[keep],
                                     sid[keep], pid[keep], iterations,
                                     points=self.config.errors == "shared")
-        return self._fit(filt.geometry, start, z[keep], pts[keep], cov[keep], iterations)
+        return _fit_rows(filt.geometry, start, z[keep], pts[keep], cov[keep],
+                         np.ones(int(np.count_nonzero(keep)), dtype=bool), iterations)
 
     def _with_shared_errors(self, filt, hyp: Hypothesis) -> Hypothesis:
         """``hyp`` with its solution and covariance refitted under the ``errors`` model (the
